@@ -1,0 +1,87 @@
+//! Controllers: the thesis's frame-based PID (Algorithm 2) and the cascaded dt-aware `pid`.
+//! (Interface; the controllers live in the sibling files.)
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::ControlConfig;
+use crate::math::{Quat, Vec3};
+
+/// What a controller sees of one vehicle (perfect sensing).
+#[derive(Clone, Copy, Debug)]
+pub struct Observation {
+    /// Simulation time, s.
+    pub t_s: f64,
+    /// Position of the centre of mass, world, m.
+    pub p_W: Vec3,
+    /// Velocity, world, m/s.
+    pub v_W: Vec3,
+    /// Attitude body → world.
+    pub q_WB: Quat,
+    /// Body rates, body frame, rad/s.
+    pub w_B: Vec3,
+}
+
+/// Stick input for what the modes leave to the pilot. Thrust 0..1, the others −1..1.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ManualInput {
+    /// Collective thrust as a fraction of the maximum (used when keep_altitude is off).
+    pub thrust: f64,
+    /// Roll stick: fraction of the tilt limit (attitude on) or of the rate limit (attitude off).
+    pub roll: f64,
+    /// Pitch stick, as roll. Positive pitch noses down (flies toward +x body).
+    pub pitch: f64,
+    /// Yaw-rate stick: fraction of control.max_yaw_rate_deg_s, positive CCW from above.
+    pub yaw_rate: f64,
+}
+
+/// Set-point of the hold modes.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Setpoint {
+    /// Position to hold, world, m.
+    pub p_W: Vec3,
+    /// Heading to hold, rad, CCW from +x.
+    pub yaw_rad: f64,
+}
+
+/// Physical facts about the vehicle a controller may use (from the airframe model).
+#[derive(Clone, Copy, Debug)]
+pub struct ControlPlant {
+    pub mass_kg: f64,
+    /// Principal moments of inertia about body x, y, z, kg·m².
+    pub inertia_diag_kg_m2: Vec3,
+    pub gravity_mps2: f64,
+    /// Largest collective thrust along body z, N.
+    pub max_thrust_n: f64,
+    /// Controller period, s.
+    pub dt_s: f64,
+    pub n_rotors: usize,
+    /// cos of the rotor tilt ψ.
+    pub cos_tilt: f64,
+}
+
+/// What a controller asks for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Command {
+    /// Collective thrust along body z (N) and body torques (N·m): solved by the mixer.
+    Wrench { thrust_n: f64, torque_B: Vec3 },
+    /// Thesis inputs: per-rotor thrust f_t (N) and roll/pitch/yaw torque inputs (units, body).
+    Thesis { thrust_per_rotor_n: f64, torque_units_B: Vec3 },
+}
+
+/// Per-vehicle controller memory (integrators, previous errors, filter states). Serialisable.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct ControllerState {
+    _todo: (),
+}
+
+/// Run the configured controller once (one control period).
+pub fn control(
+    _cfg: &ControlConfig,
+    _plant: &ControlPlant,
+    _state: &mut ControllerState,
+    _obs: &Observation,
+    _setpoint: &Setpoint,
+    _manual: &ManualInput,
+) -> Command {
+    Command::Wrench { thrust_n: 0.0, torque_B: Vec3::zeros() }
+}
