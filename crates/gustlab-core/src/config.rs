@@ -207,11 +207,11 @@ pub struct ThesisModelConfig {
 impl Default for ThesisModelConfig {
     fn default() -> Self {
         Self {
-            frame_rate_hz: 60.0,
+            frame_rate_hz: 50.0,
             linear_damping_per_s: 0.5,
             angular_damping_per_s: 1.0,
             thrust_max_n: 10.0,
-            torque_per_unit_nm: 0.003,
+            torque_per_unit_nm: 0.002,
             torque_input_max: 100.0,
         }
     }

@@ -57,6 +57,10 @@ pub struct ControlPlant {
     pub n_rotors: usize,
     /// cos of the rotor tilt ψ.
     pub cos_tilt: f64,
+    /// Thesis model: limit of the per-rotor thrust input f_t, N.
+    pub thesis_thrust_max_n: f64,
+    /// Thesis model: limit of the roll/pitch/yaw torque inputs, units.
+    pub thesis_torque_input_max: f64,
 }
 
 /// What a controller asks for.
