@@ -19,3 +19,12 @@ pub mod control;
 
 pub use config::SimConfig;
 pub use error::ConfigError;
+pub mod airframe;
+pub mod allocation;
+pub mod batch;
+pub mod dynamics;
+pub mod integrate;
+pub mod model;
+pub mod state;
+pub mod telemetry;
+pub mod vehicle;

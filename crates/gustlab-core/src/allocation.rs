@@ -1,0 +1,226 @@
+//! Control allocation: from a wrench request (collective thrust along body z, body torques) to
+//! per-rotor thrusts, for any supported geometry and tilt.
+//!
+//! The effectiveness matrix B (4 × m) maps actuator thrusts u (N) to (F_z, τ_x, τ_y, τ_z) in the
+//! body frame. Column k of rotor k, with unit axis a_k at hub p_k and spin s_k:
+//!   [a_k.z ; p_k × a_k − s_k·(k_m/k_f)·a_k]
+//! (the second part is the moment of the thrust plus the reaction torque). A yaw servo adds one
+//! virtual actuator: the lateral thrust of its rotor along d = hinge × a (the derivative of the
+//! axis with the deflection), so that thrust T and deflection δ follow from the axial and lateral
+//! parts as T = hypot(u_ax, u_lat), δ = atan2(u_lat, u_ax). The minimum-norm solution is
+//! u = B⁺·w with B⁺ = Bᵀ(BBᵀ)⁻¹, computed once.
+//!
+//! Saturation priority (documented in docs/conventions.md): **attitude before thrust before yaw.**
+//! 1. roll/pitch torque and collective thrust: keep the roll/pitch torque whole and move the
+//!    collective as little as possible to fit every rotor into [T_min, T_max]; only if no collective
+//!    fits, scale the roll/pitch torque down (largest feasible scale, by bisection) and then fit.
+//! 2. yaw: add the largest fraction (0..1) of the yaw torque that keeps every rotor within bounds.
+
+use nalgebra::DMatrix;
+
+use crate::airframe::{Airframe, MAX_ROTORS};
+use crate::error::ConfigError;
+use crate::math::Vec3;
+
+/// Rotors plus one possible servo (lateral) actuator.
+pub const MAX_ACTUATORS: usize = MAX_ROTORS + 1;
+
+/// Result of one allocation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Allocation {
+    /// Thrust of each rotor along its (deflected) axis, N. Entries ≥ n are zero.
+    pub thrust_n: [f64; MAX_ROTORS],
+    /// Servo deflection command, rad (0 without a servo).
+    pub servo_rad: f64,
+    /// Fraction of the roll/pitch torque delivered (1 = unsaturated).
+    pub attitude_scale: f64,
+    /// Fraction of the yaw torque delivered.
+    pub yaw_scale: f64,
+}
+
+/// Precomputed mixer for one airframe.
+#[derive(Clone, Debug)]
+pub struct Mixer {
+    /// Number of actuators m (n rotors, +1 with a servo).
+    pub m: usize,
+    n: usize,
+    /// B, 4 × m, row-major: rows F_z, τ_x, τ_y, τ_z.
+    pub effectiveness: [[f64; MAX_ACTUATORS]; 4],
+    /// B⁺, m × 4.
+    pinv: [[f64; 4]; MAX_ACTUATORS],
+    thrust_min_n: f64,
+    thrust_max_n: f64,
+    servo: Option<(usize, f64)>, // (rotor index, tan of the deflection limit)
+}
+
+impl Mixer {
+    /// Build from the airframe and the rotor coefficients k_f (N/(rad/s)²), k_m (N·m/(rad/s)²),
+    /// thrust limits in N. Fails if the geometry cannot produce independent F_z, τ_x, τ_y, τ_z.
+    pub fn new(af: &Airframe, k_f: f64, k_m: f64, thrust_min_n: f64, thrust_max_n: f64) -> Result<Self, ConfigError> {
+        let n = af.n;
+        let m = n + usize::from(af.servo.is_some());
+        let ratio = k_m / k_f;
+        let mut b = [[0.0; MAX_ACTUATORS]; 4];
+        let mut set_col = |j: usize, p: &Vec3, a: &Vec3, spin: f64| {
+            let tau = p.cross(a) - spin * ratio * a;
+            b[0][j] = a.z;
+            b[1][j] = tau.x;
+            b[2][j] = tau.y;
+            b[3][j] = tau.z;
+        };
+        for k in 0..n {
+            set_col(k, &af.p_rotor_B[k], &af.axis_B[k], af.spin[k]);
+        }
+        let mut servo = None;
+        if let Some(s) = &af.servo {
+            let d = s.hinge_B.cross(&af.axis_B[s.rotor]);
+            set_col(n, &af.p_rotor_B[s.rotor], &d, af.spin[s.rotor]);
+            servo = Some((s.rotor, s.max_angle_rad.tan()));
+        }
+
+        let bm = DMatrix::from_fn(4, m, |r, c| b[r][c]);
+        let sv = bm.clone().svd(false, false).singular_values;
+        let (smax, smin) = (sv.max(), sv.min());
+        if !(smin > 1e-9 * smax) {
+            return Err(ConfigError::new(
+                "airframe",
+                "this rotor layout cannot produce independent thrust, roll, pitch and yaw (rank-deficient \
+                 effectiveness matrix); check airframe.spin, airframe.yaw_servo and airframe.tilt_deg",
+            ));
+        }
+        let bbt = &bm * bm.transpose();
+        let inv = bbt.try_inverse().ok_or_else(|| ConfigError::new("airframe", "effectiveness matrix is singular"))?;
+        let pm = bm.transpose() * inv;
+        let mut pinv = [[0.0; 4]; MAX_ACTUATORS];
+        for (r, row) in pinv.iter_mut().enumerate().take(m) {
+            for (c, v) in row.iter_mut().enumerate() {
+                *v = pm[(r, c)];
+            }
+        }
+        Ok(Self { m, n, effectiveness: b, pinv, thrust_min_n, thrust_max_n, servo })
+    }
+
+    #[inline]
+    fn column(&self, w: [f64; 4]) -> [f64; MAX_ACTUATORS] {
+        let mut u = [0.0; MAX_ACTUATORS];
+        for (j, uj) in u.iter_mut().enumerate().take(self.m) {
+            let p = &self.pinv[j];
+            *uj = p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3];
+        }
+        u
+    }
+
+    /// Bounds of actuator j (the servo's lateral actuator is bounded in the yaw stage only).
+    #[inline]
+    fn bounds(&self, j: usize) -> (f64, f64) {
+        if j < self.n {
+            (self.thrust_min_n, self.thrust_max_n)
+        } else {
+            (f64::NEG_INFINITY, f64::INFINITY)
+        }
+    }
+
+    /// Interval of collective values t for which t·a_T + s·u_rp fits every rotor's bounds.
+    fn collective_interval(&self, a_t: &[f64; MAX_ACTUATORS], u_rp: &[f64; MAX_ACTUATORS], s: f64) -> (f64, f64) {
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        for j in 0..self.m {
+            let (bl, bh) = self.bounds(j);
+            let base = s * u_rp[j];
+            if a_t[j].abs() > 1e-12 {
+                let (t1, t2) = ((bl - base) / a_t[j], (bh - base) / a_t[j]);
+                let (a, b) = if t1 <= t2 { (t1, t2) } else { (t2, t1) };
+                lo = lo.max(a);
+                hi = hi.min(b);
+            } else if base < bl - 1e-12 || base > bh + 1e-12 {
+                return (1.0, -1.0); // infeasible whatever the collective
+            }
+        }
+        (lo, hi)
+    }
+
+    /// Allocate a request: collective thrust along body z (N) and body torques (N·m).
+    pub fn allocate(&self, thrust_n: f64, torque_B: &Vec3) -> Allocation {
+        let a_t = self.column([1.0, 0.0, 0.0, 0.0]);
+        let u_rp = self.column([0.0, torque_B.x, torque_B.y, 0.0]);
+        let u_y = self.column([0.0, 0.0, 0.0, torque_B.z]);
+
+        // Stage 1: attitude, then collective.
+        let mut s_rp = 1.0;
+        let (mut lo, mut hi) = self.collective_interval(&a_t, &u_rp, 1.0);
+        if lo > hi {
+            let (mut a, mut b) = (0.0, 1.0);
+            for _ in 0..40 {
+                let mid = 0.5 * (a + b);
+                let (l, h) = self.collective_interval(&a_t, &u_rp, mid);
+                if l <= h {
+                    a = mid;
+                } else {
+                    b = mid;
+                }
+            }
+            s_rp = a;
+            let (l, h) = self.collective_interval(&a_t, &u_rp, s_rp);
+            lo = l;
+            hi = h;
+        }
+        let t = if lo <= hi { thrust_n.clamp(lo, hi) } else { thrust_n };
+        let mut u = [0.0; MAX_ACTUATORS];
+        for j in 0..self.m {
+            u[j] = t * a_t[j] + s_rp * u_rp[j];
+        }
+
+        // Stage 2: the largest yaw fraction that fits.
+        let mut s_y: f64 = 1.0;
+        for j in 0..self.m {
+            let (bl, bh) = match self.servo {
+                Some((rotor, tan_max)) if j == self.n => {
+                    let axial = u[rotor].max(0.0);
+                    (-tan_max * axial, tan_max * axial)
+                }
+                _ => self.bounds(j),
+            };
+            let d = u_y[j];
+            if d > 1e-15 {
+                s_y = s_y.min(((bh - u[j]) / d).max(0.0));
+            } else if d < -1e-15 {
+                s_y = s_y.min(((bl - u[j]) / d).max(0.0));
+            }
+        }
+        for j in 0..self.m {
+            u[j] += s_y * u_y[j];
+        }
+
+        let mut out = Allocation { thrust_n: [0.0; MAX_ROTORS], servo_rad: 0.0, attitude_scale: s_rp, yaw_scale: s_y };
+        for k in 0..self.n {
+            out.thrust_n[k] = u[k].clamp(self.thrust_min_n, self.thrust_max_n);
+        }
+        if let Some((rotor, tan_max)) = self.servo {
+            let axial = u[rotor].max(0.0);
+            let lateral = u[self.n].clamp(-tan_max * axial, tan_max * axial);
+            out.servo_rad = lateral.atan2(axial.max(1e-12));
+            out.thrust_n[rotor] = axial.hypot(lateral).clamp(self.thrust_min_n, self.thrust_max_n);
+        }
+        out
+    }
+
+    /// The wrench (F_z, τ_x, τ_y, τ_z) that actuator values u produce: B·u (for tests and checks).
+    pub fn wrench_of(&self, u: &[f64]) -> [f64; 4] {
+        let mut w = [0.0; 4];
+        for (r, row) in self.effectiveness.iter().enumerate() {
+            w[r] = (0..self.m).map(|j| row[j] * u[j]).sum();
+        }
+        w
+    }
+
+    /// Actuator vector (rotor thrusts, then the servo's lateral thrust) of an allocation.
+    pub fn actuators_of(&self, a: &Allocation) -> [f64; MAX_ACTUATORS] {
+        let mut u = [0.0; MAX_ACTUATORS];
+        u[..self.n].copy_from_slice(&a.thrust_n[..self.n]);
+        if let Some((rotor, _)) = self.servo {
+            let t = a.thrust_n[rotor];
+            u[rotor] = t * a.servo_rad.cos();
+            u[self.n] = t * a.servo_rad.sin();
+        }
+        u
+    }
+}

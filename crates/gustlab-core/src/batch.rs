@@ -1,0 +1,133 @@
+//! N vehicles that share one [`VehicleModel`], stepped in parallel.
+//!
+//! States are kept one contiguous record per vehicle: the per-vehicle RK4 kernel then works out
+//! of L1 cache for many steps in a row, and vehicles are independent, so the batch splits across
+//! threads without synchronisation. Results do not depend on N, order or thread count: each
+//! vehicle's streams come from (seed, run index) alone.
+
+use rayon::prelude::*;
+
+use crate::config::{ControlConfig, SimConfig};
+use crate::control::{ManualInput, Setpoint};
+use crate::error::ConfigError;
+use crate::model::VehicleModel;
+use crate::state::{OpenLoop, VehicleState};
+use crate::telemetry::{self, Layout};
+use crate::vehicle;
+
+/// A batch of vehicles.
+pub struct Batch {
+    model: VehicleModel,
+    states: Vec<VehicleState>,
+    seed: u64,
+    first_run_index: u64,
+    pool: rayon::ThreadPool,
+}
+
+impl Batch {
+    /// `n` vehicles with run indices `first_run_index .. first_run_index + n`; `threads` = 0 uses
+    /// every core.
+    pub fn new(cfg: &SimConfig, n: usize, seed: u64, first_run_index: u64, threads: usize) -> Result<Self, ConfigError> {
+        if n == 0 {
+            return Err(ConfigError::new("n", "got 0; a batch needs at least one vehicle"));
+        }
+        let model = VehicleModel::new(cfg)?;
+        let states = (0..n as u64).map(|i| vehicle::initial_state(&model, seed, first_run_index + i)).collect();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| ConfigError::new("threads", format!("cannot start {threads} threads: {e}")))?;
+        Ok(Self { model, states, seed, first_run_index, pool })
+    }
+
+    pub fn model(&self) -> &VehicleModel {
+        &self.model
+    }
+
+    pub fn states(&self) -> &[VehicleState] {
+        &self.states
+    }
+
+    pub fn states_mut(&mut self) -> &mut [VehicleState] {
+        &mut self.states
+    }
+
+    pub fn len(&self) -> usize {
+        self.states.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.states.is_empty()
+    }
+
+    /// Time of the batch (all vehicles step together), s.
+    pub fn time_s(&self) -> f64 {
+        self.states[0].step_index as f64 * self.model.dt_s()
+    }
+
+    /// Back to the initial state (same seeds).
+    pub fn reset(&mut self) {
+        let m = &self.model;
+        for (i, st) in self.states.iter_mut().enumerate() {
+            *st = vehicle::initial_state(m, self.seed, self.first_run_index + i as u64);
+        }
+    }
+
+    /// Advance every vehicle by `steps` physics steps.
+    pub fn step(&mut self, steps: u64) {
+        let m = &self.model;
+        let states = &mut self.states;
+        self.pool.install(|| {
+            states.par_iter_mut().with_min_len(8).for_each(|st| {
+                for _ in 0..steps {
+                    vehicle::step(m, st);
+                }
+            })
+        });
+    }
+
+    /// Run `samples` × `steps_per_sample` steps, recording a sample after each block. Returns
+    /// the samples vehicle-major: shape (N vehicles, samples, width).
+    pub fn record(&mut self, samples: usize, steps_per_sample: u64, layout: Layout) -> Vec<f64> {
+        let m = &self.model;
+        let w = telemetry::width(m, layout);
+        let mut buf = vec![0.0; self.states.len() * samples * w];
+        if samples == 0 {
+            return buf;
+        }
+        let states = &mut self.states;
+        self.pool.install(|| {
+            states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
+                for s in 0..samples {
+                    for _ in 0..steps_per_sample {
+                        vehicle::step(m, st);
+                    }
+                    telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
+                }
+            })
+        });
+        buf
+    }
+
+    /// Replace the control configuration (gains, modes, rate) between steps. Controller memory
+    /// (integrators) is kept.
+    pub fn set_control(&mut self, control: ControlConfig) -> Result<(), ConfigError> {
+        let mut cfg = self.model.cfg.clone();
+        cfg.control = control;
+        let model = VehicleModel::new(&cfg)?;
+        self.model = model;
+        Ok(())
+    }
+
+    pub fn set_setpoint(&mut self, i: usize, sp: Setpoint) {
+        self.states[i].inputs.setpoint = sp;
+    }
+
+    pub fn set_manual(&mut self, i: usize, manual: ManualInput) {
+        self.states[i].inputs.manual = manual;
+    }
+
+    pub fn set_open_loop(&mut self, i: usize, cmd: OpenLoop) {
+        self.states[i].inputs.open_loop = cmd;
+    }
+}

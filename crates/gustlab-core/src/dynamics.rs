@@ -1,0 +1,142 @@
+//! Equations of motion: the time derivative of [`BodyState`] for both fidelities.
+//!
+//! Physical fidelity (rigid body, Newton–Euler in the body frame for rotation):
+//!   ṗ_W = v_W
+//!   v̇_W = (R_WB·F_B + f_W)/m + g_W
+//!   q̇_WB = ½·q_WB ⊗ (0, w_B)
+//!   ẇ_B = J⁻¹·(τ_B − w_B × J·w_B)
+//!   ω̇_k = (ω_cmd,k − ω_k)/τ_m          (first-order motor lag)
+//!   δ̇ = (δ_cmd − δ)/τ_servo
+//! with rotor k contributing thrust T_k = η_k·k_f·ω_k² along its axis a_k at hub p_k, reaction
+//! torque −s_k·η_k·k_m·ω_k²·a_k (η_k: remaining fraction after a motor failure, times the ground
+//! effect on thrust), optional rotor drag H_k = −k_d·ω_k·v⊥ (air velocity in the rotor plane),
+//! body drag −c_lin∘v_rel − c_quad∘|v_rel|∘v_rel per body axis on the air-relative velocity
+//! v_rel = R_WBᵀ·(v_W − v_wind_W), and angular damping −c_ang∘w_B.
+//!
+//! Thesis fidelity (thesis §4.2.2, an approximation of its PhysX model): every rotor pushes the
+//! same thrust f_t along its tilted axis; the roll/pitch/yaw inputs are a torque applied directly;
+//! PhysX-style damping −c·(v − v_wind) and −c·w; the thesis wind acts as a world force and torque.
+
+use crate::airframe::MAX_ROTORS;
+use crate::config::Fidelity;
+use crate::math::{Quaternion, Vec3};
+use crate::model::VehicleModel;
+use crate::state::BodyState;
+use crate::wind::WindSample;
+
+/// Inputs held constant over one physics step.
+#[derive(Clone, Copy, Debug)]
+pub struct StepInputs {
+    pub rotor_cmd_rad_s: [f64; MAX_ROTORS],
+    pub servo_cmd_rad: f64,
+    /// Remaining thrust fraction of each rotor (motor failures), 0..=1.
+    pub rotor_health: [f64; MAX_ROTORS],
+    pub wind: WindSample,
+    pub thesis_thrust_per_rotor_n: f64,
+    pub thesis_torque_units_B: Vec3,
+}
+
+/// Cheeseman–Bennett ground-effect factor T_IGE/T_OGE = 1/(1 − (R/4z)²), with the rotor height
+/// z held at or above R/2 (factor ≤ 4/3) where the formula stops being meaningful.
+#[inline]
+pub fn ground_effect_factor(prop_radius_m: f64, rotor_height_m: f64) -> f64 {
+    let z = rotor_height_m.max(0.5 * prop_radius_m);
+    let r = prop_radius_m / (4.0 * z);
+    1.0 / (1.0 - r * r)
+}
+
+/// Thrust of one rotor (N) at speed ω, given the health factor and (if enabled) the ground effect.
+#[inline]
+pub fn rotor_thrust_n(m: &VehicleModel, omega: f64, health: f64, rotor_z_W: f64) -> f64 {
+    let w = omega.max(0.0);
+    let mut t = health * m.cfg.rotor.thrust_coefficient * w * w;
+    if m.cfg.rotor.ground_effect {
+        t *= ground_effect_factor(m.cfg.rotor.prop_radius_m, rotor_z_W);
+    }
+    t
+}
+
+/// q̇ = ½·q ⊗ (0, w_B).
+#[inline]
+fn quat_rate(q: &Quaternion<f64>, w_B: &Vec3) -> Quaternion<f64> {
+    q * Quaternion::new(0.0, w_B.x, w_B.y, w_B.z) * 0.5
+}
+
+/// Time derivative of the state (the derivative's fields hold rates, e.g. `p_W` holds ṗ).
+pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+    match m.cfg.fidelity {
+        Fidelity::Physical => derivative_physical(m, x, u),
+        Fidelity::Thesis => derivative_thesis(m, x, u),
+    }
+}
+
+fn rigid_body_rates(m: &VehicleModel, x: &BodyState, f_B: Vec3, f_W: Vec3, tau_B: Vec3) -> (Vec3, Quaternion<f64>, Vec3) {
+    let q = x.attitude();
+    let af = &m.airframe;
+    let a_W = (q * f_B + f_W) / af.mass_kg + m.g_W;
+    let jw = af.inertia_B * x.w_B;
+    let wdot = af.inertia_inv_B * (tau_B - x.w_B.cross(&jw));
+    (a_W, quat_rate(&x.q_WB, &x.w_B), wdot)
+}
+
+fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+    let af = &m.airframe;
+    let rc = &m.cfg.rotor;
+    let aero = &m.cfg.aero;
+    let q = x.attitude();
+    let v_rel_B = q.inverse_transform_vector(&(x.v_W - u.wind.v_wind_W));
+
+    let mut f_B = Vec3::zeros();
+    let mut tau_B = Vec3::zeros();
+    let mut rotor_w = [0.0; MAX_ROTORS];
+    for k in 0..af.n {
+        let omega = x.rotor_w[k].max(0.0);
+        let axis = af.axis_with_servo(k, x.servo_rad);
+        let rotor_z_W = if rc.ground_effect { x.p_W.z + (q * af.p_rotor_B[k]).z } else { 0.0 };
+        let thrust = rotor_thrust_n(m, omega, u.rotor_health[k], rotor_z_W);
+        let f_k = axis * thrust;
+        f_B += f_k;
+        tau_B += af.p_rotor_B[k].cross(&f_k) - axis * (af.spin[k] * u.rotor_health[k] * rc.torque_coefficient * omega * omega);
+        if rc.drag_coefficient > 0.0 {
+            let v_perp = v_rel_B - axis * v_rel_B.dot(&axis);
+            let h = v_perp * (-rc.drag_coefficient * omega);
+            f_B += h;
+            tau_B += af.p_rotor_B[k].cross(&h);
+        }
+        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / rc.motor_time_constant_s;
+    }
+    for i in 0..3 {
+        let vi = v_rel_B[i];
+        f_B[i] -= aero.drag_linear[i] * vi + aero.drag_quadratic[i] * vi.abs() * vi;
+        tau_B[i] -= aero.angular_damping[i] * x.w_B[i];
+    }
+    let (a_W, qdot, wdot) = rigid_body_rates(m, x, f_B, u.wind.force_W, tau_B + q.inverse_transform_vector(&u.wind.torque_W));
+    let servo_rate = match &af.servo {
+        Some(s) => (u.servo_cmd_rad - x.servo_rad) / s.time_constant_s,
+        None => 0.0,
+    };
+    BodyState { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: servo_rate }
+}
+
+fn derivative_thesis(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+    let af = &m.airframe;
+    let tm = &m.cfg.thesis_model;
+    let q = x.attitude();
+    let mut f_B = Vec3::zeros();
+    let mut tau_B = u.thesis_torque_units_B * tm.torque_per_unit_nm;
+    for k in 0..af.n {
+        let f_k = af.axis_B[k] * (u.thesis_thrust_per_rotor_n * u.rotor_health[k]);
+        f_B += f_k;
+        tau_B += af.p_rotor_B[k].cross(&f_k);
+    }
+    let damping_W = (x.v_W - u.wind.v_wind_W) * (-tm.linear_damping_per_s * af.mass_kg);
+    let (a_W, qdot, wdot) = rigid_body_rates(m, x, f_B, u.wind.force_W + damping_W, tau_B + q.inverse_transform_vector(&u.wind.torque_W));
+    BodyState {
+        p_W: x.v_W,
+        v_W: a_W,
+        q_WB: qdot,
+        w_B: wdot - x.w_B * tm.angular_damping_per_s,
+        rotor_w: [0.0; MAX_ROTORS],
+        servo_rad: 0.0,
+    }
+}

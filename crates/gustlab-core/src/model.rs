@@ -1,0 +1,123 @@
+//! The immutable per-batch model: everything derived once from a validated [`SimConfig`].
+
+use crate::airframe::Airframe;
+use crate::allocation::Mixer;
+use crate::config::{ControllerKind, Fidelity, Integrator, SimConfig};
+use crate::control::ControlPlant;
+use crate::error::ConfigError;
+use crate::math::Vec3;
+use crate::wind::WindModel;
+
+/// Parameters shared by every vehicle of a batch. Read-only while stepping, except the control
+/// configuration (gains, modes), which [`crate::batch::Batch::set_control`] may replace between steps.
+#[derive(Clone, Debug)]
+pub struct VehicleModel {
+    pub cfg: SimConfig,
+    pub airframe: Airframe,
+    pub mixer: Mixer,
+    pub wind: WindModel,
+    pub plant: ControlPlant,
+    /// Physics steps per control period.
+    pub steps_per_control: u64,
+    /// Gravity vector, world, m/s².
+    pub g_W: Vec3,
+    /// Rotor thrust limits, N.
+    pub thrust_min_n: f64,
+    pub thrust_max_n: f64,
+    /// Rotor speed at which the rotors together carry the weight in level hover, rad/s.
+    pub hover_speed_rad_s: f64,
+    /// Sum of the rotor axes' body-z components: collective thrust per unit rotor thrust.
+    pub axis_z_sum: f64,
+    /// Ideal (momentum-theory) hover power of the whole vehicle, W: n·T^{3/2}/√(2ρA).
+    pub hover_power_w: f64,
+}
+
+impl VehicleModel {
+    /// Build and cross-check the model; errors name the config field.
+    pub fn new(cfg: &SimConfig) -> Result<Self, ConfigError> {
+        cfg.validate()?;
+        let airframe = Airframe::new(&cfg.airframe)?;
+        let r = &cfg.rotor;
+        let thrust_min_n = r.thrust_coefficient * r.speed_min_rad_s.powi(2);
+        let thrust_max_n = r.thrust_coefficient * r.speed_max_rad_s.powi(2);
+        let mixer = Mixer::new(&airframe, r.thrust_coefficient, r.torque_coefficient, thrust_min_n, thrust_max_n)?;
+        let wind = WindModel::new(&cfg.wind, cfg.fidelity, cfg.thesis_model.frame_rate_hz)?;
+        let n = airframe.n;
+        let axis_z_sum: f64 = airframe.axis_B.iter().take(n).map(|a| a.z).sum();
+        if axis_z_sum <= 1e-6 {
+            return Err(ConfigError::new("airframe.tilt_deg", "the rotor axes produce no upward thrust"));
+        }
+        let g = cfg.simulation.gravity_mps2;
+        let weight_n = airframe.mass_kg * g;
+        let hover_thrust_n = weight_n / axis_z_sum;
+        let max_collective_n = match cfg.fidelity {
+            Fidelity::Physical => thrust_max_n * axis_z_sum,
+            Fidelity::Thesis => cfg.thesis_model.thrust_max_n * axis_z_sum,
+        };
+        if cfg.fidelity == Fidelity::Physical && hover_thrust_n > thrust_max_n {
+            return Err(ConfigError::new(
+                "rotor.speed_max_rad_s",
+                format!(
+                    "got {}; the rotors cannot lift this vehicle (hover needs {:.3} N per rotor, the maximum is {:.3} N)",
+                    r.speed_max_rad_s, hover_thrust_n, thrust_max_n
+                ),
+            ));
+        }
+        if cfg.fidelity == Fidelity::Thesis && hover_thrust_n > cfg.thesis_model.thrust_max_n {
+            return Err(ConfigError::new(
+                "thesis_model.thrust_max_n",
+                format!(
+                    "got {}; hover needs {:.3} N per rotor",
+                    cfg.thesis_model.thrust_max_n, hover_thrust_n
+                ),
+            ));
+        }
+        let hover_speed_rad_s = (hover_thrust_n / r.thrust_coefficient).sqrt();
+        let disk_area = std::f64::consts::PI * r.prop_radius_m.powi(2);
+        let hover_power_w = n as f64 * hover_thrust_n.powf(1.5) / (2.0 * cfg.aero.air_density_kg_m3 * disk_area).sqrt();
+
+        let dt = cfg.simulation.dt_s;
+        let steps_per_control = (1.0 / (dt * cfg.control.rate_hz)).round().max(1.0) as u64;
+        let j = airframe.inertia_B;
+        let plant = ControlPlant {
+            mass_kg: airframe.mass_kg,
+            inertia_diag_kg_m2: Vec3::new(j[(0, 0)], j[(1, 1)], j[(2, 2)]),
+            gravity_mps2: g,
+            max_thrust_n: max_collective_n,
+            dt_s: dt * steps_per_control as f64,
+            n_rotors: n,
+            cos_tilt: airframe.tilt_rad.cos(),
+            thesis_thrust_max_n: cfg.thesis_model.thrust_max_n,
+            thesis_torque_input_max: cfg.thesis_model.torque_input_max,
+        };
+        Ok(Self {
+            cfg: cfg.clone(),
+            airframe,
+            mixer,
+            wind,
+            plant,
+            steps_per_control,
+            g_W: Vec3::new(0.0, 0.0, -g),
+            thrust_min_n,
+            thrust_max_n,
+            hover_speed_rad_s,
+            axis_z_sum,
+            hover_power_w,
+        })
+    }
+
+    #[inline]
+    pub fn dt_s(&self) -> f64 {
+        self.cfg.simulation.dt_s
+    }
+
+    #[inline]
+    pub fn integrator(&self) -> Integrator {
+        self.cfg.simulation.integrator
+    }
+
+    #[inline]
+    pub fn controller(&self) -> ControllerKind {
+        self.cfg.control.controller
+    }
+}

@@ -1,0 +1,102 @@
+//! Telemetry channels: a fixed, named layout per sample, so the Python side can slice columns.
+
+use crate::math::euler_rpy;
+use crate::model::VehicleModel;
+use crate::state::VehicleState;
+use crate::vehicle::{measures, rotor_thrusts_n};
+
+/// What each sample holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// Time, state, rotors, wind, measures, status, energy.
+    Full,
+    /// Time, the three δ measures and status only (large batches).
+    Measures,
+}
+
+/// Channel names (with units) of a layout, in order.
+pub fn channel_names(m: &VehicleModel, layout: Layout) -> Vec<String> {
+    let mut c: Vec<String> = vec!["t_s".into()];
+    if layout == Layout::Full {
+        for s in ["x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "qw", "qx", "qy", "qz", "roll_rad", "pitch_rad", "yaw_rad", "wx_rad_s", "wy_rad_s", "wz_rad_s"] {
+            c.push(s.into());
+        }
+        let n = m.airframe.n;
+        for k in 1..=n {
+            c.push(format!("rotor{k}_speed_rad_s"));
+        }
+        for k in 1..=n {
+            c.push(format!("rotor{k}_thrust_n"));
+        }
+        if m.airframe.servo.is_some() {
+            c.push("servo_rad".into());
+        }
+        for s in ["wind_x_mps", "wind_y_mps", "wind_z_mps"] {
+            c.push(s.into());
+        }
+    }
+    for s in ["delta_att_rad_s", "delta_alt_m", "delta_pos_m", "status"] {
+        c.push(s.into());
+    }
+    if layout == Layout::Full {
+        c.push("energy_j".into());
+    }
+    c
+}
+
+/// Width of one sample of `layout`.
+pub fn width(m: &VehicleModel, layout: Layout) -> usize {
+    match layout {
+        Layout::Measures => 5,
+        Layout::Full => 1 + 16 + 2 * m.airframe.n + usize::from(m.airframe.servo.is_some()) + 3 + 4 + 1,
+    }
+}
+
+/// Write one sample of `st` into `out` (length `width`).
+pub fn write_sample(m: &VehicleModel, st: &VehicleState, layout: Layout, out: &mut [f64]) {
+    let mut i = 0;
+    let mut put = |v: f64| {
+        out[i] = v;
+        i += 1;
+    };
+    put(st.step_index as f64 * m.dt_s());
+    if layout == Layout::Full {
+        let b = &st.body;
+        for v in b.p_W.iter().chain(b.v_W.iter()) {
+            put(*v);
+        }
+        let q = b.attitude();
+        put(q.w);
+        put(q.i);
+        put(q.j);
+        put(q.k);
+        let (r, p, y) = euler_rpy(&q);
+        put(r);
+        put(p);
+        put(y);
+        for v in b.w_B.iter() {
+            put(*v);
+        }
+        let n = m.airframe.n;
+        for k in 0..n {
+            put(b.rotor_w[k]);
+        }
+        let thrusts = rotor_thrusts_n(m, st);
+        for t in thrusts.iter().take(n) {
+            put(*t);
+        }
+        if m.airframe.servo.is_some() {
+            put(b.servo_rad);
+        }
+        for v in st.wind_v_W.iter() {
+            put(*v);
+        }
+    }
+    for d in measures(st) {
+        put(d);
+    }
+    put(st.status as u8 as f64);
+    if layout == Layout::Full {
+        put(st.energy_j);
+    }
+}

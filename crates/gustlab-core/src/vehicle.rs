@@ -1,0 +1,259 @@
+//! The per-vehicle kernel: initial state and one physics step (control at its own rate, wind,
+//! integration, ground contact, crash and divergence handling, energy). Written once; the batch
+//! loop lives in [`crate::batch`]. Never allocates, never panics on any state.
+
+use crate::airframe::MAX_ROTORS;
+use crate::config::{ControllerKind, Fidelity};
+use crate::control::{self, Command, ManualInput, Observation, Setpoint};
+use crate::dynamics::{rotor_thrust_n, StepInputs};
+use crate::integrate::integrate;
+use crate::math::{quat_from_rpy, tilt_angle, Vec3};
+use crate::model::VehicleModel;
+use crate::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
+
+/// Largest |position| (m), |velocity| (m/s) and |body rate| (rad/s) before a vehicle counts as diverged.
+const MAX_POSITION_M: f64 = 1.0e6;
+const MAX_SPEED_MPS: f64 = 1.0e3;
+const MAX_BODY_RATE_RAD_S: f64 = 1.0e4;
+
+/// Initial state of vehicle `run_index` in a study seeded with `seed`.
+pub fn initial_state(m: &VehicleModel, seed: u64, run_index: u64) -> VehicleState {
+    let ini = &m.cfg.initial;
+    let [r, p, y] = ini.attitude_deg;
+    let q = quat_from_rpy(r.to_radians(), p.to_radians(), y.to_radians());
+    let n = m.airframe.n;
+    let start_speed = if ini.rotors_at_hover { m.hover_speed_rad_s } else { m.cfg.rotor.speed_min_rad_s };
+    let mut rotor_w = [0.0; MAX_ROTORS];
+    rotor_w[..n].fill(start_speed);
+    let body = BodyState {
+        p_W: Vec3::from(ini.position_m),
+        v_W: Vec3::from(ini.velocity_mps),
+        q_WB: q.into_inner(),
+        w_B: Vec3::from(ini.body_rates_rad_s),
+        rotor_w,
+        servo_rad: 0.0,
+    };
+    let c = &m.cfg.control;
+    let hover_per_rotor = m.airframe.mass_kg * m.cfg.simulation.gravity_mps2 / m.axis_z_sum;
+    VehicleState {
+        step_index: 0,
+        body,
+        status: Status::Ok,
+        status_time_s: f64::NAN,
+        rotor_cmd_rad_s: rotor_w,
+        servo_cmd_rad: 0.0,
+        thesis_thrust_per_rotor_n: if ini.rotors_at_hover { hover_per_rotor } else { 0.0 },
+        thesis_torque_units_B: Vec3::zeros(),
+        on_ground: m.cfg.ground.enabled && ini.position_m[2] <= 0.0,
+        energy_j: 0.0,
+        wind_v_W: Vec3::zeros(),
+        wind: m.wind.init_state(seed, run_index),
+        controller: control::ControllerState::default(),
+        inputs: VehicleInputs {
+            setpoint: Setpoint { p_W: Vec3::from(c.setpoint_position_m), yaw_rad: c.setpoint_yaw_deg.to_radians() },
+            manual: ManualInput::default(),
+            open_loop: OpenLoop::None,
+        },
+    }
+}
+
+/// Turn a controller's or user's command into the inputs the dynamics hold for the next period.
+pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
+    let tm = &m.cfg.thesis_model;
+    match m.cfg.fidelity {
+        Fidelity::Physical => {
+            let (thrust, torque) = match cmd {
+                Command::Wrench { thrust_n, torque_B } => (thrust_n, torque_B),
+                Command::Thesis { thrust_per_rotor_n, torque_units_B } => {
+                    (thrust_per_rotor_n * m.axis_z_sum, torque_units_B * tm.torque_per_unit_nm)
+                }
+            };
+            let thrust = if thrust.is_finite() { thrust } else { 0.0 };
+            let torque = if torque.iter().all(|x| x.is_finite()) { torque } else { Vec3::zeros() };
+            let alloc = m.mixer.allocate(thrust, &torque);
+            let rc = &m.cfg.rotor;
+            for k in 0..m.airframe.n {
+                st.rotor_cmd_rad_s[k] =
+                    (alloc.thrust_n[k] / rc.thrust_coefficient).max(0.0).sqrt().clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
+            }
+            st.servo_cmd_rad = alloc.servo_rad;
+        }
+        Fidelity::Thesis => {
+            let (f_t, tau_u) = match cmd {
+                Command::Thesis { thrust_per_rotor_n, torque_units_B } => (thrust_per_rotor_n, torque_units_B),
+                Command::Wrench { thrust_n, torque_B } => (thrust_n / m.axis_z_sum, torque_B / tm.torque_per_unit_nm),
+            };
+            st.thesis_thrust_per_rotor_n = if f_t.is_finite() { f_t.clamp(0.0, tm.thrust_max_n) } else { 0.0 };
+            let lim = tm.torque_input_max;
+            st.thesis_torque_units_B = tau_u.map(|x| if x.is_finite() { x.clamp(-lim, lim) } else { 0.0 });
+        }
+    }
+}
+
+/// What a controller observes of the vehicle now.
+#[inline]
+pub fn observe(m: &VehicleModel, st: &VehicleState) -> Observation {
+    Observation {
+        t_s: st.step_index as f64 * m.dt_s(),
+        p_W: st.body.p_W,
+        v_W: st.body.v_W,
+        q_WB: st.body.attitude(),
+        w_B: st.body.w_B,
+    }
+}
+
+fn run_control(m: &VehicleModel, st: &mut VehicleState) {
+    match st.inputs.open_loop {
+        OpenLoop::RotorSpeeds { rad_s, servo_rad } => {
+            let rc = &m.cfg.rotor;
+            for k in 0..m.airframe.n {
+                let w = if rad_s[k].is_finite() { rad_s[k] } else { rc.speed_min_rad_s };
+                st.rotor_cmd_rad_s[k] = w.clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
+            }
+            let lim = m.airframe.servo.map_or(0.0, |s| s.max_angle_rad);
+            st.servo_cmd_rad = if servo_rad.is_finite() { servo_rad.clamp(-lim, lim) } else { 0.0 };
+            if m.cfg.fidelity == Fidelity::Thesis {
+                // The thesis model has one common thrust: use the mean of the commanded thrusts.
+                let n = m.airframe.n;
+                let mean_sq = st.rotor_cmd_rad_s[..n].iter().map(|w| w * w).sum::<f64>() / n as f64;
+                st.thesis_thrust_per_rotor_n = (rc.thrust_coefficient * mean_sq).min(m.cfg.thesis_model.thrust_max_n);
+                st.thesis_torque_units_B = Vec3::zeros();
+            }
+        }
+        OpenLoop::Wrench { thrust_n, torque_B } => apply_command(m, st, Command::Wrench { thrust_n, torque_B }),
+        OpenLoop::None => {
+            if m.controller() != ControllerKind::OpenLoop {
+                let obs = observe(m, st);
+                let cmd = control::control(
+                    &m.cfg.control,
+                    &m.plant,
+                    &mut st.controller,
+                    &obs,
+                    &st.inputs.setpoint,
+                    &st.inputs.manual,
+                );
+                apply_command(m, st, cmd);
+            }
+        }
+    }
+}
+
+#[inline]
+fn rotor_health(m: &VehicleModel, t_s: f64) -> [f64; MAX_ROTORS] {
+    let mut h = [1.0; MAX_ROTORS];
+    for f in &m.cfg.failures {
+        if t_s >= f.time_s {
+            h[f.rotor - 1] *= f.thrust_fraction;
+        }
+    }
+    h
+}
+
+fn freeze(st: &mut VehicleState, status: Status, t_s: f64) {
+    st.status = status;
+    st.status_time_s = t_s;
+}
+
+/// Advance one vehicle by one physics step. Frozen vehicles (crashed, diverged) do not move.
+pub fn step(m: &VehicleModel, st: &mut VehicleState) {
+    if st.status != Status::Ok {
+        return;
+    }
+    let dt = m.dt_s();
+    if st.step_index % m.steps_per_control == 0 {
+        run_control(m, st);
+    }
+    let t = st.step_index as f64 * dt;
+    let health = rotor_health(m, t);
+    let wind = m.wind.advance(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W);
+    st.wind_v_W = wind.v_wind_W;
+    let u = StepInputs {
+        rotor_cmd_rad_s: st.rotor_cmd_rad_s,
+        servo_cmd_rad: st.servo_cmd_rad,
+        rotor_health: health,
+        wind,
+        thesis_thrust_per_rotor_n: st.thesis_thrust_per_rotor_n,
+        thesis_torque_units_B: st.thesis_torque_units_B,
+    };
+    let mut next = integrate(m, &st.body, &u, dt);
+    let t_next = t + dt;
+
+    let n = m.airframe.n;
+    if !next.is_finite(n)
+        || next.p_W.norm() > MAX_POSITION_M
+        || next.v_W.norm() > MAX_SPEED_MPS
+        || next.w_B.norm() > MAX_BODY_RATE_RAD_S
+    {
+        st.step_index += 1;
+        freeze(st, Status::Diverged, t_next);
+        return;
+    }
+
+    let g = &m.cfg.ground;
+    if g.enabled && next.p_W.z <= 0.0 {
+        let impact_speed = -next.v_W.z;
+        let tilt_deg = tilt_angle(&next.attitude()).to_degrees();
+        next.p_W.z = 0.0;
+        if (!st.on_ground && impact_speed > g.crash_speed_mps) || tilt_deg > g.crash_tilt_deg {
+            st.body = next;
+            st.step_index += 1;
+            freeze(st, Status::Crashed, t_next);
+            return;
+        }
+        // Resting contact: friction holds the vehicle, the ground stops the fall.
+        next.v_W = Vec3::zeros();
+        next.w_B = Vec3::zeros();
+        st.on_ground = true;
+    } else {
+        st.on_ground = false;
+    }
+
+    st.energy_j += power_w(m, &next, &u) * dt;
+    st.body = next;
+    st.step_index += 1;
+}
+
+/// Rotor power, W: shaft power Σ k_m·ω³ (physical) or ideal induced power Σ T^{3/2}/√(2ρA) (thesis).
+pub fn power_w(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> f64 {
+    let rc = &m.cfg.rotor;
+    let n = m.airframe.n;
+    match m.cfg.fidelity {
+        Fidelity::Physical => (0..n).map(|k| u.rotor_health[k] * rc.torque_coefficient * x.rotor_w[k].max(0.0).powi(3)).sum(),
+        Fidelity::Thesis => {
+            let area = std::f64::consts::PI * rc.prop_radius_m.powi(2);
+            let per = (u.thesis_thrust_per_rotor_n.max(0.0)).powf(1.5) / (2.0 * m.cfg.aero.air_density_kg_m3 * area).sqrt();
+            (0..n).map(|k| u.rotor_health[k] * per).sum()
+        }
+    }
+}
+
+/// Thrust of each rotor now, N (for telemetry).
+pub fn rotor_thrusts_n(m: &VehicleModel, st: &VehicleState) -> [f64; MAX_ROTORS] {
+    let mut out = [0.0; MAX_ROTORS];
+    let t = st.step_index as f64 * m.dt_s();
+    let health = rotor_health(m, t);
+    let q = st.body.attitude();
+    for k in 0..m.airframe.n {
+        out[k] = match m.cfg.fidelity {
+            Fidelity::Physical => {
+                let z = st.body.p_W.z + (q * m.airframe.p_rotor_B[k]).z;
+                rotor_thrust_n(m, st.body.rotor_w[k], health[k], z)
+            }
+            Fidelity::Thesis => st.thesis_thrust_per_rotor_n * health[k],
+        };
+    }
+    out
+}
+
+/// The thesis stability measures (§7.2) in our frames: δ_att = |ω_x| + |ω_y| (body roll and pitch
+/// rates, rad/s), δ_alt = |z − z_sp| (m), δ_pos = |x − x_sp| + |y − y_sp| (m).
+#[inline]
+pub fn measures(st: &VehicleState) -> [f64; 3] {
+    let b = &st.body;
+    let sp = &st.inputs.setpoint.p_W;
+    [
+        b.w_B.x.abs() + b.w_B.y.abs(),
+        (b.p_W.z - sp.z).abs(),
+        (b.p_W.x - sp.x).abs() + (b.p_W.y - sp.y).abs(),
+    ]
+}
