@@ -133,7 +133,7 @@ impl SimConfig {
         positive("thesis_model.torque_input_max", t.torque_input_max)?;
 
         for (i, w) in self.wind.iter().enumerate() {
-            self.validate_wind(&format!("wind[{i}]"), w)?;
+            Self::validate_wind(&format!("wind[{i}]"), w)?;
         }
 
         let sim = &self.simulation;
@@ -195,7 +195,8 @@ impl SimConfig {
         Ok(())
     }
 
-    fn validate_wind(&self, path: &str, w: &WindComponentConfig) -> Result<(), ConfigError> {
+    /// Range checks of one wind component at `path` (e.g. `wind[0]`); also used by `WindModel::new`.
+    pub(crate) fn validate_wind(path: &str, w: &WindComponentConfig) -> Result<(), ConfigError> {
         match w {
             WindComponentConfig::Thesis {
                 direction_deg,

@@ -1,11 +1,43 @@
 //! Wind: composable, seeded components summed into one sample per physics step.
-//! (Interface; the components live in the sibling files.)
+//!
+//! A batch's [`WindModel`] is built once from the configured components (validated, immutable);
+//! every vehicle owns a [`WindState`] holding its wind RNG (`vehicle_rng(seed, run_index,
+//! Stream::Wind)`, the only randomness used) and each component's noise/filter state. Stepping
+//! ([`WindModel::advance`]) never allocates and is deterministic: the same (seed, run_index) gives
+//! a bit-identical sequence. RNG draws are made in component order, so adding a component changes
+//! the draws of the ones after it.
+//!
+//! Components (one file each):
+//! * [`thesis`]: the 2013 thesis's Algorithm 1 (simplex-noise wind as force/torque, or as air
+//!   velocity in physical fidelity), updated once per thesis frame;
+//! * [`constant`]: a steady wind;
+//! * [`gust`]: a discrete 1 − cosine gust (MIL-F-8785C);
+//! * [`dryden`]: Dryden turbulence (MIL-F-8785C low altitude). Its time scales need the airspeed
+//!   relative to the *mean* air: V = max(|v_mean − v_W|, min_airspeed_mps), where v_mean is the sum
+//!   of all non-turbulent components' air velocity at this step. So the non-turbulent components
+//!   are evaluated first, then the Dryden components.
+//!
+//! See `docs/wind.md` for parameters, units and the thesis frame mapping.
 
+pub mod constant;
+pub mod dryden;
+pub mod gust;
+pub mod simplex;
+pub mod thesis;
+
+use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Fidelity, WindComponentConfig};
+use crate::config::{Fidelity, SimConfig, WindComponentConfig};
 use crate::error::ConfigError;
 use crate::math::Vec3;
+use crate::rng::{vehicle_rng, Stream};
+
+use constant::ConstantWind;
+use dryden::{DrydenState, DrydenWind};
+use gust::GustWind;
+use thesis::{ThesisState, ThesisWind};
+pub use thesis::ThesisTerms;
 
 /// What the wind does to one vehicle during one physics step (held constant over the step).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -18,26 +50,162 @@ pub struct WindSample {
     pub torque_W: Vec3,
 }
 
+impl WindSample {
+    #[inline]
+    fn add(&mut self, o: &WindSample) {
+        self.v_wind_W += o.v_wind_W;
+        self.force_W += o.force_W;
+        self.torque_W += o.torque_W;
+    }
+}
+
+/// One configured component's immutable parameters.
+#[derive(Clone, Debug)]
+enum Component {
+    Thesis(ThesisWind),
+    Constant(ConstantWind),
+    Gust(GustWind),
+    Dryden(DrydenWind),
+}
+
+/// One component's per-vehicle state (same index as the component).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+enum ComponentState {
+    Thesis(ThesisState),
+    Stateless,
+    Dryden(DrydenState),
+}
+
 /// Immutable wind parameters of a batch.
 #[derive(Clone, Debug)]
 pub struct WindModel {
-    _todo: (),
+    /// Components in configuration order.
+    components: Vec<Component>,
 }
 
 /// Per-vehicle wind state (noise coordinates, filter states, RNG). Serialisable.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct WindState {
-    _todo: (),
+    /// The vehicle's wind stream, `vehicle_rng(seed, run_index, Stream::Wind)`.
+    rng: Pcg64Mcg,
+    /// One entry per component, same order as the model's components.
+    components: Vec<ComponentState>,
+}
+
+impl WindState {
+    /// The current frame's thesis terms of component `index`, if it is a thesis component.
+    pub fn thesis_terms(&self, index: usize) -> Option<ThesisTerms> {
+        match self.components.get(index) {
+            Some(ComponentState::Thesis(s)) => Some(s.terms),
+            _ => None,
+        }
+    }
+
+    /// The Dryden filter states of component `index`, if it is a Dryden component.
+    pub fn dryden_state(&self, index: usize) -> Option<DrydenState> {
+        match self.components.get(index) {
+            Some(ComponentState::Dryden(s)) => Some(*s),
+            _ => None,
+        }
+    }
+}
+
+/// Unit horizontal vector toward azimuth `deg` (CCW from +x), world frame.
+fn horizontal(deg: f64) -> Vec3 {
+    let a = deg.to_radians();
+    Vec3::new(a.cos(), a.sin(), 0.0)
 }
 
 impl WindModel {
-    pub fn new(_cfg: &[WindComponentConfig], _fidelity: Fidelity, _thesis_frame_rate_hz: f64) -> Result<Self, ConfigError> {
-        Ok(Self { _todo: () })
+    /// Build the parameters of `cfg`'s components for `fidelity`; `thesis_frame_rate_hz` (Hz) is the
+    /// thesis update rate (`thesis_model.frame_rate_hz`). Errors name the offending field.
+    pub fn new(cfg: &[WindComponentConfig], fidelity: Fidelity, thesis_frame_rate_hz: f64) -> Result<Self, ConfigError> {
+        let mut components = Vec::with_capacity(cfg.len());
+        for (i, c) in cfg.iter().enumerate() {
+            let path = format!("wind[{i}]");
+            SimConfig::validate_wind(&path, c)?;
+            components.push(match *c {
+                WindComponentConfig::Thesis {
+                    direction_deg,
+                    intensity,
+                    direction_fluctuation,
+                    intensity_fluctuation,
+                    speed_per_intensity_mps,
+                    noise_rate_per_s,
+                } => {
+                    if !(thesis_frame_rate_hz.is_finite() && thesis_frame_rate_hz > 0.0) {
+                        return Err(ConfigError::new(
+                            "thesis_model.frame_rate_hz",
+                            format!("got {thesis_frame_rate_hz}; must be a finite number > 0 (needed by {path})"),
+                        ));
+                    }
+                    Component::Thesis(ThesisWind {
+                        direction_deg,
+                        intensity,
+                        step_intensity: intensity_fluctuation * noise_rate_per_s / thesis_frame_rate_hz,
+                        step_direction: direction_fluctuation * noise_rate_per_s / thesis_frame_rate_hz,
+                        speed_per_intensity_mps,
+                        frame_rate_hz: thesis_frame_rate_hz,
+                        fidelity,
+                    })
+                }
+                WindComponentConfig::Constant { velocity_mps } => {
+                    Component::Constant(ConstantWind { v_wind_W: Vec3::from(velocity_mps) })
+                }
+                WindComponentConfig::Gust { amplitude_mps, direction_deg, start_s, rise_time_s, hold } => {
+                    Component::Gust(GustWind { amplitude_mps, dir_W: horizontal(direction_deg), start_s, rise_time_s, hold })
+                }
+                WindComponentConfig::Dryden { wind_speed_20ft_mps, direction_deg, altitude_m, min_airspeed_mps } => {
+                    Component::Dryden(DrydenWind {
+                        wind_speed_20ft_mps,
+                        e_u_W: horizontal(direction_deg),
+                        e_v_W: horizontal(direction_deg + 90.0),
+                        altitude_m: if altitude_m >= 0.0 { Some(altitude_m) } else { None },
+                        min_airspeed_mps,
+                    })
+                }
+            });
+        }
+        Ok(Self { components })
     }
-    pub fn init_state(&self, _seed: u64, _run_index: u64) -> WindState {
-        WindState { _todo: () }
+
+    /// The wind state of vehicle `run_index` in a study seeded with `seed` (allocates once).
+    pub fn init_state(&self, seed: u64, run_index: u64) -> WindState {
+        let mut rng = vehicle_rng(seed, run_index, Stream::Wind);
+        let components = self
+            .components
+            .iter()
+            .map(|c| match c {
+                Component::Thesis(m) => ComponentState::Thesis(m.init_state(&mut rng)),
+                Component::Dryden(m) => ComponentState::Dryden(m.init_state(&mut rng)),
+                Component::Constant(_) | Component::Gust(_) => ComponentState::Stateless,
+            })
+            .collect();
+        WindState { rng, components }
     }
-    pub fn advance(&self, _state: &mut WindState, _t_s: f64, _dt_s: f64, _p_W: &Vec3, _v_W: &Vec3) -> WindSample {
-        WindSample::default()
+
+    /// The wind sample for the physics step [t_s, t_s + dt_s) (s) of a vehicle at `p_W` (m, world)
+    /// moving with `v_W` (m/s, world). Never allocates, never panics. A state not made by this
+    /// model's `init_state` contributes nothing for the mismatched components.
+    pub fn advance(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3) -> WindSample {
+        let mut total = WindSample::default();
+        // Pass 1: non-turbulent components (their air velocity is the mean wind for Dryden).
+        for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
+            let sample = match (c, s) {
+                (Component::Thesis(m), ComponentState::Thesis(s)) => m.advance(s, &mut state.rng, t_s),
+                (Component::Constant(m), _) => WindSample { v_wind_W: m.velocity(), ..Default::default() },
+                (Component::Gust(m), _) => WindSample { v_wind_W: m.velocity(t_s), ..Default::default() },
+                _ => continue,
+            };
+            total.add(&sample);
+        }
+        // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
+        let v_rel_W = total.v_wind_W - v_W;
+        for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
+            if let (Component::Dryden(m), ComponentState::Dryden(s)) = (c, s) {
+                total.v_wind_W += m.advance(s, &mut state.rng, dt_s, p_W, &v_rel_W);
+            }
+        }
+        total
     }
 }

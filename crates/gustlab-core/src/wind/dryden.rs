@@ -1,0 +1,245 @@
+//! Dryden turbulence, MIL-F-8785C §3.7.2 low-altitude model (below 1000 ft).
+//!
+//! Physics. Atmospheric turbulence is a random velocity field frozen in the air mass (Taylor's
+//! hypothesis): a vehicle moving through it at airspeed V sees a spatial correlation length L as
+//! a time scale T = L/V. Dryden fits the measured spectra with rational forms; with
+//! Ω = ω/V and one-sided spectra (∫₀^∞ Φ dΩ = σ²):
+//! ```text
+//! Φ_u(Ω) = σ_u² · 2L_u/π · 1 / (1 + (L_u Ω)²)                     R_u(τ) = σ_u² e^{−Vτ/L_u}
+//! Φ_v(Ω) = σ_v² · L_v/π · (1 + 3(L_v Ω)²) / (1 + (L_v Ω)²)²       R_v(τ) = σ_v² (1 − Vτ/(2L_v)) e^{−Vτ/L_v}
+//! ```
+//! and w like v with L_w, σ_w. These are the spectra of unit white noise through
+//! H_u(s) = σ_u √(2L_u/(πV)) / (1 + (L_u/V) s) and
+//! H_v(s) = σ_v √(L_v/(πV)) (1 + √3 (L_v/V) s) / (1 + (L_v/V) s)² — the MIL-F-8785C form with
+//! L_v = L_u (we use this form, not the MIL-HDBK-1797 rewrite with 2L_v, 2L_w and halved scales,
+//! which is the same process).
+//!
+//! Low-altitude scales and intensities (MIL-F-8785C / MIL-HDBK-1797), h in feet:
+//! L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2, σ_w = 0.1 W₂₀,
+//! σ_u = σ_v = σ_w / (0.177 + 0.000823 h)^0.4, with W₂₀ the wind speed at 20 ft. The formulas are
+//! evaluated with h in feet (h_ft = h_m / 0.3048); the lengths are converted to metres and the
+//! ratio σ/W₂₀ is unit-free, so σ comes out in m/s from W₂₀ in m/s. h is clamped to
+//! [10 ft, 1000 ft] (below 10 ft L_w → 0; above 1000 ft the medium-altitude model applies, where
+//! these formulas meet it continuously: L_u = L_w = 1000 ft, σ_u = σ_w). A non-finite altitude
+//! counts as 10 ft.
+//!
+//! Discretisation (exact for any dt, for V and h held over the step). Each axis is a linear
+//! Gauss–Markov state x with continuous dynamics dx = A x dt + B dW; its stationary covariance
+//! P satisfies P = A_d P A_dᵀ + Q_d with A_d = e^{A dt}, so the exact discrete process noise is
+//! Q_d = P − A_d P A_dᵀ. In the coordinates chosen here P does not depend on the time scale, so
+//! a changing V (or h) never changes the stationary variance.
+//! * u: x ~ N(0, 1), x ← φ x + √(1 − φ²) n, φ = e^{−V dt/L_u}; u = σ_u x.
+//! * v, w: two identical first-order lags in cascade, x₁' = a(n − x₁), x₂' = a(x₁ − x₂), a = V/L;
+//!   output y = σ (√3 x₁ + (1 − √3) x₂) = σ (1 + √3 s/a)/(1 + s/a)² · n, and with the noise
+//!   intensity normalised, P = [[1/2, 1/4], [1/4, 1/4]] and Var y = σ². A_d = e^{−h}[[1, 0], [h, 1]],
+//!   h = a dt; Q_d is written out in closed form and Cholesky-factored (negative round-off
+//!   clamped to 0).
+//!
+//! Each step draws five independent standard normals (u: 1, v: 2, w: 2) from the vehicle's wind
+//! RNG; the states start from their stationary distribution (three more draws each for v and w,
+//! one for u), so there is no warm-up transient.
+//!
+//! Hover. As V → 0 the time scales L/V blow up. We use V = max(|v_mean − v_W|, min_airspeed_mps),
+//! with v_mean the sum of the non-turbulent components' air velocity at this step: the frozen
+//! field is carried past the vehicle by the mean wind and by the vehicle's own motion.
+//!
+//! Axes: u along the mean-wind azimuth `direction_deg` (horizontal), v horizontal 90° to its left
+//! (CCW), w up; the output is u e_u + v e_v + w e_z in the world frame.
+
+use std::f64::consts::FRAC_1_SQRT_2;
+
+use rand_distr::{Distribution, StandardNormal};
+use rand_pcg::Pcg64Mcg;
+use serde::{Deserialize, Serialize};
+
+use crate::math::Vec3;
+
+/// One foot, m.
+pub const FT_M: f64 = 0.3048;
+/// Altitude clamp of the low-altitude model, ft.
+pub const H_MIN_FT: f64 = 10.0;
+/// Altitude clamp of the low-altitude model, ft.
+pub const H_MAX_FT: f64 = 1000.0;
+
+const SQRT_3: f64 = 1.732_050_807_568_877_2;
+
+/// Scale lengths (m) and intensities (m/s) at one altitude.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrydenScales {
+    /// Longitudinal scale length L_u, m.
+    pub L_u_m: f64,
+    /// Lateral scale length L_v (= L_u), m.
+    pub L_v_m: f64,
+    /// Vertical scale length L_w, m.
+    pub L_w_m: f64,
+    /// Longitudinal intensity σ_u, m/s.
+    pub sigma_u_mps: f64,
+    /// Lateral intensity σ_v (= σ_u), m/s.
+    pub sigma_v_mps: f64,
+    /// Vertical intensity σ_w, m/s.
+    pub sigma_w_mps: f64,
+}
+
+/// Immutable parameters of one Dryden component.
+#[derive(Clone, Debug)]
+pub struct DrydenWind {
+    /// Wind speed at 20 ft, W₂₀, m/s.
+    pub wind_speed_20ft_mps: f64,
+    /// Unit u axis (mean-wind azimuth, horizontal), world frame.
+    pub e_u_W: Vec3,
+    /// Unit v axis (horizontal, 90° CCW of u), world frame.
+    pub e_v_W: Vec3,
+    /// Fixed altitude for the scales, m; `None` = the vehicle's altitude p_W.z.
+    pub altitude_m: Option<f64>,
+    /// Lowest airspeed used to turn lengths into time scales, m/s (> 0).
+    pub min_airspeed_mps: f64,
+}
+
+/// Per-vehicle Dryden filter states (dimensionless, unit stationary output variance).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DrydenState {
+    /// u filter state, stationary N(0, 1).
+    pub x_u: f64,
+    /// v filter states (x₁, x₂), stationary N(0, [[1/2, 1/4], [1/4, 1/4]]).
+    pub x_v: [f64; 2],
+    /// w filter states (x₁, x₂), same stationary law as v.
+    pub x_w: [f64; 2],
+}
+
+#[inline]
+fn normal(rng: &mut Pcg64Mcg) -> f64 {
+    StandardNormal.sample(rng)
+}
+
+/// A draw from the stationary law of the second-order filter state.
+fn stationary_pair(rng: &mut Pcg64Mcg) -> [f64; 2] {
+    let (n1, n2) = (normal(rng), normal(rng));
+    // Cholesky of [[1/2, 1/4], [1/4, 1/4]] = [[1/√2, 0], [1/(2√2), 1/(2√2)]].
+    let c = 0.5 * FRAC_1_SQRT_2;
+    [FRAC_1_SQRT_2 * n1, c * n1 + c * n2]
+}
+
+/// Exact step of the second-order filter over h = V dt / L (dimensionless, > 0).
+#[inline]
+fn step_pair(x: &mut [f64; 2], h: f64, rng: &mut Pcg64Mcg) {
+    let e = (-h).exp();
+    let e2 = e * e;
+    let om = -(-2.0 * h).exp_m1(); // 1 − e^{−2h}, accurate for small h
+    let q11 = 0.5 * om;
+    let q12 = 0.25 * om - 0.5 * e2 * h;
+    let q22 = 0.25 * om - 0.5 * e2 * h * (1.0 + h);
+    let l11 = q11.sqrt();
+    let l21 = if l11 > 0.0 { q12 / l11 } else { 0.0 };
+    let l22 = (q22 - l21 * l21).max(0.0).sqrt();
+    let (n1, n2) = (normal(rng), normal(rng));
+    let x1 = e * x[0];
+    let x2 = e * (h * x[0] + x[1]);
+    x[0] = x1 + l11 * n1;
+    x[1] = x2 + l21 * n1 + l22 * n2;
+}
+
+/// Output of the second-order filter for unit σ.
+#[inline]
+fn out_pair(x: &[f64; 2]) -> f64 {
+    SQRT_3 * x[0] + (1.0 - SQRT_3) * x[1]
+}
+
+impl DrydenWind {
+    /// Scales and intensities at altitude `h_m` (m; clamped to [10, 1000] ft, NaN → 10 ft).
+    pub fn scales(&self, h_m: f64) -> DrydenScales {
+        let h_ft = (h_m / FT_M).max(H_MIN_FT).min(H_MAX_FT);
+        let k = 0.177 + 0.000823 * h_ft;
+        let L_u_m = h_ft / k.powf(1.2) * FT_M;
+        let sigma_w = 0.1 * self.wind_speed_20ft_mps;
+        let sigma_u = sigma_w / k.powf(0.4);
+        DrydenScales {
+            L_u_m,
+            L_v_m: L_u_m,
+            L_w_m: h_ft * FT_M,
+            sigma_u_mps: sigma_u,
+            sigma_v_mps: sigma_u,
+            sigma_w_mps: sigma_w,
+        }
+    }
+
+    /// Filter states drawn from their stationary distribution.
+    pub fn init_state(&self, rng: &mut Pcg64Mcg) -> DrydenState {
+        let x_u = normal(rng);
+        let x_v = stationary_pair(rng);
+        let x_w = stationary_pair(rng);
+        DrydenState { x_u, x_v, x_w }
+    }
+
+    /// Turbulence air velocity for this step (world frame, m/s), then propagate the states by
+    /// `dt_s`. `v_rel_W` = v_mean − v_W (m/s, world), whose norm is the airspeed V.
+    pub fn advance(&self, s: &mut DrydenState, rng: &mut Pcg64Mcg, dt_s: f64, p_W: &Vec3, v_rel_W: &Vec3) -> Vec3 {
+        let h_m = self.altitude_m.unwrap_or(p_W.z);
+        let sc = self.scales(h_m);
+        let u = sc.sigma_u_mps * s.x_u;
+        let v = sc.sigma_v_mps * out_pair(&s.x_v);
+        let w = sc.sigma_w_mps * out_pair(&s.x_w);
+        let out = self.e_u_W * u + self.e_v_W * v + Vec3::new(0.0, 0.0, w);
+
+        if dt_s > 0.0 && dt_s.is_finite() {
+            let V = v_rel_W.norm().max(self.min_airspeed_mps); // NaN → min airspeed
+            let h_u = V * dt_s / sc.L_u_m;
+            let phi = (-h_u).exp();
+            let g = (-(-2.0 * h_u).exp_m1()).sqrt(); // √(1 − φ²)
+            s.x_u = phi * s.x_u + g * normal(rng);
+            step_pair(&mut s.x_v, V * dt_s / sc.L_v_m, rng);
+            step_pair(&mut s.x_w, V * dt_s / sc.L_w_m, rng);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model() -> DrydenWind {
+        DrydenWind {
+            wind_speed_20ft_mps: 10.0,
+            e_u_W: Vec3::x(),
+            e_v_W: Vec3::y(),
+            altitude_m: None,
+            min_airspeed_mps: 1.0,
+        }
+    }
+
+    #[test]
+    fn scales_at_1000ft_meet_medium_altitude() {
+        let sc = model().scales(1000.0 * FT_M);
+        assert!((sc.L_u_m - 1000.0 * FT_M).abs() < 1e-9);
+        assert!((sc.sigma_u_mps - sc.sigma_w_mps).abs() < 1e-12);
+        assert!((sc.sigma_w_mps - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn altitude_is_clamped_and_nan_safe() {
+        let m = model();
+        assert_eq!(m.scales(0.0), m.scales(H_MIN_FT * FT_M));
+        assert_eq!(m.scales(f64::NAN), m.scales(H_MIN_FT * FT_M));
+        assert_eq!(m.scales(1e6), m.scales(H_MAX_FT * FT_M));
+    }
+
+    #[test]
+    fn second_order_process_noise_keeps_stationary_covariance() {
+        // P = A_d P A_dᵀ + L Lᵀ must hold for any h.
+        for &h in &[1e-6_f64, 1e-3, 0.1, 1.0, 10.0] {
+            let e = (-h).exp();
+            let om = -(-2.0 * h).exp_m1();
+            let q11 = 0.5 * om;
+            let q12 = 0.25 * om - 0.5 * e * e * h;
+            let q22 = 0.25 * om - 0.5 * e * e * h * (1.0 + h);
+            let (p11, p12, p22) = (0.5, 0.25, 0.25);
+            let a11 = e * e * p11;
+            let a12 = e * e * (h * p11 + p12);
+            let a22 = e * e * (h * h * p11 + 2.0 * h * p12 + p22);
+            assert!((a11 + q11 - p11).abs() < 1e-15);
+            assert!((a12 + q12 - p12).abs() < 1e-15);
+            assert!((a22 + q22 - p22).abs() < 1e-15, "h={h}");
+            assert!(q11 * q22 - q12 * q12 >= -1e-18, "h={h}");
+        }
+    }
+}
