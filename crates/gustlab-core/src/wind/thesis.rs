@@ -22,7 +22,7 @@
 //! `d_thesis = (cos a, sin a · sin δ, sin a · cos δ)` (unit length). The thesis frame
 //! (x, y-up, z) maps to ours as (x, −z, y), so
 //! `d_W = (cos a, −sin a · cos δ, sin a · sin δ)`: our horizontal azimuth is ≈ −a (exactly
-//! atan2(−sin a cos δ, cos a), within 0.1° of −a for |δ| ≤ 5°), e.g. Table 1's θ = 45° blows
+//! atan2(−sin a cos δ, cos a), within sin(2a)/2·(1 − cos δ) ≤ 0.11° of −a for |δ| ≤ 5°), e.g. Table 1's θ = 45° blows
 //! toward −45° ± 5°. Torques map the same way: `τ_W = (τx, −τz, τy)`.
 //!
 //! Output. Thesis fidelity: `force_W = d_W · total` (N), `torque_W = τ_W` (N·m), no air velocity.
