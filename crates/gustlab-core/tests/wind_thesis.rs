@@ -95,8 +95,8 @@ fn thesis_torques_map_thesis_axes_to_world_and_scale_with_intensity() {
         assert!(w.torque_W.x.abs() <= total / 250.0 + 1e-15);
         assert!(w.torque_W.y.abs() <= total / 250.0 + 1e-15);
         assert!(w.torque_W.z.abs() <= total / 300.0 + 1e-15);
-        for j in 0..3 {
-            max[j] = max[j].max(w.torque_W[j].abs() / total.max(1e-300));
+        for (j, m) in max.iter_mut().enumerate() {
+            *m = m.max(w.torque_W[j].abs() / total.max(1e-300));
         }
     }
     // Each axis's noise does reach close to its bound.

@@ -147,6 +147,8 @@ fn out_pair(x: &[f64; 2]) -> f64 {
 impl DrydenWind {
     /// Scales and intensities at altitude `h_m` (m; clamped to [10, 1000] ft, NaN → 10 ft).
     pub fn scales(&self, h_m: f64) -> DrydenScales {
+        // max/min rather than clamp: f64::max maps NaN to the lower bound instead of propagating.
+        #[allow(clippy::manual_clamp)]
         let h_ft = (h_m / FT_M).max(H_MIN_FT).min(H_MAX_FT);
         let k = 0.177 + 0.000823 * h_ft;
         let L_u_m = h_ft / k.powf(1.2) * FT_M;

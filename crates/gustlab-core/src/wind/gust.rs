@@ -36,7 +36,7 @@ impl GustWind {
     /// Gust speed at time `t_s` (s), m/s, ≥ 0.
     pub fn speed(&self, t_s: f64) -> f64 {
         let tau = t_s - self.start_s;
-        if !(tau >= 0.0) {
+        if tau.is_nan() || tau < 0.0 {
             return 0.0; // before the start (or NaN time)
         }
         let end = if self.hold { self.rise_time_s } else { 2.0 * self.rise_time_s };
