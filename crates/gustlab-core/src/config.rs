@@ -312,6 +312,9 @@ pub struct CascadedPidConfig {
     pub max_rate_rad_s: f64,
     /// Integrator clamp as a fraction of the loop's output limit.
     pub integral_limit_fraction: f64,
+    /// Limit on the rate loop's angular-acceleration command, rad/s² (default 200; the mixer
+    /// still saturates at what the rotors can give). Sets the rate integrators' clamp too.
+    pub max_angular_accel_rad_s2: f64,
 }
 
 impl Default for CascadedPidConfig {
@@ -327,6 +330,7 @@ impl Default for CascadedPidConfig {
             max_horizontal_accel_mps2: 6.0,
             max_rate_rad_s: 6.0,
             integral_limit_fraction: 0.5,
+            max_angular_accel_rad_s2: 200.0,
         }
     }
 }

@@ -1,9 +1,28 @@
 //! Controllers: the thesis's frame-based PID (Algorithm 2) and the cascaded dt-aware `pid`.
-//! (Interface; the controllers live in the sibling files.)
+//!
+//! This file is the interface and the dispatch; the controllers live in the sibling files:
+//! [`pid_element`] (the dt-aware PID element), [`thesis_pid`] (Algorithm 2 and its wiring, output
+//! [`Command::Thesis`]) and [`cascaded_pid`] (position → attitude → rate, output
+//! [`Command::Wrench`]). Each module documents its exact equations.
+//!
+//! Sign conventions (all controllers): world z up; body x forward (arm 1), y left, z up (FLU);
+//! `q_WB` maps body to world; `w_B` are body rates, rad/s. Roll φ, pitch θ, yaw ψ are the Z-Y-X
+//! intrinsic Euler angles of `q_WB`. Positive pitch (about body +y) noses down and tilts the thrust
+//! toward +x (flies forward); positive roll (about body +x) tilts the thrust toward −y; yaw is CCW
+//! from +x seen from above. So a vehicle displaced to +x is given a negative pitch reference, one
+//! displaced to +y a positive roll reference.
+//!
+//! [`control`] runs one control period, never allocates, never panics and returns finite numbers
+//! for finite input. For [`ControllerKind::OpenLoop`] the engine does not call it (the user supplies
+//! the commands); if called it returns a zero wrench and leaves the state untouched.
+
+pub mod cascaded_pid;
+pub mod pid_element;
+pub mod thesis_pid;
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::ControlConfig;
+use crate::config::{ControlConfig, ControllerKind};
 use crate::math::{Quat, Vec3};
 
 /// What a controller sees of one vehicle (perfect sensing).
@@ -72,20 +91,29 @@ pub enum Command {
     Thesis { thrust_per_rotor_n: f64, torque_units_B: Vec3 },
 }
 
-/// Per-vehicle controller memory (integrators, previous errors, filter states). Serialisable.
-#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+/// Per-vehicle controller memory (integrators, previous errors, filter states). Serialisable,
+/// fixed-size (no heap). `Default` is the state before the first control period.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ControllerState {
-    _todo: (),
+    /// Memory of the `thesis-pid` controller.
+    pub thesis: thesis_pid::ThesisPidState,
+    /// Memory of the cascaded `pid` controller.
+    pub pid: cascaded_pid::CascadedPidState,
 }
 
-/// Run the configured controller once (one control period).
+/// Run the configured controller once (one control period, `plant.dt_s`).
 pub fn control(
-    _cfg: &ControlConfig,
-    _plant: &ControlPlant,
-    _state: &mut ControllerState,
-    _obs: &Observation,
-    _setpoint: &Setpoint,
-    _manual: &ManualInput,
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    state: &mut ControllerState,
+    obs: &Observation,
+    setpoint: &Setpoint,
+    manual: &ManualInput,
 ) -> Command {
-    Command::Wrench { thrust_n: 0.0, torque_B: Vec3::zeros() }
+    match cfg.controller {
+        ControllerKind::ThesisPid => thesis_pid::control(cfg, plant, &mut state.thesis, obs, setpoint, manual),
+        ControllerKind::Pid => cascaded_pid::control(cfg, plant, &mut state.pid, obs, setpoint, manual),
+        // Not called by the engine: the user supplies the commands.
+        ControllerKind::OpenLoop => Command::Wrench { thrust_n: 0.0, torque_B: Vec3::zeros() },
+    }
 }

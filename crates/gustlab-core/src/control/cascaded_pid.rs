@@ -1,0 +1,225 @@
+//! `pid`: the cascaded, dt-aware PID controller (position → attitude → rate, plus altitude).
+//!
+//! Every loop is a [`PidState`] element (derivative on the measurement, filtered at
+//! `derivative_cutoff_hz`, integrator clamped at `integral_limit_fraction` × the loop's output
+//! limit, conditional integration). dt = `plant.dt_s`. Angles are the Z-Y-X Euler roll φ, pitch θ,
+//! yaw ψ of `q_WB` (rad); `wrap` maps to (−π, π]. g = `plant.gravity_mps2` (≥ 0.1 used as divisor).
+//!
+//! **Position** (keep_position && keep_attitude), world xy, m → m/s²:
+//! `a_x = PID_pos(x_sp − x; D from v_x)`, `a_y` likewise; the vector (a_x, a_y) is clamped to
+//! `|a| ≤ max_horizontal_accel_mps2`, rotated into the yaw frame
+//! `a_f = cosψ·a_x + sinψ·a_y`, `a_l = −sinψ·a_x + cosψ·a_y`, and turned into the attitude whose
+//! thrust axis is parallel to (a_f, a_l, g):
+//! `θ_ref = atan(a_f/g)`, `φ_ref = −atan(a_l·cos θ_ref / g)` (the exact Z-Y-X decomposition; for
+//! small angles this is −atan(a_l/g)). Positive pitch tilts the thrust toward +x, positive roll
+//! toward −y. The combined tilt `acos(cos φ·cos θ) = atan(|a|/g)` is limited to `max_tilt_deg` by
+//! scaling (a_f, a_l); each angle is then within the limit too. Without keep_position:
+//! `φ_ref = manual.roll·max_tilt`, `θ_ref = manual.pitch·max_tilt`, combined tilt limited the same way.
+//!
+//! **Altitude** (keep_altitude): `a_z = PID_alt(z_sp − z; D from v_z)` clamped to
+//! `[−0.8 g, max(max_thrust_n/m − g, 0)]`;
+//! `T = m (g + a_z) / max(cos φ cos θ, 0.5)` clamped to `[0, max_thrust_n]` (N, along body z).
+//! Off: `T = manual.thrust · max_thrust_n`.
+//!
+//! **Attitude** (keep_attitude), Euler-angle errors (not a quaternion error):
+//! `φ̇_c = PID_att(wrap(φ_ref − φ))`, `θ̇_c = PID_att(wrap(θ_ref − θ))`,
+//! `ψ̇_c = PID_yaw(wrap(ψ_sp − ψ))`, D from the measured Euler rates, each limited to
+//! ±max_rate_rad_s; the heading set-point is `ψ_sp = wrap(setpoint.yaw_rad + Ψ_stick)`, where
+//! `Ψ_stick += manual.yaw_rate · max_yaw_rate · dt` is kept in the state (so a live change of the
+//! configured heading takes effect). Euler rates → body rates (Z-Y-X kinematics):
+//! `p = φ̇ − sinθ ψ̇`, `q = cosφ θ̇ + sinφ cosθ ψ̇`, `r = −sinφ θ̇ + cosφ cosθ ψ̇`.
+//! Off (rate mode): `(p, q, r)_c = (manual.roll·max_rate, manual.pitch·max_rate,
+//! manual.yaw_rate·max_yaw_rate)`. Body-rate commands are limited to ±max_rate_rad_s.
+//!
+//! **Rate** (always): `α_i = PID_rate(ω_c,i − ω_i; D from ω_i)` (roll/pitch: `pid.rate`, yaw:
+//! `pid.yaw_rate`), limited to ±`max_angular_accel_rad_s2`;
+//! `τ_B = J α + ω × (J ω)`, J = diag(`plant.inertia_diag_kg_m2`) (N·m, body).
+
+use serde::{Deserialize, Serialize};
+
+use super::pid_element::{clamp, finite_or, Derivative, PidParams, PidState};
+use super::{Command, ControlPlant, ManualInput, Observation, Setpoint};
+use crate::config::ControlConfig;
+use crate::math::Vec3;
+
+use std::f64::consts::PI;
+
+/// Memory of the cascaded controller: one PID element per loop and axis.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct CascadedPidState {
+    pub position_x: PidState,
+    pub position_y: PidState,
+    pub altitude: PidState,
+    pub roll: PidState,
+    pub pitch: PidState,
+    pub yaw: PidState,
+    pub rate_x: PidState,
+    pub rate_y: PidState,
+    pub rate_z: PidState,
+    /// Integral of the yaw-rate stick, rad, wrapped to (−π, π]; the heading set-point is
+    /// `setpoint.yaw_rad` plus this.
+    pub yaw_stick_rad: f64,
+}
+
+/// Angle wrapped to (−π, π]; non-finite → 0.
+#[inline]
+pub fn wrap_pi(a: f64) -> f64 {
+    if !a.is_finite() {
+        return 0.0;
+    }
+    let w = a - 2.0 * PI * ((a + PI) / (2.0 * PI)).floor();
+    // w ∈ [−π, π); map −π to π.
+    if w <= -PI {
+        w + 2.0 * PI
+    } else {
+        w
+    }
+}
+
+/// (roll, pitch), rad, of the level-yaw attitude whose thrust axis is parallel to
+/// (t_f, t_l, 1) in the yaw frame, with the tilt limited to `max_tilt_rad`.
+pub fn attitude_from_tilt_vector(t_f: f64, t_l: f64, max_tilt_rad: f64) -> (f64, f64) {
+    let t_f = finite_or(t_f, 0.0);
+    let t_l = finite_or(t_l, 0.0);
+    let lim = max_tilt_rad.clamp(0.0, 1.5).tan();
+    let n = t_f.hypot(t_l);
+    let s = if n > lim && n.is_finite() { lim / n } else if n.is_finite() { 1.0 } else { 0.0 };
+    let pitch = (t_f * s).atan();
+    let roll = -(t_l * s * pitch.cos()).atan();
+    (roll, pitch)
+}
+
+/// Roll and pitch references, rad, from the position loop or the sticks.
+fn attitude_reference(
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    st: &mut CascadedPidState,
+    obs: &Observation,
+    sp: &Setpoint,
+    manual: &ManualInput,
+    yaw: f64,
+) -> (f64, f64) {
+    let pc = &cfg.pid;
+    let max_tilt = cfg.max_tilt_deg.to_radians();
+    let g = plant.gravity_mps2.max(0.1);
+    if cfg.keep_position && cfg.keep_attitude {
+        let a_lim = pc.max_horizontal_accel_mps2;
+        let prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
+        let a_x = st.position_x.update(&prm, sp.p_W.x - obs.p_W.x, Derivative::Rate(obs.v_W.x));
+        let a_y = st.position_y.update(&prm, sp.p_W.y - obs.p_W.y, Derivative::Rate(obs.v_W.y));
+        let n = a_x.hypot(a_y);
+        let s = if n > a_lim && n > 0.0 { a_lim / n } else { 1.0 };
+        let (a_x, a_y) = (a_x * s, a_y * s);
+        let (sy, cy) = yaw.sin_cos();
+        let a_f = cy * a_x + sy * a_y;
+        let a_l = -sy * a_x + cy * a_y;
+        attitude_from_tilt_vector(a_f / g, a_l / g, max_tilt)
+    } else {
+        let roll = clamp(manual.roll, -1.0, 1.0) * max_tilt;
+        let pitch = clamp(manual.pitch, -1.0, 1.0) * max_tilt;
+        // Tilt vector of that attitude: t_f = tan θ, t_l = −tan φ / cos θ; then limit it.
+        attitude_from_tilt_vector(pitch.tan(), -roll.tan() / pitch.cos(), max_tilt)
+    }
+}
+
+/// One control period.
+pub fn control(
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    st: &mut CascadedPidState,
+    obs: &Observation,
+    sp: &Setpoint,
+    manual: &ManualInput,
+) -> Command {
+    let pc = &cfg.pid;
+    let dt = plant.dt_s;
+    let frac = pc.integral_limit_fraction;
+    let fc = pc.derivative_cutoff_hz;
+    let m = plant.mass_kg.max(1e-9);
+    let g = plant.gravity_mps2;
+    let t_max = plant.max_thrust_n.max(0.0);
+    let max_rate = pc.max_rate_rad_s.max(0.0);
+    let max_yaw_rate = cfg.max_yaw_rate_deg_s.to_radians();
+
+    let (roll, pitch, yaw) = obs.q_WB.euler_angles();
+    let w = obs.w_B;
+
+    // Altitude → collective thrust.
+    let thrust_n = if cfg.keep_altitude {
+        let hi = (t_max / m - g).max(0.0);
+        let prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
+        let a_z = st.altitude.update(&prm, sp.p_W.z - obs.p_W.z, Derivative::Rate(obs.v_W.z));
+        let c = (roll.cos() * pitch.cos()).max(0.5);
+        clamp(m * (g + a_z) / c, 0.0, t_max)
+    } else {
+        clamp(manual.thrust, 0.0, 1.0) * t_max
+    };
+
+    // Attitude → body-rate commands.
+    let w_cmd = if cfg.keep_attitude {
+        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, obs, sp, manual, yaw);
+        st.yaw_stick_rad = wrap_pi(st.yaw_stick_rad + clamp(manual.yaw_rate, -1.0, 1.0) * max_yaw_rate * dt);
+        let yaw_sp = wrap_pi(sp.yaw_rad + st.yaw_stick_rad);
+
+        // Measured Euler rates (for the D terms), cos θ kept away from 0.
+        let (sr, cr) = roll.sin_cos();
+        let (sp_, cp) = pitch.sin_cos();
+        let cp_safe = if cp.abs() < 1e-3 { 1e-3_f64.copysign(cp) } else { cp };
+        let roll_dot = w.x + (w.y * sr + w.z * cr) * sp_ / cp_safe;
+        let pitch_dot = w.y * cr - w.z * sr;
+        let yaw_dot = (w.y * sr + w.z * cr) / cp_safe;
+
+        let prm_att = PidParams::symmetric(pc.attitude, dt, max_rate, frac, fc);
+        let prm_yaw = PidParams::symmetric(pc.yaw, dt, max_rate, frac, fc);
+        let rd = st.roll.update(&prm_att, wrap_pi(roll_ref - roll), Derivative::Rate(roll_dot));
+        let pd = st.pitch.update(&prm_att, wrap_pi(pitch_ref - pitch), Derivative::Rate(pitch_dot));
+        let yd = st.yaw.update(&prm_yaw, wrap_pi(yaw_sp - yaw), Derivative::Rate(yaw_dot));
+        Vec3::new(rd - sp_ * yd, cr * pd + sr * cp * yd, -sr * pd + cr * cp * yd)
+    } else {
+        Vec3::new(
+            clamp(manual.roll, -1.0, 1.0) * max_rate,
+            clamp(manual.pitch, -1.0, 1.0) * max_rate,
+            clamp(manual.yaw_rate, -1.0, 1.0) * max_yaw_rate,
+        )
+    };
+    let w_cmd = w_cmd.map(|x| clamp(x, -max_rate, max_rate));
+
+    // Rate loop → angular acceleration → torque.
+    let a_lim = pc.max_angular_accel_rad_s2;
+    let prm_rate = PidParams::symmetric(pc.rate, dt, a_lim, frac, fc);
+    let prm_yaw_rate = PidParams::symmetric(pc.yaw_rate, dt, a_lim, frac, fc);
+    let alpha = Vec3::new(
+        st.rate_x.update(&prm_rate, w_cmd.x - w.x, Derivative::Difference(w.x)),
+        st.rate_y.update(&prm_rate, w_cmd.y - w.y, Derivative::Difference(w.y)),
+        st.rate_z.update(&prm_yaw_rate, w_cmd.z - w.z, Derivative::Difference(w.z)),
+    );
+    let j = plant.inertia_diag_kg_m2;
+    let jw = j.component_mul(&w);
+    let torque_B = (j.component_mul(&alpha) + w.cross(&jw)).map(|t| finite_or(t, 0.0));
+
+    Command::Wrench { thrust_n: finite_or(thrust_n, 0.0), torque_B }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_maps_into_half_open_interval() {
+        for (a, e) in [(0.0, 0.0), (PI, PI), (-PI, PI), (3.0 * PI, PI), (0.5 - 4.0 * PI, 0.5), (7.0, 7.0 - 2.0 * PI)] {
+            assert!((wrap_pi(a) - e).abs() < 1e-12, "{a} -> {} want {e}", wrap_pi(a));
+        }
+    }
+
+    #[test]
+    fn tilt_vector_decomposition_is_exact_and_limited() {
+        use crate::math::quat_from_rpy;
+        let (r, p) = attitude_from_tilt_vector(0.2, -0.3, 1.0);
+        let z = quat_from_rpy(r, p, 0.0) * Vec3::z();
+        assert!((z.x / z.z - 0.2).abs() < 1e-12 && (z.y / z.z + 0.3).abs() < 1e-12);
+        let lim = 25f64.to_radians();
+        let (r, p) = attitude_from_tilt_vector(3.0, 4.0, lim);
+        let tilt = (r.cos() * p.cos()).acos();
+        assert!((tilt - lim).abs() < 1e-12 && r.abs() <= lim && p.abs() <= lim);
+    }
+}
