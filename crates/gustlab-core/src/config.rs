@@ -315,13 +315,20 @@ pub struct CascadedPidConfig {
     /// Limit on the rate loop's angular-acceleration command, rad/s² (default 200; the mixer
     /// still saturates at what the rotors can give). Sets the rate integrators' clamp too.
     pub max_angular_accel_rad_s2: f64,
+    /// Approach-speed leash of the position loop, m/s: the horizontal error fed to the loop is
+    /// limited to kd·v/kp (its steady approach speed is then ≤ v) and the integrator holds while
+    /// the leash is active. Without it a large set-point step overshoots badly.
+    pub max_horizontal_speed_mps: f64,
+    /// Approach-speed leash of the altitude loop, m/s (as `max_horizontal_speed_mps`); the
+    /// downward braking is limited to 0.8 g, so an unleashed 15 m climb overshoots by metres.
+    pub max_vertical_speed_mps: f64,
 }
 
 impl Default for CascadedPidConfig {
     fn default() -> Self {
         Self {
             position: PidGains::new(1.0, 0.05, 1.6),
-            altitude: PidGains::new(4.0, 0.5, 3.0),
+            altitude: PidGains::new(4.0, 0.2, 3.0),
             attitude: PidGains::new(8.0, 0.0, 0.0),
             yaw: PidGains::new(3.0, 0.0, 0.0),
             rate: PidGains::new(25.0, 5.0, 0.0),
@@ -331,6 +338,8 @@ impl Default for CascadedPidConfig {
             max_rate_rad_s: 6.0,
             integral_limit_fraction: 0.5,
             max_angular_accel_rad_s2: 200.0,
+            max_horizontal_speed_mps: 5.0,
+            max_vertical_speed_mps: 3.0,
         }
     }
 }

@@ -169,6 +169,8 @@ impl SimConfig {
         positive("control.pid.max_rate_rad_s", p.max_rate_rad_s)?;
         in_range("control.pid.integral_limit_fraction", p.integral_limit_fraction, 0.0, 1.0)?;
         positive("control.pid.max_angular_accel_rad_s2", p.max_angular_accel_rad_s2)?;
+        positive("control.pid.max_horizontal_speed_mps", p.max_horizontal_speed_mps)?;
+        positive("control.pid.max_vertical_speed_mps", p.max_vertical_speed_mps)?;
         let tp = &c.thesis_pid;
         for (name, g) in [("attitude", &tp.attitude), ("altitude", &tp.altitude), ("position", &tp.position), ("yaw", &tp.yaw)] {
             gains(&format!("control.thesis_pid.{name}"), g)?;

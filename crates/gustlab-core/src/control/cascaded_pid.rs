@@ -6,7 +6,9 @@
 //! yaw ψ of `q_WB` (rad); `wrap` maps to (−π, π]. g = `plant.gravity_mps2` (≥ 0.1 used as divisor).
 //!
 //! **Position** (keep_position && keep_attitude), world xy, m → m/s²:
-//! `a_x = PID_pos(x_sp − x; D from v_x)`, `a_y` likewise; the vector (a_x, a_y) is clamped to
+//! `a_x = PID_pos(e_x; D from v_x)`, `a_y` likewise, where the error vector (x_sp − x, y_sp − y)
+//! is first limited in norm to the leash `kd·max_horizontal_speed_mps/kp` (steady approach speed
+//! ≤ that speed; the integrator holds while the leash is active); the vector (a_x, a_y) is clamped to
 //! `|a| ≤ max_horizontal_accel_mps2`, rotated into the yaw frame
 //! `a_f = cosψ·a_x + sinψ·a_y`, `a_l = −sinψ·a_x + cosψ·a_y`, and turned into the attitude whose
 //! thrust axis is parallel to (a_f, a_l, g):
@@ -16,7 +18,8 @@
 //! scaling (a_f, a_l); each angle is then within the limit too. Without keep_position:
 //! `φ_ref = manual.roll·max_tilt`, `θ_ref = manual.pitch·max_tilt`, combined tilt limited the same way.
 //!
-//! **Altitude** (keep_altitude): `a_z = PID_alt(z_sp − z; D from v_z)` clamped to
+//! **Altitude** (keep_altitude): `a_z = PID_alt(e_z; D from v_z)`, e_z = z_sp − z limited to the
+//! leash `±kd·max_vertical_speed_mps/kp` (integrator holds while limited), clamped to
 //! `[−0.8 g, max(max_thrust_n/m − g, 0)]`;
 //! `T = m (g + a_z) / max(cos φ cos θ, 0.5)` clamped to `[0, max_thrust_n]` (N, along body z).
 //! Off: `T = manual.thrust · max_thrust_n`.
@@ -89,6 +92,26 @@ pub fn attitude_from_tilt_vector(t_f: f64, t_l: f64, max_tilt_rad: f64) -> (f64,
     (roll, pitch)
 }
 
+/// Approach-speed leash: limit the error vector (e_a, e_b) to the norm kd·v_max/kp, at which the
+/// loop's steady approach speed (a = 0 ⇒ v = kp·e/kd) is v_max; while it is active the
+/// integrator holds (`ki` set to 0 for this update; the integral, kept in output units, stays).
+/// No leash when kp or kd is 0.
+fn leash_xy(e_a: f64, e_b: f64, prm: &mut PidParams, v_max: f64) -> (f64, f64) {
+    let g = prm.gains;
+    if !(g.kp > 0.0 && g.kd > 0.0) {
+        return (e_a, e_b);
+    }
+    let e_max = g.kd * v_max / g.kp;
+    let n = e_a.hypot(e_b);
+    if n > e_max && n.is_finite() {
+        prm.gains.ki = 0.0;
+        let s = e_max / n;
+        (e_a * s, e_b * s)
+    } else {
+        (e_a, e_b)
+    }
+}
+
 /// Roll and pitch references, rad, from the position loop or the sticks.
 fn attitude_reference(
     cfg: &ControlConfig,
@@ -104,9 +127,10 @@ fn attitude_reference(
     let g = plant.gravity_mps2.max(0.1);
     if cfg.keep_position && cfg.keep_attitude {
         let a_lim = pc.max_horizontal_accel_mps2;
-        let prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
-        let a_x = st.position_x.update(&prm, sp.p_W.x - obs.p_W.x, Derivative::Rate(obs.v_W.x));
-        let a_y = st.position_y.update(&prm, sp.p_W.y - obs.p_W.y, Derivative::Rate(obs.v_W.y));
+        let mut prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
+        let e = leash_xy(sp.p_W.x - obs.p_W.x, sp.p_W.y - obs.p_W.y, &mut prm, pc.max_horizontal_speed_mps);
+        let a_x = st.position_x.update(&prm, e.0, Derivative::Rate(obs.v_W.x));
+        let a_y = st.position_y.update(&prm, e.1, Derivative::Rate(obs.v_W.y));
         let n = a_x.hypot(a_y);
         let s = if n > a_lim && n > 0.0 { a_lim / n } else { 1.0 };
         let (a_x, a_y) = (a_x * s, a_y * s);
@@ -147,8 +171,9 @@ pub fn control(
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
         let hi = (t_max / m - g).max(0.0);
-        let prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
-        let a_z = st.altitude.update(&prm, sp.p_W.z - obs.p_W.z, Derivative::Rate(obs.v_W.z));
+        let mut prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
+        let e = leash_xy(sp.p_W.z - obs.p_W.z, 0.0, &mut prm, pc.max_vertical_speed_mps).0;
+        let a_z = st.altitude.update(&prm, e, Derivative::Rate(obs.v_W.z));
         let c = (roll.cos() * pitch.cos()).max(0.5);
         clamp(m * (g + a_z) / c, 0.0, t_max)
     } else {

@@ -77,7 +77,7 @@ impl PidParams {
     /// Filter coefficient α = 1 − exp(−2π f_c dt) ∈ [0, 1].
     #[inline]
     pub fn alpha(&self) -> f64 {
-        if !(self.dt_s > 0.0) || !self.dt_s.is_finite() {
+        if self.dt_s.is_nan() || self.dt_s <= 0.0 || !self.dt_s.is_finite() {
             return 0.0;
         }
         clamp(1.0 - (-2.0 * std::f64::consts::PI * self.derivative_cutoff_hz * self.dt_s).exp(), 0.0, 1.0)

@@ -50,7 +50,7 @@ impl ThesisPid {
     #[inline]
     pub fn control(&mut self, g: &PidGains, output_value: f64, reference_value: f64) -> f64 {
         let error = reference_value - output_value;
-        self.integral = self.integral + error;
+        self.integral += error;
         let derivate = error - self.prev_error;
         self.prev_error = error;
         let u = g.kp * error + g.ki * self.integral + g.kd * derivate;
