@@ -50,9 +50,7 @@ fn recovers_from_initial_20_degree_tilt() {
 
 #[test]
 fn rate_mode_with_centred_sticks_drives_body_rates_to_zero() {
-    let mut cfg = ControlConfig::default();
-    cfg.keep_attitude = false;
-    cfg.keep_position = false;
+    let cfg = ControlConfig { keep_attitude: false, keep_position: false, ..ControlConfig::default() };
     let sp = hold_sp();
     let plant = thesis_like_plant(4);
     let mut b = Body::at_rest(sp.p_W);

@@ -61,7 +61,7 @@ pub fn physics_step(b: &mut Body, plant: &ControlPlant, thrust_n: f64, torque_B:
     let jw = j.component_mul(&b.w_B);
     let w_dot = (torque_B - b.w_B.cross(&jw)).component_div(&j);
     b.w_B += w_dot * PHYS_DT;
-    b.q_WB = b.q_WB * Quat::from_scaled_axis(b.w_B * PHYS_DT);
+    b.q_WB *= Quat::from_scaled_axis(b.w_B * PHYS_DT);
     if b.p_W.z < 0.0 {
         b.p_W.z = 0.0;
         b.v_W.z = b.v_W.z.max(0.0);
