@@ -167,3 +167,26 @@ fn yaw_stick_moves_the_heading_set_point() {
     assert!((st.pid.yaw_stick_rad.to_degrees() - 90.0).abs() < 0.2);
     assert!((yaw - 90.0).abs() < 1.0);
 }
+
+#[test]
+fn holds_with_a_wrong_mass_and_inertia_model() {
+    // The controller believes 15 % less mass and 30 % less inertia than the body has: the
+    // altitude integrator must make up the missing thrust (≈ 1.5 m/s² of acceleration).
+    // It does, but slowly (see the assertion).
+    let cfg = ControlConfig::default();
+    let sp = hold_sp();
+    for n in [3, 8] {
+        let truth = thesis_like_plant(n);
+        let mut believed = truth;
+        believed.mass_kg *= 0.85;
+        believed.inertia_diag_kg_m2 *= 0.7;
+        let s = run_mismatched(&cfg, &believed, &truth, Body::at_rest(Vec3::zeros()), &sp, &ManualInput::default(), Vec3::zeros(), 40.0);
+        let (e10, _) = hold_errors(&s, &sp.p_W, 10.0);
+        let (e30, tilt) = hold_errors(&s, &sp.p_W, 30.0);
+        let t5 = settling_time(&s, &sp.p_W, 0.05);
+        println!("n={n} model mass −15 %, inertia −30 %: max error after 10 s {e10:.3} m, after 30 s {e30:.2e} m (tilt {tilt:.1e}°), within 5 cm from {t5:.1} s");
+        // Weak point, pinned as measured: with the default altitude ki = 0.2 the integrator's slow
+        // pole (≈ 0.05 /s) removes a 15 % mass error only over about a minute.
+        assert!(e30 < 0.15 && e30 < 0.5 * e10 && tilt < 1.0);
+    }
+}

@@ -79,12 +79,28 @@ pub struct Sample {
 pub fn run(
     cfg: &ControlConfig,
     plant: &ControlPlant,
+    body: Body,
+    sp: &Setpoint,
+    manual: &ManualInput,
+    f_W: Vec3,
+    t_end: f64,
+) -> Vec<Sample> {
+    run_mismatched(cfg, plant, plant, body, sp, manual, f_W, t_end)
+}
+
+/// As [`run`], but the controller believes `ctrl_plant` while the body follows `true_plant`.
+#[allow(clippy::too_many_arguments)]
+pub fn run_mismatched(
+    cfg: &ControlConfig,
+    ctrl_plant: &ControlPlant,
+    true_plant: &ControlPlant,
     mut body: Body,
     sp: &Setpoint,
     manual: &ManualInput,
     f_W: Vec3,
     t_end: f64,
 ) -> Vec<Sample> {
+    let plant = ctrl_plant;
     assert_eq!(cfg.controller, ControllerKind::Pid);
     let mut st = ControllerState::default();
     let steps = (t_end / PHYS_DT).round() as usize;
@@ -103,7 +119,7 @@ pub fn run(
             }
             out.push(Sample { t_s: t, body });
         }
-        physics_step(&mut body, plant, thrust, torque, f_W);
+        physics_step(&mut body, true_plant, thrust, torque, f_W);
     }
     out
 }
