@@ -1,0 +1,106 @@
+"""``SimConfig``: the fully resolved configuration the engine is built from.
+
+Mirrors ``SimConfig`` in ``crates/gustlab-core/src/config.rs`` section by section, with the same
+defaults, and the ranges and cross-field checks of ``validate.rs``. :meth:`SimConfig.to_core_json`
+emits exactly the serde JSON the engine reads (every field present).
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Literal
+
+from pydantic import model_validator
+
+from ._base import Section, cross_error, field
+from .airframe import AirframeConfig, MassMode, Spin, SpinExplicit, YawServoConfig
+from .control import CascadedPidConfig, ControlConfig, ControllerKind, PidGains, ThesisPidConfig
+from .physics import (
+    AeroConfig,
+    GroundConfig,
+    InitialConfig,
+    Integrator,
+    MotorFailureConfig,
+    RotorConfig,
+    SimulationConfig,
+    ThesisModelConfig,
+    dividing_rates,
+    rate_divides,
+)
+from .wind import WIND_TYPES, ConstantWind, DrydenWind, GustWind, ThesisWind, WindComponent
+
+Fidelity = Literal["physical", "thesis"]
+
+SIM_SECTIONS: tuple[str, ...] = (
+    "fidelity", "airframe", "rotor", "aero", "thesis_model", "wind", "control", "initial", "ground",
+    "failures", "simulation",
+)
+"""The top-level keys of ``SimConfig`` in config.rs order."""
+
+
+class SimSections(Section):
+    """The SimConfig sections and their cross-section checks (shared by SimConfig and Scenario)."""
+
+    fidelity: Fidelity = field("physical", 'Physics and control model: "physical" (rotor-level) or "thesis" '
+                               "(the 2013 thesis model)", "–")
+    airframe: AirframeConfig = field(AirframeConfig(), "Geometry and mass of the airframe", "table")
+    rotor: RotorConfig = field(RotorConfig(), "Rotor and motor model", "table")
+    aero: AeroConfig = field(AeroConfig(), "Body aerodynamics", "table")
+    thesis_model: ThesisModelConfig = field(ThesisModelConfig(), "Parameters of the thesis fidelity model", "table")
+    wind: tuple[WindComponent, ...] = field((), "Wind components, summed ([[wind]] tables with a type)", "list",
+                                            allowed='a list of wind tables, each with type = "thesis", "constant", '
+                                            '"gust" or "dryden"')
+    control: ControlConfig = field(ControlConfig(), "Control modes, set-points and gains", "table")
+    initial: InitialConfig = field(InitialConfig(), "Initial state", "table")
+    ground: GroundConfig = field(GroundConfig(), "Ground plane and crash rules", "table")
+    failures: tuple[MotorFailureConfig, ...] = field((), "Motor failures ([[failures]] tables)", "list",
+                                                     allowed="a list of {rotor, time_s, thrust_fraction} tables")
+    simulation: SimulationConfig = field(SimulationConfig(), "Stepping", "table")
+
+    @model_validator(mode="after")
+    def _cross_section_checks(self) -> "SimSections":
+        problems: list[tuple[str, Any, str, str | None]] = []
+        dt = self.simulation.dt_s
+        if not rate_divides(self.control.rate_hz, dt):
+            problems.append((
+                "control.rate_hz", self.control.rate_hz,
+                f"a rate dividing 1/simulation.dt_s = {1.0 / dt:g} Hz evenly, e.g. {dividing_rates(dt)}",
+                f"does not divide the physics rate 1/simulation.dt_s = {1.0 / dt:g} Hz evenly",
+            ))
+        z0 = self.initial.position_m[2]
+        if self.ground.enabled and z0 < 0.0:
+            problems.append(("initial.position_m[2]", z0, "z ≥ 0 (above the ground) while ground.enabled",
+                             "below the ground"))
+        n = self.airframe.rotors
+        for i, f in enumerate(self.failures):
+            if not 1 <= f.rotor <= n:
+                problems.append((f"failures[{i}].rotor", f.rotor, f"1 ≤ rotor ≤ {n} (airframe.rotors)", None))
+        if problems:
+            raise cross_error(problems)
+        return self
+
+    @property
+    def physics_rate_hz(self) -> float:
+        """1/simulation.dt_s, Hz."""
+        return 1.0 / self.simulation.dt_s
+
+
+class SimConfig(SimSections):
+    """Everything needed to build one vehicle in its environment (the engine's ``SimConfig``)."""
+
+    def to_core_dict(self) -> dict[str, Any]:
+        """The serde representation (all fields, resolved): what :meth:`to_core_json` encodes."""
+        return self.model_dump(mode="json")
+
+    def to_core_json(self) -> str:
+        """Exact JSON for ``SimConfig::from_json`` in the engine (every field present)."""
+        return json.dumps(self.to_core_dict(), allow_nan=False, separators=(",", ":"))
+
+
+__all__ = [
+    "SimConfig", "SimSections", "SIM_SECTIONS", "Fidelity", "AirframeConfig", "YawServoConfig", "Spin",
+    "SpinExplicit", "MassMode", "RotorConfig", "AeroConfig", "ThesisModelConfig", "WindComponent",
+    "ThesisWind", "ConstantWind", "GustWind", "DrydenWind", "WIND_TYPES", "PidGains", "CascadedPidConfig",
+    "ThesisPidConfig", "ControlConfig", "ControllerKind", "InitialConfig", "GroundConfig",
+    "MotorFailureConfig", "SimulationConfig", "Integrator",
+]
