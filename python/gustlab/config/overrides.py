@@ -70,38 +70,39 @@ def parse_override(item: str) -> tuple[list[str | int], Any, str]:
 
 
 def _set(data: dict[str, Any], path: list[str | int], value: Any) -> None:
-    """Set ``value`` at ``path`` in ``data`` (a Scenario dict), checking the path against the schema."""
+    """Set ``value`` at ``path`` in ``data`` (a Scenario dict), checking the path against the schema.
+
+    Errors name the whole override path and, for an unknown key, the valid keys at that level.
+    """
     from .scenario import Scenario
 
+    full = format_path(path)
     node: Any = data
     for i, part in enumerate(path):
         last = i == len(path) - 1
-        here = format_path(path[: i + 1])
+        parent = format_path(path[:i]) or "the top level"
         if isinstance(part, str):
             where = locate(Scenario, path[: i + 1], data)
             if not isinstance(node, dict) or where.container is None:
-                parent = format_path(path[:i]) or "the top level"
-                raise ConfigError(here, value, f"no key below {parent} (it is a value, not a table)",
-                                  reason="unknown path")
+                raise ConfigError(full, value, f"no key below {parent} (it is a value, not a table)",
+                                  reason=f"unknown path: {parent} has no key `{part}`")
             keys = model_keys(where.container)
             if part not in keys:
                 hint = suggest(part, keys)
-                parent = format_path(path[:i]) or "the top level"
-                reason = f"unknown key (did you mean `{hint}`?)" if hint else "unknown key"
-                raise ConfigError(here, value, f"keys of {parent}: " + ", ".join(keys), reason=reason)
+                reason = f"unknown key `{part}` in {parent}" + (f" (did you mean `{hint}`?)" if hint else "")
+                raise ConfigError(full, value, f"keys of {parent}: " + ", ".join(keys), reason=reason)
             if last:
-                old = node.get(part)
-                node[part] = _merge_value(old, value)
+                node[part] = _merge_value(node.get(part), value)
                 return
             if part not in node:
                 node[part] = {}
             node = node[part]
         else:
             if not isinstance(node, list):
-                raise ConfigError(here, value, f"no index: {format_path(path[:i])} is not a list",
-                                  reason="unknown path")
+                raise ConfigError(full, value, f"no index: {parent} is not a list",
+                                  reason=f"unknown path: {parent} has no [{part}]")
             if part > len(node):
-                raise ConfigError(here, value, f"an index 0 ≤ i ≤ {len(node)} ({len(node)} appends)",
+                raise ConfigError(full, value, f"an index 0 ≤ i ≤ {len(node)} in {parent} ({len(node)} appends)",
                                   reason="index out of range")
             if last:
                 if part == len(node):

@@ -1,0 +1,92 @@
+"""Every preset loads, cites its sources, and round-trips through TOML unchanged."""
+
+import pytest
+
+from gustlab.config import list_presets, load_preset, load_scenario, loads_scenario, preset_names
+from gustlab.errors import ConfigError
+
+THESIS = {"thesis-tri": 3, "thesis-quad": 4, "thesis-penta": 5, "thesis-hexa": 6, "thesis-hepta": 7,
+          "thesis-octo": 8}
+
+
+def test_expected_presets_exist():
+    names = preset_names()
+    for name in THESIS:
+        assert name in names
+    listed = dict(list_presets())
+    assert set(listed) == set(names)
+    assert all(desc and "\n" not in desc for desc in listed.values())
+
+
+@pytest.mark.parametrize("name", preset_names())
+def test_preset_loads_and_round_trips(name, tmp_path):
+    s = load_preset(name)
+    assert s.meta.name == name
+    assert s.meta.sources, f"{name} cites no sources"
+    text = s.to_toml()
+    assert loads_scenario(text) == s
+    path = tmp_path / f"{name}.toml"
+    path.write_text(text, encoding="utf-8")
+    again = load_scenario(path)
+    assert again == s
+    assert again.to_toml() == text
+    assert load_scenario(s.to_dict()) == s
+
+
+@pytest.mark.parametrize("name,n", sorted(THESIS.items()))
+def test_thesis_presets_match_the_thesis(name, n):
+    s = load_preset(name)
+    assert s.fidelity == "thesis"
+    a = s.airframe
+    assert (a.rotors, a.center_mass_kg, a.arm_mass_kg, a.arm_length_m, a.tilt_deg) == (n, 0.2, 0.125, 0.15, 0.0)
+    assert a.body_size_m == (0.10, 0.10, 0.05)
+    assert a.yaw_servo.enabled == (n == 3)
+    if n == 3:
+        assert (a.yaw_servo.rotor, a.yaw_servo.max_angle_deg, a.yaw_servo.time_constant_s) == (1, 30.0, 0.02)
+    c = s.control
+    assert c.controller == "thesis-pid" and c.rate_hz == 50.0 and s.thesis_model.frame_rate_hz == 50.0
+    tp = c.thesis_pid
+    assert (tp.attitude.kp, tp.attitude.ki, tp.attitude.kd) == (2.0, 0.001, 100.0)
+    assert (tp.altitude.kp, tp.altitude.ki, tp.altitude.kd) == (2.0, 0.001, 50.0)
+    assert (tp.position.kp, tp.position.ki, tp.position.kd) == (5.0, 0.0, 50.0)
+    assert c.setpoint_position_m == (0.0, 0.0, 15.0) and c.max_tilt_deg == 25.0
+    assert c.keep_attitude and c.keep_altitude and c.keep_position
+    (w,) = s.wind
+    assert w.type == "thesis"
+    assert (w.direction_deg, w.intensity, w.direction_fluctuation, w.intensity_fluctuation) == (45.0, 1.2, 1.0, 1.0)
+    assert (w.speed_per_intensity_mps, w.noise_rate_per_s) == (5.0, 0.1)
+    r = s.rotor
+    assert (r.thrust_coefficient, r.torque_coefficient, r.motor_time_constant_s) == (1.0e-5, 1.6e-7, 0.03)
+    assert (r.speed_min_rad_s, r.speed_max_rad_s, r.prop_radius_m) == (0.0, 900.0, 0.1)
+    assert s.initial.position_m == (0.0, 0.0, 0.0) and s.ground.enabled
+    assert s.run.duration_s == 30.0
+
+
+def test_unknown_preset_lists_the_known_ones():
+    with pytest.raises(ConfigError) as e:
+        load_preset("thesis-quadd")
+    assert e.value.field == "preset" and "thesis-quad" in str(e.value)
+
+
+def test_extends_file_and_preset(tmp_path):
+    (tmp_path / "base.toml").write_text('extends = "thesis-hexa"\n[airframe]\ntilt_deg = 20.0\n', encoding="utf-8")
+    (tmp_path / "child.toml").write_text('extends = "base.toml"\n[meta]\nname = "child"\n'
+                                         "[control.thesis_pid.attitude]\nkp = 3.0\n", encoding="utf-8")
+    s = load_scenario(tmp_path / "child.toml")
+    assert (s.airframe.rotors, s.airframe.tilt_deg, s.meta.name) == (6, 20.0, "child")
+    assert (s.control.thesis_pid.attitude.kp, s.control.thesis_pid.attitude.kd) == (3.0, 100.0)
+    assert "extends" not in s.to_toml()
+
+
+def test_extends_cycle_is_a_config_error(tmp_path):
+    (tmp_path / "a.toml").write_text('extends = "b.toml"\n', encoding="utf-8")
+    (tmp_path / "b.toml").write_text('extends = "a.toml"\n', encoding="utf-8")
+    with pytest.raises(ConfigError) as e:
+        load_scenario(tmp_path / "a.toml")
+    assert e.value.field == "extends"
+
+
+def test_extends_unknown_preset():
+    with pytest.raises(ConfigError) as e:
+        load_scenario({"extends": "nope"})
+    assert "preset" in str(e.value) and '"nope"' in str(e.value)
