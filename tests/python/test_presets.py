@@ -90,3 +90,22 @@ def test_extends_unknown_preset():
     with pytest.raises(ConfigError) as e:
         load_scenario({"extends": "nope"})
     assert "preset" in str(e.value) and '"nope"' in str(e.value)
+
+
+@pytest.mark.parametrize("name,mass_kg", [("f450", 1.4), ("crazyflie", 0.027)])
+def test_physical_presets_are_consistent(name, mass_kg):
+    s = load_preset(name)
+    a, r = s.airframe, s.rotor
+    assert s.fidelity == "physical" and s.control.controller == "pid" and s.control.rate_hz == 500.0
+    assert s.simulation.integrator == "rk4" and s.simulation.dt_s == 0.001
+    assert a.center_mass_kg + a.rotors * a.arm_mass_kg == pytest.approx(mass_kg)
+    # the rotors can lift it with margin (thrust-to-weight > 2)
+    max_thrust = a.rotors * r.thrust_coefficient * r.speed_max_rad_s**2
+    assert max_thrust / (mass_kg * s.simulation.gravity_mps2) > 2.0
+
+
+def test_f450_cites_its_parameters():
+    s = load_preset("f450")
+    assert s.airframe.arm_length_m == 0.225 and s.rotor.prop_radius_m == 0.127
+    assert (s.rotor.thrust_coefficient, s.rotor.torque_coefficient) == (1.105e-5, 1.779e-7)
+    assert any("Quan" in src for src in s.meta.sources)
