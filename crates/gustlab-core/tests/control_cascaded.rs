@@ -1,9 +1,9 @@
 //! Cascaded `pid` in closed loop on an idealised rigid body (tests/common), default gains.
 #![allow(non_snake_case)]
 
-mod common;
+mod ideal_plant;
 
-use common::*;
+use ideal_plant::*;
 use gustlab_core::config::ControlConfig;
 use gustlab_core::control::{control, Command, ControllerState, ManualInput, Setpoint};
 use gustlab_core::math::{quat_from_rpy, Vec3};
