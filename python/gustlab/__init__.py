@@ -1,15 +1,17 @@
 """gustlab: a fast multicopter flight simulator and wind-stability laboratory.
 
-The configuration layer (``gustlab.config``) is pure Python; the engine binding
-(``gustlab._core``) is imported only by the simulator layer, so configs load without it.
+``gustlab.Simulator`` drives the Rust engine (``gustlab._core``); ``gustlab.config`` validates
+scenarios (TOML files and presets) before anything runs.
 """
 
 from .config import Scenario, SimConfig, list_presets, load_preset, load_scenario, loads_scenario
 from .errors import ConfigError, GustlabError, SimulationError
+from .results import RunResult
+from .sim import Simulator
 
 __version__ = "0.1.0"
 
 __all__ = [
     "ConfigError", "GustlabError", "SimulationError", "Scenario", "SimConfig",
-    "load_scenario", "loads_scenario", "load_preset", "list_presets", "__version__",
+    "load_scenario", "loads_scenario", "load_preset", "list_presets", "Simulator", "RunResult", "__version__",
 ]

@@ -1,50 +1,26 @@
 """``to_core_json()`` carries every key of config.rs, in serde's representation.
 
-KEY_TREE is written out by hand from crates/gustlab-core/src/config.rs (struct fields and enum
-variants); keep it in sync when config.rs changes.
+The key tree comes from the engine's own defaults (`_core.default_config_json()`); the wind and
+failure keys, absent from the defaults, are written out from config.rs.
 """
 
 import json
 
+from gustlab import _core
 from gustlab.config import load_preset
 
 GAIN = {"kp", "ki", "kd"}
-KEY_TREE = {
-    "fidelity": None,
-    "airframe": {
-        "rotors": None, "arm_length_m": None, "tilt_deg": None, "cant_deg": None, "spin": None,
-        "rotor_height_m": None, "center_mass_kg": None, "arm_mass_kg": None, "mass_mode": None,
-        "total_mass_kg": None, "payload_kg": None, "body_size_m": None,
-        "yaw_servo": {"enabled": None, "rotor": None, "max_angle_deg": None, "time_constant_s": None},
-    },
-    "rotor": {
-        "thrust_coefficient": None, "torque_coefficient": None, "motor_time_constant_s": None,
-        "speed_min_rad_s": None, "speed_max_rad_s": None, "prop_radius_m": None, "drag_coefficient": None,
-        "ground_effect": None,
-    },
-    "aero": {"drag_linear": None, "drag_quadratic": None, "angular_damping": None, "air_density_kg_m3": None},
-    "thesis_model": {
-        "frame_rate_hz": None, "linear_damping_per_s": None, "angular_damping_per_s": None,
-        "thrust_max_n": None, "torque_per_unit_nm": None, "torque_input_max": None,
-    },
-    "wind": "list",
-    "control": {
-        "controller": None, "rate_hz": None, "keep_attitude": None, "keep_altitude": None,
-        "keep_position": None, "setpoint_position_m": None, "setpoint_yaw_deg": None, "max_tilt_deg": None,
-        "max_yaw_rate_deg_s": None,
-        "pid": {
-            "position": GAIN, "altitude": GAIN, "attitude": GAIN, "yaw": GAIN, "rate": GAIN, "yaw_rate": GAIN,
-            "derivative_cutoff_hz": None, "max_horizontal_accel_mps2": None, "max_rate_rad_s": None,
-            "integral_limit_fraction": None,
-        },
-        "thesis_pid": {"attitude": GAIN, "altitude": GAIN, "position": GAIN, "yaw": GAIN},
-    },
-    "initial": {"position_m": None, "velocity_mps": None, "attitude_deg": None, "body_rates_rad_s": None,
-                "rotors_at_hover": None},
-    "ground": {"enabled": None, "crash_speed_mps": None, "crash_tilt_deg": None},
-    "failures": "list",
-    "simulation": {"dt_s": None, "integrator": None, "gravity_mps2": None},
-}
+
+def _key_tree(data):
+    """Nested key sets of a JSON object; lists become the marker "list"."""
+    if isinstance(data, dict):
+        return {k: _key_tree(v) for k, v in data.items()}
+    return "list" if isinstance(data, list) else None
+
+
+# The engine is the reference for the key tree (its serde structs deny unknown keys).
+KEY_TREE = _key_tree(json.loads(_core.default_config_json()))
+# The default config has no wind or failures; their keys are written out from config.rs.
 WIND_KEYS = {
     "thesis": {"type", "direction_deg", "intensity", "direction_fluctuation", "intensity_fluctuation",
                "speed_per_intensity_mps", "noise_rate_per_s"},
@@ -82,6 +58,7 @@ def _full_scenario():
 def test_core_json_has_every_config_rs_key():
     data = json.loads(_full_scenario().to_core_json())
     _check(KEY_TREE, data)
+    _core.validate_config_json(_full_scenario().to_core_json())  # the engine accepts it
     assert [w["type"] for w in data["wind"]] == ["thesis", "constant", "gust", "dryden"]
     for w in data["wind"]:
         assert set(w) == WIND_KEYS[w["type"]]

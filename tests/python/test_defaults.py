@@ -7,90 +7,10 @@ import json
 
 from gustlab.config import Meta, Run, Scenario, SimConfig
 
-GAINS = lambda kp, ki, kd: {"kp": kp, "ki": ki, "kd": kd}  # noqa: E731
+from gustlab import _core
 
-RUST_DEFAULTS = {
-    "fidelity": "physical",
-    "airframe": {
-        "rotors": 4,
-        "arm_length_m": 0.15,
-        "tilt_deg": 0.0,
-        "cant_deg": 0.0,
-        "spin": "alternating",
-        "rotor_height_m": 0.0,
-        "center_mass_kg": 0.2,
-        "arm_mass_kg": 0.125,
-        "mass_mode": "parts",
-        "total_mass_kg": 0.5,
-        "payload_kg": 0.0,
-        "body_size_m": [0.10, 0.10, 0.05],
-        "yaw_servo": {"enabled": False, "rotor": 1, "max_angle_deg": 30.0, "time_constant_s": 0.02},
-    },
-    "rotor": {
-        "thrust_coefficient": 1.0e-5,
-        "torque_coefficient": 1.6e-7,
-        "motor_time_constant_s": 0.03,
-        "speed_min_rad_s": 0.0,
-        "speed_max_rad_s": 900.0,
-        "prop_radius_m": 0.1,
-        "drag_coefficient": 0.0,
-        "ground_effect": False,
-    },
-    "aero": {
-        "drag_linear": [0.0, 0.0, 0.0],
-        "drag_quadratic": [0.05, 0.05, 0.08],
-        "angular_damping": [2.0e-4, 2.0e-4, 2.0e-4],
-        "air_density_kg_m3": 1.225,
-    },
-    "thesis_model": {
-        "frame_rate_hz": 50.0,
-        "linear_damping_per_s": 0.5,
-        "angular_damping_per_s": 1.0,
-        "thrust_max_n": 10.0,
-        "torque_per_unit_nm": 0.002,
-        "torque_input_max": 100.0,
-    },
-    "wind": [],
-    "control": {
-        "controller": "pid",
-        "rate_hz": 500.0,
-        "keep_attitude": True,
-        "keep_altitude": True,
-        "keep_position": True,
-        "setpoint_position_m": [0.0, 0.0, 15.0],
-        "setpoint_yaw_deg": 0.0,
-        "max_tilt_deg": 25.0,
-        "max_yaw_rate_deg_s": 90.0,
-        "pid": {
-            "position": GAINS(1.0, 0.05, 1.6),
-            "altitude": GAINS(4.0, 0.5, 3.0),
-            "attitude": GAINS(8.0, 0.0, 0.0),
-            "yaw": GAINS(3.0, 0.0, 0.0),
-            "rate": GAINS(25.0, 5.0, 0.0),
-            "yaw_rate": GAINS(10.0, 1.0, 0.0),
-            "derivative_cutoff_hz": 20.0,
-            "max_horizontal_accel_mps2": 6.0,
-            "max_rate_rad_s": 6.0,
-            "integral_limit_fraction": 0.5,
-        },
-        "thesis_pid": {
-            "attitude": GAINS(2.0, 0.001, 100.0),
-            "altitude": GAINS(2.0, 0.001, 50.0),
-            "position": GAINS(5.0, 0.0, 50.0),
-            "yaw": GAINS(0.0, 0.0, 0.0),
-        },
-    },
-    "initial": {
-        "position_m": [0.0, 0.0, 0.0],
-        "velocity_mps": [0.0, 0.0, 0.0],
-        "attitude_deg": [0.0, 0.0, 0.0],
-        "body_rates_rad_s": [0.0, 0.0, 0.0],
-        "rotors_at_hover": False,
-    },
-    "ground": {"enabled": True, "crash_speed_mps": 3.0, "crash_tilt_deg": 60.0},
-    "failures": [],
-    "simulation": {"dt_s": 0.001, "integrator": "rk4", "gravity_mps2": 9.81},
-}
+# The engine is the reference: the Python schema must send exactly its defaults.
+RUST_DEFAULTS = json.loads(_core.default_config_json())
 
 
 def _types_equal(a, b):

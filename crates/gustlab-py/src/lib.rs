@@ -1,1 +1,268 @@
-//! placeholder
+//! `gustlab._core`: the thin Python binding of gustlab-core.
+//!
+//! numpy arrays in and out, shape/dtype errors as Python exceptions naming expected vs got, the
+//! GIL released while stepping, no physics here. Users call it through `gustlab.Simulator`.
+
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::create_exception;
+use pyo3::exceptions::{PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use gustlab_core::airframe::MAX_ROTORS;
+use gustlab_core::batch::Batch as CoreBatch;
+use gustlab_core::config::{ControlConfig, SimConfig};
+use gustlab_core::control::{ManualInput, Setpoint};
+use gustlab_core::error::ConfigError;
+use gustlab_core::math::Vec3;
+use gustlab_core::state::OpenLoop;
+use gustlab_core::telemetry::{self, Layout};
+
+create_exception!(_core, CoreConfigError, PyValueError, "A configuration the engine rejects: args = (field, message).");
+
+fn config_err(e: ConfigError) -> PyErr {
+    CoreConfigError::new_err((e.field, e.message))
+}
+
+fn shape_err(what: &str, expected: String, got: &[usize]) -> PyErr {
+    PyValueError::new_err(format!("{what}: expected an array of shape {expected}, got shape {got:?}"))
+}
+
+fn layout(full: bool) -> Layout {
+    if full {
+        Layout::Full
+    } else {
+        Layout::Measures
+    }
+}
+
+/// N vehicles sharing one configuration, each with its own random streams.
+#[pyclass(module = "gustlab._core")]
+struct Batch {
+    inner: CoreBatch,
+}
+
+impl Batch {
+    fn check_rows<'py>(&self, what: &str, a: &PyReadonlyArray2<'py, f64>, cols: usize) -> PyResult<()> {
+        let shape = a.shape();
+        if shape.len() != 2 || shape[0] != self.inner.len() || shape[1] != cols {
+            return Err(shape_err(what, format!("({}, {cols})", self.inner.len()), shape));
+        }
+        Ok(())
+    }
+}
+
+#[pymethods]
+impl Batch {
+    /// Batch(config_json, n, seed, first_run_index=0, threads=0)
+    #[new]
+    #[pyo3(signature = (config_json, n, seed, first_run_index = 0, threads = 0))]
+    fn new(config_json: &str, n: usize, seed: u64, first_run_index: u64, threads: usize) -> PyResult<Self> {
+        let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
+        let inner = CoreBatch::new(&cfg, n, seed, first_run_index, threads).map_err(config_err)?;
+        Ok(Self { inner })
+    }
+
+    /// Number of vehicles N.
+    #[getter]
+    fn n(&self) -> usize {
+        self.inner.len()
+    }
+
+    /// Rotors per vehicle.
+    #[getter]
+    fn n_rotors(&self) -> usize {
+        self.inner.model().airframe.n
+    }
+
+    /// Physics step, s.
+    #[getter]
+    fn dt_s(&self) -> f64 {
+        self.inner.model().dt_s()
+    }
+
+    /// Simulation time, s.
+    #[getter]
+    fn time_s(&self) -> f64 {
+        self.inner.time_s()
+    }
+
+    /// Physics steps per control period.
+    #[getter]
+    fn steps_per_control(&self) -> u64 {
+        self.inner.model().steps_per_control
+    }
+
+    /// Advance all vehicles by `steps` physics steps (GIL released).
+    fn step(&mut self, py: Python<'_>, steps: u64) {
+        let inner = &mut self.inner;
+        py.detach(|| inner.step(steps));
+    }
+
+    /// Step `samples` × `steps_per_sample` and record a sample after each block (GIL released).
+    /// Returns a float64 array of shape (N, samples, width); see `channels(full)`.
+    fn record<'py>(&mut self, py: Python<'py>, samples: usize, steps_per_sample: u64, full: bool) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
+        let n = self.inner.len();
+        let w = telemetry::width(self.inner.model(), layout(full));
+        let inner = &mut self.inner;
+        let buf = py.detach(|| inner.record(samples, steps_per_sample, layout(full)));
+        PyArray1::from_vec(py, buf).reshape([n, samples, w])
+    }
+
+    /// Channel names of a recorded sample (units in the names).
+    fn channels(&self, full: bool) -> Vec<String> {
+        telemetry::channel_names(self.inner.model(), layout(full))
+    }
+
+    /// Current state as a dict of numpy arrays (copies), shapes noted per key.
+    fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let st = self.inner.states();
+        let n = st.len();
+        let nr = self.inner.model().airframe.n;
+        let d = PyDict::new(py);
+        let vec3 = |f: &dyn Fn(usize) -> Vec3| -> Vec<f64> { (0..n).flat_map(|i| { let v = f(i); [v.x, v.y, v.z] }).collect() };
+        d.set_item("t_s", self.inner.time_s())?;
+        d.set_item("p_W", PyArray1::from_vec(py, vec3(&|i| st[i].body.p_W)).reshape([n, 3])?)?;
+        d.set_item("v_W", PyArray1::from_vec(py, vec3(&|i| st[i].body.v_W)).reshape([n, 3])?)?;
+        let q: Vec<f64> = st.iter().flat_map(|s| { let q = s.body.attitude(); [q.w, q.i, q.j, q.k] }).collect();
+        d.set_item("q_WB_wxyz", PyArray1::from_vec(py, q).reshape([n, 4])?)?;
+        d.set_item("w_B", PyArray1::from_vec(py, vec3(&|i| st[i].body.w_B)).reshape([n, 3])?)?;
+        let rotors: Vec<f64> = st.iter().flat_map(|s| s.body.rotor_w[..nr].to_vec()).collect();
+        d.set_item("rotor_speed_rad_s", PyArray1::from_vec(py, rotors).reshape([n, nr])?)?;
+        d.set_item("servo_rad", PyArray1::from_vec(py, st.iter().map(|s| s.body.servo_rad).collect::<Vec<_>>()))?;
+        d.set_item("wind_v_W", PyArray1::from_vec(py, vec3(&|i| st[i].wind_v_W)).reshape([n, 3])?)?;
+        d.set_item("status", PyArray1::from_vec(py, st.iter().map(|s| s.status as u8).collect::<Vec<u8>>()))?;
+        d.set_item("status_time_s", PyArray1::from_vec(py, st.iter().map(|s| s.status_time_s).collect::<Vec<_>>()))?;
+        d.set_item("on_ground", PyArray1::from_vec(py, st.iter().map(|s| s.on_ground).collect::<Vec<bool>>()))?;
+        d.set_item("energy_j", PyArray1::from_vec(py, st.iter().map(|s| s.energy_j).collect::<Vec<_>>()))?;
+        Ok(d)
+    }
+
+    /// Replace the control configuration (the `control` section as JSON) between steps.
+    fn set_control_json(&mut self, control_json: &str) -> PyResult<()> {
+        let de = &mut serde_json::Deserializer::from_str(control_json);
+        let c: ControlConfig = serde_path_to_error::deserialize(de)
+            .map_err(|e| config_err(ConfigError::new(format!("control.{}", e.path()), e.inner().to_string())))?;
+        self.inner.set_control(c).map_err(config_err)
+    }
+
+    /// Set-points, shape (N, 4): x, y, z (m, world), yaw (rad).
+    fn set_setpoints(&mut self, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
+        self.check_rows("setpoints", &a, 4)?;
+        let a = a.as_array();
+        for i in 0..self.inner.len() {
+            self.inner.set_setpoint(i, Setpoint { p_W: Vec3::new(a[[i, 0]], a[[i, 1]], a[[i, 2]]), yaw_rad: a[[i, 3]] });
+        }
+        Ok(())
+    }
+
+    /// Stick inputs, shape (N, 4): thrust 0..1, roll, pitch, yaw rate −1..1 (clipped).
+    fn set_manual(&mut self, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
+        self.check_rows("manual", &a, 4)?;
+        let a = a.as_array();
+        let c = |x: f64, lo: f64| if x.is_finite() { x.clamp(lo, 1.0) } else { 0.0 };
+        for i in 0..self.inner.len() {
+            self.inner.set_manual(
+                i,
+                ManualInput { thrust: c(a[[i, 0]], 0.0), roll: c(a[[i, 1]], -1.0), pitch: c(a[[i, 2]], -1.0), yaw_rate: c(a[[i, 3]], -1.0) },
+            );
+        }
+        Ok(())
+    }
+
+    /// Open-loop rotor speed commands, shape (N, n_rotors), rad/s; optional servo (N,), rad.
+    #[pyo3(signature = (rad_s, servo_rad = None))]
+    fn set_rotor_speeds(&mut self, rad_s: PyReadonlyArray2<'_, f64>, servo_rad: Option<PyReadonlyArray1<'_, f64>>) -> PyResult<()> {
+        let nr = self.inner.model().airframe.n;
+        self.check_rows("rotor speeds", &rad_s, nr)?;
+        let a = rad_s.as_array();
+        let servo = match &servo_rad {
+            Some(s) => {
+                if s.shape() != [self.inner.len()] {
+                    return Err(shape_err("servo_rad", format!("({},)", self.inner.len()), s.shape()));
+                }
+                Some(s.as_array())
+            }
+            None => None,
+        };
+        for i in 0..self.inner.len() {
+            let mut w = [0.0; MAX_ROTORS];
+            for k in 0..nr {
+                w[k] = a[[i, k]];
+            }
+            let sv = servo.as_ref().map_or(0.0, |s| s[i]);
+            self.inner.set_open_loop(i, OpenLoop::RotorSpeeds { rad_s: w, servo_rad: sv });
+        }
+        Ok(())
+    }
+
+    /// Open-loop wrench commands, shape (N, 4): collective thrust (N, body z), torques (N·m, body).
+    fn set_wrench(&mut self, a: PyReadonlyArray2<'_, f64>) -> PyResult<()> {
+        self.check_rows("wrench", &a, 4)?;
+        let a = a.as_array();
+        for i in 0..self.inner.len() {
+            self.inner
+                .set_open_loop(i, OpenLoop::Wrench { thrust_n: a[[i, 0]], torque_B: Vec3::new(a[[i, 1]], a[[i, 2]], a[[i, 3]]) });
+        }
+        Ok(())
+    }
+
+    /// Drop user commands: the configured controller flies again.
+    fn clear_commands(&mut self) {
+        for i in 0..self.inner.len() {
+            self.inner.set_open_loop(i, OpenLoop::None);
+        }
+    }
+
+    /// Back to the initial state with the same seeds.
+    fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// Derived model quantities (mass, inertia, rotor geometry, hover figures).
+    fn model_info<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let m = self.inner.model();
+        let af = &m.airframe;
+        let d = PyDict::new(py);
+        d.set_item("mass_kg", af.mass_kg)?;
+        d.set_item("arm_mass_kg", af.arm_mass_kg)?;
+        let j: Vec<f64> = (0..3).flat_map(|r| (0..3).map(move |c| af.inertia_B[(r, c)])).collect();
+        d.set_item("inertia_B_kg_m2", PyArray1::from_vec(py, j).reshape([3, 3])?)?;
+        let pos: Vec<f64> = (0..af.n).flat_map(|k| [af.p_rotor_B[k].x, af.p_rotor_B[k].y, af.p_rotor_B[k].z]).collect();
+        d.set_item("rotor_position_B_m", PyArray1::from_vec(py, pos).reshape([af.n, 3])?)?;
+        let ax: Vec<f64> = (0..af.n).flat_map(|k| [af.axis_B[k].x, af.axis_B[k].y, af.axis_B[k].z]).collect();
+        d.set_item("rotor_axis_B", PyArray1::from_vec(py, ax).reshape([af.n, 3])?)?;
+        d.set_item("rotor_spin", PyArray1::from_vec(py, af.spin[..af.n].to_vec()))?;
+        d.set_item("hover_speed_rad_s", m.hover_speed_rad_s)?;
+        d.set_item("hover_thrust_per_rotor_n", af.mass_kg * m.cfg.simulation.gravity_mps2 / m.axis_z_sum)?;
+        d.set_item("hover_power_w", m.hover_power_w)?;
+        d.set_item("rotor_thrust_max_n", m.thrust_max_n)?;
+        d.set_item("has_yaw_servo", af.servo.is_some())?;
+        let b: Vec<f64> = (0..4).flat_map(|r| (0..m.mixer.m).map(move |c| m.mixer.effectiveness[r][c])).collect();
+        d.set_item("effectiveness", PyArray2::from_vec2(py, &b.chunks(m.mixer.m).map(|c| c.to_vec()).collect::<Vec<_>>())?)?;
+        Ok(d)
+    }
+}
+
+/// The engine's default configuration as JSON (the Python schema must agree with it).
+#[pyfunction]
+fn default_config_json() -> String {
+    SimConfig::default().to_json()
+}
+
+/// Parse and validate a configuration without building a batch; raises CoreConfigError.
+#[pyfunction]
+fn validate_config_json(config_json: &str) -> PyResult<()> {
+    let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
+    gustlab_core::model::VehicleModel::new(&cfg).map_err(config_err)?;
+    Ok(())
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Batch>()?;
+    m.add_function(wrap_pyfunction!(default_config_json, m)?)?;
+    m.add_function(wrap_pyfunction!(validate_config_json, m)?)?;
+    m.add("CoreConfigError", m.py().get_type::<CoreConfigError>())?;
+    Ok(())
+}

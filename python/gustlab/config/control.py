@@ -29,7 +29,7 @@ class CascadedPidConfig(Section):
 
     position: PidGains = field(_gains(1.0, 0.05, 1.6), "Horizontal position error (m) → acceleration command "
                                "(m/s²), world frame", "(m/s²)/m")
-    altitude: PidGains = field(_gains(4.0, 0.5, 3.0), "Altitude error (m) → vertical acceleration command (m/s²)",
+    altitude: PidGains = field(_gains(4.0, 0.2, 3.0), "Altitude error (m) → vertical acceleration command (m/s²)",
                                "(m/s²)/m")
     attitude: PidGains = field(_gains(8.0, 0.0, 0.0), "Roll/pitch angle error (rad) → body-rate command (rad/s)",
                                "(rad/s)/rad")
@@ -46,6 +46,14 @@ class CascadedPidConfig(Section):
     max_rate_rad_s: Float = field(6.0, "Limit on body-rate commands", "rad/s", gt=0.0)
     integral_limit_fraction: Float = field(0.5, "Integrator clamp as a fraction of the loop's output limit", "–",
                                            ge=0.0, le=1.0)
+    max_angular_accel_rad_s2: Float = field(200.0, "Limit on the rate loop's angular-acceleration command (also "
+                                            "sets the rate integrators' clamp); the mixer still saturates",
+                                            "rad/s²", gt=0.0)
+    max_horizontal_speed_mps: Float = field(5.0, "Approach-speed leash of the position loop: the error fed to "
+                                            "the loop is limited to kd·v/kp and the integrator holds meanwhile",
+                                            "m/s", gt=0.0)
+    max_vertical_speed_mps: Float = field(3.0, "Approach-speed leash of the altitude loop (as the horizontal one)",
+                                          "m/s", gt=0.0)
 
 
 class ThesisPidConfig(Section):

@@ -1,0 +1,170 @@
+"""The ``gustlab`` command line (also ``python -m gustlab``).
+
+    gustlab presets                       built-in scenarios, one line each
+    gustlab fly --preset thesis-quad --seconds 30 --seed 1 --out runs/q1
+    gustlab fly --config my.toml --set airframe.rotors=6 --set airframe.tilt_deg=20 --csv
+    gustlab validate my.toml              check a scenario file without running it
+    gustlab bench                         engine throughput (release build), written to benchmarks/results/
+
+Exit codes: 0 success, 2 bad input (config, option), 1 any other failure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Sequence
+
+from .errors import ConfigError, GustlabError
+
+EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports bad options with exit code 2 and a hint, never a traceback."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_BAD_INPUT, f"gustlab: error: {message}\n(see 'gustlab {self.prog.split()[-1]} --help')\n")
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="gustlab", description="gustlab: multicopter flight simulator and wind-stability laboratory.",
+                formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+
+    sub.add_parser("presets", help="list the built-in scenarios (airframes with wind and control)")
+
+    fly = sub.add_parser("fly", help="fly a scenario and print its stability summary",
+                         description="Fly N vehicles of one scenario; print the δ stability summary "
+                                     "(thesis §7.2) and write telemetry.parquet and summary.json to --out.")
+    src = fly.add_mutually_exclusive_group()
+    src.add_argument("--preset", metavar="NAME", help="built-in scenario (see 'gustlab presets'); default thesis-quad")
+    src.add_argument("--config", metavar="FILE", help="scenario TOML file (may 'extends' a preset)")
+    fly.add_argument("--set", metavar="KEY=VALUE", action="append", default=[], dest="overrides",
+                     help="override a config value, e.g. airframe.rotors=6 or wind[0].intensity=2 (repeatable)")
+    fly.add_argument("--seconds", type=float, metavar="S", help="flight time, s (default: the scenario's run.duration_s)")
+    fly.add_argument("--seed", type=int, metavar="N", help="random seed (default: the scenario's run.seed)")
+    fly.add_argument("--vehicles", "-n", type=int, default=1, metavar="N", help="vehicles (run indices 0..N-1); default 1")
+    fly.add_argument("--telemetry-hz", type=float, metavar="HZ", help="telemetry rate, Hz (default: run.telemetry_hz)")
+    fly.add_argument("--out", metavar="DIR", help="write telemetry.parquet (and .csv with --csv) and summary.json here")
+    fly.add_argument("--csv", action="store_true", help="also write telemetry.csv")
+    fly.add_argument("--json", action="store_true", help="print the summary as JSON instead of a table")
+    fly.add_argument("--threads", type=int, default=0, metavar="K", help="threads (0 = all cores)")
+
+    val = sub.add_parser("validate", help="check a scenario file (and overrides) without running it")
+    val.add_argument("config", metavar="FILE")
+    val.add_argument("--set", metavar="KEY=VALUE", action="append", default=[], dest="overrides")
+
+    bench = sub.add_parser("bench", help="measure engine throughput and start-up times",
+                           description="Benchmark the engine as called from Python (release build) and write "
+                                       "benchmarks/results/bench.md and .json.")
+    bench.add_argument("--out", metavar="DIR", default="benchmarks/results", help="where to write results")
+    bench.add_argument("--quick", action="store_true", help="shorter runs (smoke test)")
+    return p
+
+
+def _cmd_presets(_: argparse.Namespace) -> int:
+    from .config import list_presets
+
+    rows = list_presets()
+    width = max(len(n) for n, _ in rows)
+    for name, desc in rows:
+        print(f"{name:<{width}}  {desc}")
+    return EXIT_OK
+
+
+def _scenario(args: argparse.Namespace):
+    from .config import load_preset, load_scenario
+
+    sc = load_scenario(args.config) if getattr(args, "config", None) else load_preset(getattr(args, "preset", None) or "thesis-quad")
+    return sc.with_overrides(args.overrides) if args.overrides else sc
+
+
+def _print_summary(summary: dict, wall_s: float) -> None:
+    m = summary["measures"]
+    print(f"{summary['scenario']}: {summary['runs']} run(s), seed {summary['seed']}, "
+          f"window {summary['window_s'][0]:.2f}–{summary['window_s'][1]:.2f} s, crashed {summary['crashed']}")
+    head = f"{'measure':<18}{'median':>10}{'q1':>10}{'q3':>10}{'p95':>10}{'max':>10}{'rms':>10}"
+    print(head)
+    for name, s in m.items():
+        print(f"{name:<18}" + "".join(f"{s[k]:>10.4f}" for k in ("median", "q1", "q3", "p95", "max", "rms")))
+    if "energy_j_mean" in summary:
+        print(f"energy {summary['energy_j_mean']:.1f} J (mean power {summary['mean_power_w']:.1f} W; "
+              f"ideal hover power {summary['hover_power_w']:.1f} W)")
+    print(f"simulated in {wall_s:.3f} s wall")
+
+
+def _cmd_fly(args: argparse.Namespace) -> int:
+    from .output import write_json, write_table
+    from .sim import Simulator
+
+    sc = _scenario(args)
+    if args.vehicles < 1:
+        raise ConfigError("--vehicles", args.vehicles, "an integer ≥ 1")
+    sim = Simulator(sc, n=args.vehicles, seed=args.seed, threads=args.threads)
+    t0 = time.perf_counter()
+    result = sim.run(args.seconds, telemetry_hz=args.telemetry_hz)
+    wall = time.perf_counter() - t0
+    summary = result.summary
+    summary["wall_time_s"] = wall
+    if args.out:
+        out = Path(args.out)
+        table = result.telemetry_table()
+        write_table(out / "telemetry.parquet", table, "parquet")
+        if args.csv:
+            write_table(out / "telemetry.csv", table, "csv")
+        write_json(out / "summary.json", {"summary": summary, "scenario": sc.to_dict()})
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        _print_summary(summary, wall)
+        if args.out:
+            print(f"wrote {Path(args.out) / 'telemetry.parquet'}" + (" (+ .csv)" if args.csv else "") +
+                  f" and {Path(args.out) / 'summary.json'}")
+    return EXIT_OK
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from .sim import Simulator
+
+    sc = _scenario(args)
+    Simulator(sc, n=1)  # the engine checks too (e.g. rotors that cannot lift the vehicle)
+    print(f"{args.config}: ok ({sc.meta.name}, {sc.airframe.rotors} rotors, {sc.fidelity} fidelity)")
+    return EXIT_OK
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import run_benchmarks
+
+    run_benchmarks(Path(args.out), quick=args.quick)
+    return EXIT_OK
+
+
+COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _build_parser().parse_args(argv)
+    try:
+        return COMMANDS[args.command](args)
+    except ConfigError as err:
+        print(f"gustlab: configuration error:\n{err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except GustlabError as err:
+        print(f"gustlab: error: {err}", file=sys.stderr)
+        return EXIT_FAILURE
+    except OSError as err:
+        print(f"gustlab: error: {err}", file=sys.stderr)
+        return EXIT_FAILURE
+    except KeyboardInterrupt:
+        print("gustlab: interrupted (files already written are complete)", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
