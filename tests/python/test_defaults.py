@@ -1,6 +1,6 @@
 """Defaults of every model equal the Rust ``Default`` impls in crates/gustlab-core/src/config.rs.
 
-The expected values are written out by hand from config.rs; keep them in sync with it.
+The engine is the reference: the expected values come from `_core.default_config_json()`.
 """
 
 import json

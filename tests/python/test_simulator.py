@@ -164,3 +164,15 @@ def test_crash_is_recorded_and_frozen():
     assert np.all(np.isfinite(r.data))
     assert z[-1] == 0.0 and np.all(z[-50:] == z[-1])
     assert s.state["status_time_s"][0] == pytest.approx(np.sqrt(2 * 30.0 / 9.81), abs=0.01)
+
+
+def test_time_runs_on_for_frozen_vehicles():
+    # Vehicle 0 crashes at once; the batch clock and the telemetry time must not stop with it.
+    sc = physical_quad(control={"controller": "open-loop"}, wind=[],
+                       initial={"position_m": [0.0, 0.0, 0.0], "attitude_deg": [80.0, 0.0, 0.0]})
+    s = Simulator(sc, n=2)
+    r = s.run(0.5, record="full")
+    assert r.final_status[0] == 1
+    assert s.time_s == pytest.approx(0.5)
+    assert r.t_s[-1] == pytest.approx(0.5)
+    assert np.allclose(r.channel("t_s")[0], r.channel("t_s")[1])

@@ -18,7 +18,8 @@ use crate::math::{Mat3, Vec3};
 /// Largest supported rotor count; fixed-size arrays keep the step loop allocation-free.
 pub const MAX_ROTORS: usize = 12;
 
-/// A tail-rotor yaw servo: the rotor's axis turns by δ about its arm's radial axis.
+/// A tail-rotor yaw servo: the rotor's axis turns by δ about the hinge (the arm direction made
+/// perpendicular to the rotor axis).
 #[derive(Clone, Copy, Debug)]
 pub struct YawServo {
     /// 0-based index of the rotor on the servo.

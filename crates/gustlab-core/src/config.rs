@@ -3,7 +3,7 @@
 //! This is plain data: every field is SI unless its name says otherwise (`*_deg`), every struct
 //! has the documented default and rejects unknown keys. The Python package validates the
 //! user-facing TOML with the same schema (`python/gustlab/config/`) and hands the engine the
-//! fully resolved JSON; `tests/test_config_schema.py` checks that the two sets of defaults agree.
+//! fully resolved JSON; `tests/python/test_defaults.py` and `test_core_json.py` check that the two sets of defaults agree.
 //! [`SimConfig::validate`] is the engine's own last line of defence and never panics.
 
 use serde::{Deserialize, Serialize};
@@ -35,8 +35,8 @@ pub enum Integrator {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum SpinRule {
-    /// Rotor 1 spins counter-clockwise, then alternating. For odd n the last rotor repeats the
-    /// direction of rotor 1's neighbour (documented in docs/conventions.md).
+    /// Rotor 1 spins counter-clockwise, then alternating. For odd n the last rotor spins like
+    /// rotor 1 (counter-clockwise), its neighbour (documented in docs/conventions.md).
     Alternating,
     /// Explicit list of +1 (counter-clockwise) / -1 (clockwise), one per rotor.
     Explicit(Vec<i8>),
@@ -82,7 +82,8 @@ pub struct AirframeConfig {
     pub arm_length_m: f64,
     /// Rotor tilt ψ, degrees: positive tilts every thrust axis inward toward the centre.
     pub tilt_deg: f64,
-    /// Rotor cant, degrees: rotation of the thrust axis about the arm (positive toward +tangent).
+    /// Rotor cant, degrees: the tilted axis is turned toward the arm's +tangent direction by this
+    /// angle (a = cos γ·a_tilted + sin γ·t̂; a rotation about the arm when the tilt is zero).
     pub cant_deg: f64,
     /// Spin directions.
     pub spin: SpinRule,

@@ -154,9 +154,12 @@ fn freeze(st: &mut VehicleState, status: Status, t_s: f64) {
     st.status_time_s = t_s;
 }
 
-/// Advance one vehicle by one physics step. Frozen vehicles (crashed, diverged) do not move.
+/// Advance one vehicle by one physics step. Frozen vehicles (crashed, diverged) do not move, but
+/// their time advances with the batch.
 pub fn step(m: &VehicleModel, st: &mut VehicleState) {
     if st.status != Status::Ok {
+        // Frozen: the state stays, the clock runs on (every vehicle of a batch shares the time).
+        st.step_index += 1;
         return;
     }
     let dt = m.dt_s();
