@@ -10,7 +10,7 @@ use crate::vehicle::{measures, rotor_thrusts_n};
 pub enum Layout {
     /// Time, state, rotors, wind, measures, status, energy.
     Full,
-    /// Time, the three δ measures and status only (large batches).
+    /// Time, the three δ measures, status and energy only (large batches).
     Measures,
 }
 
@@ -38,16 +38,14 @@ pub fn channel_names(m: &VehicleModel, layout: Layout) -> Vec<String> {
     for s in ["delta_att_rad_s", "delta_alt_m", "delta_pos_m", "status"] {
         c.push(s.into());
     }
-    if layout == Layout::Full {
-        c.push("energy_j".into());
-    }
+    c.push("energy_j".into());
     c
 }
 
 /// Width of one sample of `layout`.
 pub fn width(m: &VehicleModel, layout: Layout) -> usize {
     match layout {
-        Layout::Measures => 5,
+        Layout::Measures => 6,
         Layout::Full => 1 + 16 + 2 * m.airframe.n + usize::from(m.airframe.servo.is_some()) + 3 + 4 + 1,
     }
 }
@@ -96,7 +94,5 @@ pub fn write_sample(m: &VehicleModel, st: &VehicleState, layout: Layout, out: &m
         put(d);
     }
     put(st.status as u8 as f64);
-    if layout == Layout::Full {
-        put(st.energy_j);
-    }
+    put(st.energy_j);
 }
