@@ -327,7 +327,7 @@ pub struct CascadedPidConfig {
 impl Default for CascadedPidConfig {
     fn default() -> Self {
         Self {
-            position: PidGains::new(1.0, 0.05, 1.6),
+            position: PidGains::new(3.0, 1.0, 3.0),
             altitude: PidGains::new(4.0, 0.2, 3.0),
             attitude: PidGains::new(8.0, 0.0, 0.0),
             yaw: PidGains::new(3.0, 0.0, 0.0),

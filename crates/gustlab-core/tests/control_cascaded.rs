@@ -80,15 +80,17 @@ fn constant_horizontal_disturbance_is_rejected_by_the_integrator() {
     let peak = s.iter().map(|x| (x.body.p_W - sp.p_W).norm()).fold(0.0, f64::max);
     let t5 = settling_time(&s, &sp.p_W, 0.05);
     let (e, _) = hold_errors(&s, &sp.p_W, 100.0);
-    // Without the integrator the same push leaves the proportional offset a/kp ≈ 1 m.
+    // Without the integrator the same push leaves the proportional offset a/kp (1/3 m with the
+    // default kp = 3 /s²; it was 1 m with the earlier kp = 1).
     let mut no_i = ControlConfig::default();
+    let offset = 1.0 / no_i.pid.position.kp;
     no_i.pid.position.ki = 0.0;
     let s0 = run(&no_i, &plant, Body::at_rest(sp.p_W), &sp, &ManualInput::default(), f_W, 30.0);
     let (e0, _) = hold_errors(&s0, &sp.p_W, 25.0);
     let e0_min = s0.iter().filter(|x| x.t_s >= 25.0).map(|x| (x.body.p_W - sp.p_W).norm()).fold(f64::MAX, f64::min);
     println!("disturbance 1 m/s²: peak error {peak:.3} m, within 5 cm from {t5:.1} s, error over 100..120 s ≤ {e:.2e} m; without ki: {e0_min:.3}..{e0:.3} m");
     assert!(e < 0.05, "steady-state error {e} m");
-    assert!(e0_min > 0.5, "without the integrator the offset should remain");
+    assert!(e0_min > 0.9 * offset, "without the integrator the offset a/kp = {offset:.3} m should remain");
 }
 
 fn wrench(cmd: Command) -> (f64, Vec3) {
