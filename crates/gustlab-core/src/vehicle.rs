@@ -200,7 +200,15 @@ pub fn step(m: &VehicleModel, st: &mut VehicleState) {
             freeze(st, Status::Crashed, t_next);
             return;
         }
-        // Resting contact: friction holds the vehicle, the ground stops the fall.
+        // Resting contact: friction holds the vehicle, the ground stops the fall. A vehicle that
+        // was already resting keeps its horizontal position and attitude too: zeroing v and w
+        // alone still let each step move it by ½·a·dt² (wind drag, on-ground torques), a slow
+        // creep without end (≈ 1 mm/s in a 5 m/s wind).
+        if st.on_ground {
+            next.p_W.x = st.body.p_W.x;
+            next.p_W.y = st.body.p_W.y;
+            next.q_WB = st.body.q_WB;
+        }
         next.v_W = Vec3::zeros();
         next.w_B = Vec3::zeros();
         st.on_ground = true;
