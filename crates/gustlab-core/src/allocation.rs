@@ -14,7 +14,13 @@
 //! 1. roll/pitch torque and collective thrust: keep the roll/pitch torque whole and move the
 //!    collective as little as possible to fit every rotor into [T_min, T_max]; only if no collective
 //!    fits, scale the roll/pitch torque down (largest feasible scale, by bisection) and then fit.
-//! 2. yaw: add the largest fraction (0..1) of the yaw torque that keeps every rotor within bounds.
+//!    Stage 1 uses the minimum-norm solution of the three rows (F_z, τ_x, τ_y) alone, B₃⁺, so it
+//!    never trades thrust or roll/pitch for yaw: on layouts whose collective cannot be produced
+//!    yaw-neutral within the bounds (uniform cant above ≈ 6°, a canted tricopter) the thrust stays
+//!    and the yaw gives.
+//! 2. yaw: the yaw torque still missing, τ_z − τ_z(u₁), is added along B⁺·e_z (which changes
+//!    nothing else); the largest fraction (0..1) that keeps every rotor within bounds is taken.
+//!    Unsaturated, u₁ + (τ_z − τ_z(u₁))·B⁺e_z equals B⁺·w exactly (both are minimum-norm).
 
 use nalgebra::DMatrix;
 
@@ -34,7 +40,7 @@ pub struct Allocation {
     pub servo_rad: f64,
     /// Fraction of the roll/pitch torque delivered (1 = unsaturated).
     pub attitude_scale: f64,
-    /// Fraction of the yaw torque delivered.
+    /// Fraction of the missing yaw torque τ_z − τ_z(stage 1) delivered (1 = unsaturated).
     pub yaw_scale: f64,
 }
 
@@ -48,6 +54,8 @@ pub struct Mixer {
     pub effectiveness: [[f64; MAX_ACTUATORS]; 4],
     /// B⁺, m × 4.
     pinv: [[f64; 4]; MAX_ACTUATORS],
+    /// B₃⁺, m × 3: pseudo-inverse of the rows F_z, τ_x, τ_y alone (stage 1).
+    pinv3: [[f64; 3]; MAX_ACTUATORS],
     thrust_min_n: f64,
     thrust_max_n: f64,
     servo: Option<(usize, f64)>, // (rotor index, tan of the deflection limit)
@@ -97,7 +105,18 @@ impl Mixer {
                 *v = pm[(r, c)];
             }
         }
-        Ok(Self { m, n, effectiveness: b, pinv, thrust_min_n, thrust_max_n, servo })
+        let b3 = DMatrix::from_fn(3, m, |r, c| b[r][c]);
+        let inv3 = (&b3 * b3.transpose())
+            .try_inverse()
+            .ok_or_else(|| ConfigError::new("airframe", "effectiveness matrix is singular"))?;
+        let pm3 = b3.transpose() * inv3;
+        let mut pinv3 = [[0.0; 3]; MAX_ACTUATORS];
+        for (r, row) in pinv3.iter_mut().enumerate().take(m) {
+            for (c, v) in row.iter_mut().enumerate() {
+                *v = pm3[(r, c)];
+            }
+        }
+        Ok(Self { m, n, effectiveness: b, pinv, pinv3, thrust_min_n, thrust_max_n, servo })
     }
 
     #[inline]
@@ -106,6 +125,17 @@ impl Mixer {
         for (j, uj) in u.iter_mut().enumerate().take(self.m) {
             let p = &self.pinv[j];
             *uj = p[0] * w[0] + p[1] * w[1] + p[2] * w[2] + p[3] * w[3];
+        }
+        u
+    }
+
+    /// B₃⁺·w₃ for w₃ = (F_z, τ_x, τ_y).
+    #[inline]
+    fn column3(&self, w: [f64; 3]) -> [f64; MAX_ACTUATORS] {
+        let mut u = [0.0; MAX_ACTUATORS];
+        for (j, uj) in u.iter_mut().enumerate().take(self.m) {
+            let p = &self.pinv3[j];
+            *uj = p[0] * w[0] + p[1] * w[1] + p[2] * w[2];
         }
         u
     }
@@ -140,9 +170,8 @@ impl Mixer {
 
     /// Allocate a request: collective thrust along body z (N) and body torques (N·m).
     pub fn allocate(&self, thrust_n: f64, torque_B: &Vec3) -> Allocation {
-        let a_t = self.column([1.0, 0.0, 0.0, 0.0]);
-        let u_rp = self.column([0.0, torque_B.x, torque_B.y, 0.0]);
-        let u_y = self.column([0.0, 0.0, 0.0, torque_B.z]);
+        let a_t = self.column3([1.0, 0.0, 0.0]);
+        let u_rp = self.column3([0.0, torque_B.x, torque_B.y]);
 
         // Stage 1: attitude, then collective.
         let mut s_rp = 1.0;
@@ -169,7 +198,9 @@ impl Mixer {
             u[j] = t * a_t[j] + s_rp * u_rp[j];
         }
 
-        // Stage 2: the largest yaw fraction that fits.
+        // Stage 2: the largest fraction of the missing yaw torque that fits.
+        let yaw_1: f64 = (0..self.m).map(|j| self.effectiveness[3][j] * u[j]).sum();
+        let u_y = self.column([0.0, 0.0, 0.0, torque_B.z - yaw_1]);
         let mut s_y: f64 = 1.0;
         for j in 0..self.m {
             let (bl, bh) = match self.servo {

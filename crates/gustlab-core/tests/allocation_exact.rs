@@ -90,7 +90,7 @@ fn canted_rotors_reproduce_unsaturated_requests() {
     // Every rotor is canted the same way, so the tangential thrust parts add up to a yaw torque
     // n·L·sin γ·T that the reaction torques (k_m/k_f·T = 0.016 m·T) must cancel: a yaw-neutral
     // hover exists only for tan γ < (k_m/k_f)/L ≈ 0.107, |γ| < 6.1°. Larger uniform cants make
-    // every thrust request saturated (the mixer then returns zero collective; see the report).
+    // every thrust request yaw-saturated (allocation_saturation.rs: the thrust stays, yaw gives).
     for n in [4usize, 6, 8] {
         for (tilt, cant) in [(0.0, -5.0), (0.0, 3.0), (20.0, 5.0), (-10.0, -2.0)] {
             check_geometry(n, tilt, cant, 200);

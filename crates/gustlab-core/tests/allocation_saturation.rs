@@ -114,7 +114,11 @@ fn thrust_above_the_maximum_is_clamped() {
             // torque appears. (The tricopter's servo rotor carries the reaction-torque balance, so
             // not every rotor can be at T_max.)
             let top = a.thrust_n[..n].iter().cloned().fold(f64::MIN, f64::max);
-            assert!((top - m.thrust_max_n).abs() < 1e-9, "n={n} tilt={tilt}: top {top}");
+            // (Tricopter: the servo's lateral actuator shares the stage-1 solution and the servo
+            // rotor's thrust is hypot(axial, lateral), so its top rotor ends within 1 % of T_max,
+            // measured 8.083 of 8.1 N at ψ = −20°.)
+            let tol = if n == 3 { 0.01 * m.thrust_max_n } else { 1e-9 };
+            assert!((top - m.thrust_max_n).abs() < tol, "n={n} tilt={tilt}: top {top}");
             if n != 3 {
                 let all = m.thrust_max_n * m.axis_z_sum;
                 assert!((w[0] - all).abs() < 1e-9 * all, "n={n} tilt={tilt}: {} vs {all}", w[0]);
@@ -128,6 +132,33 @@ fn thrust_above_the_maximum_is_clamped() {
                 let lim = 0.01 * 0.15 * m.thrust_max_n;
                 assert!(w[1].abs() < lim && w[2].abs() < lim, "n={n} tilt={tilt}: {w:?}");
             }
+        }
+    }
+}
+
+#[test]
+fn a_layout_that_cannot_hover_yaw_neutral_keeps_thrust_and_gives_up_yaw() {
+    // Uniform 15° cant: the tangential thrust parts add a yaw torque n·L·sin γ·T that the
+    // reaction torques (0.016 m·T) cannot cancel with positive thrusts. Regression: the mixer used
+    // to solve thrust with zero yaw built in and returned zero collective (the vehicle fell).
+    for n in [3usize, 4, 6] {
+        let mut cfg = common::bare_config(n, 0.0);
+        cfg.airframe.cant_deg = 15.0;
+        let m = VehicleModel::new(&cfg).unwrap();
+        let weight = m.airframe.mass_kg * 9.81;
+        let a = m.mixer.allocate(weight, &Vec3::new(0.05, -0.03, 0.0));
+        let w = delivered(&m, &a);
+        assert_in_bounds(&m, &a);
+        assert!(a.yaw_scale < 1.0, "n={n}: {a:?}");
+        assert!(w[3].abs() > 1e-3, "n={n}: yaw unexpectedly balanced: {w:?}");
+        if n == 3 {
+            // The servo clamps its lateral thrust, which also has a vertical part when canted;
+            // the thrust and roll/pitch stay within 1 % (measured).
+            assert!((w[0] - weight).abs() < 0.01 * weight, "n=3: thrust {} vs {weight}", w[0]);
+            assert!((w[1] - 0.05).abs() < 5e-3 && (w[2] + 0.03).abs() < 5e-3, "n=3: {w:?}");
+        } else {
+            assert!((w[0] - weight).abs() < EXACT * weight, "n={n}: thrust {} vs {weight}", w[0]);
+            assert!((w[1] - 0.05).abs() < EXACT && (w[2] + 0.03).abs() < EXACT, "n={n}: {w:?}");
         }
     }
 }
