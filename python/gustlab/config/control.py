@@ -27,7 +27,7 @@ def _gains(kp: float, ki: float, kd: float) -> PidGains:
 class CascadedPidConfig(Section):
     """Gains of the cascaded, dt-aware ``pid`` controller."""
 
-    position: PidGains = field(_gains(1.0, 0.05, 1.6), "Horizontal position error (m) → acceleration command "
+    position: PidGains = field(_gains(3.0, 1.0, 3.0), "Horizontal position error (m) → acceleration command "
                                "(m/s²), world frame", "(m/s²)/m")
     altitude: PidGains = field(_gains(4.0, 0.2, 3.0), "Altitude error (m) → vertical acceleration command (m/s²)",
                                "(m/s²)/m")
