@@ -27,17 +27,18 @@ fn dropped_from_20_m_with_rotors_off_crashes_and_freezes() {
     let t_crash = st.status_time_s;
     assert!(t_crash > 1.5 && t_crash < 3.5, "crashed at {t_crash} s");
     assert!(st.body.p_W.z == 0.0, "came to rest at z = {}", st.body.p_W.z);
-    // Frozen: the state does not change any more (time included, the clock stops with it).
+    // Frozen: the state does not change any more, but the clock runs on with the batch.
     let before = st.clone();
     b.step(2000);
     let after = &b.states()[0];
     assert_eq!(before.body, after.body);
-    assert_eq!(before.step_index, after.step_index);
-    // The telemetry after the crash repeats the frozen sample.
-    let (s_t, s_status) = (tr.col("t_s"), tr.col("status"));
+    assert_eq!(before.step_index + 2000, after.step_index);
+    // The telemetry after the crash repeats the frozen state at advancing times.
+    let (s_t, s_status, s_z) = (tr.col("t_s"), tr.col("status"), tr.col("z_m"));
     let first = (0..tr.samples).find(|&s| tr.at(0, s, s_status) == 1.0).unwrap();
-    for s in first..tr.samples {
-        assert_eq!(tr.at(0, s, s_t), tr.at(0, first, s_t));
+    for s in first + 1..tr.samples {
+        assert_eq!(tr.at(0, s, s_z), tr.at(0, first, s_z));
+        assert!(tr.at(0, s, s_t) > tr.at(0, s - 1, s_t));
     }
 }
 
