@@ -15,17 +15,30 @@ use gustlab_core::batch::Batch;
 use gustlab_core::config::{ControllerKind, Integrator, SimConfig};
 use scenario::Wind;
 
-/// CPU time used so far by all threads of this process, s (Linux `/proc/self/task/*/schedstat`;
-/// NaN elsewhere). Unlike wall time it does not count time other processes took from us.
-fn cpu_time_s() -> f64 {
-    let Ok(dir) = std::fs::read_dir("/proc/self/task") else { return f64::NAN };
-    let mut ns = 0u64;
-    for e in dir.flatten() {
-        if let Ok(s) = std::fs::read_to_string(e.path().join("schedstat")) {
-            ns += s.split_whitespace().next().and_then(|x| x.parse::<u64>().ok()).unwrap_or(0);
+/// CPU time used so far by each live thread of this process, ns, by thread id (Linux
+/// `/proc/self/task/*/schedstat`; empty elsewhere). Unlike wall time it does not count time other
+/// processes took from us.
+fn cpu_times_ns() -> std::collections::HashMap<String, u64> {
+    let mut out = std::collections::HashMap::new();
+    if let Ok(dir) = std::fs::read_dir("/proc/self/task") {
+        for e in dir.flatten() {
+            if let Ok(s) = std::fs::read_to_string(e.path().join("schedstat")) {
+                let ns = s.split_whitespace().next().and_then(|x| x.parse::<u64>().ok()).unwrap_or(0);
+                out.insert(e.file_name().to_string_lossy().into_owned(), ns);
+            }
         }
     }
-    ns as f64 * 1e-9
+    out
+}
+
+/// CPU seconds the threads alive at the end used since `before` (threads that ended meanwhile,
+/// e.g. an old batch's idle pool, are ignored). NaN if unavailable.
+fn cpu_since_s(before: &std::collections::HashMap<String, u64>) -> f64 {
+    let now = cpu_times_ns();
+    if now.is_empty() {
+        return f64::NAN;
+    }
+    now.iter().map(|(tid, ns)| ns - before.get(tid).copied().unwrap_or(0).min(*ns)).sum::<u64>() as f64 * 1e-9
 }
 
 /// (best wall-clock vehicle-steps/s, best CPU ns per vehicle-step) over `reps` runs of `steps`
@@ -35,9 +48,9 @@ fn rate(cfg: &SimConfig, n: usize, steps: u64, threads: usize, reps: usize) -> (
     b.step(steps.min(1000)); // warm-up (and leave the initial transient)
     let (mut best, mut best_cpu_ns) = (0.0_f64, f64::INFINITY);
     for _ in 0..reps {
-        let (t0, c0) = (Instant::now(), cpu_time_s());
+        let (t0, c0) = (Instant::now(), cpu_times_ns());
         b.step(steps);
-        let (s, c) = (t0.elapsed().as_secs_f64(), cpu_time_s() - c0);
+        let (s, c) = (t0.elapsed().as_secs_f64(), cpu_since_s(&c0));
         let work = (n as u64 * steps) as f64;
         best = best.max(work / s);
         best_cpu_ns = best_cpu_ns.min(c * 1e9 / work);

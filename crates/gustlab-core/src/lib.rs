@@ -25,6 +25,7 @@ pub mod batch;
 pub mod dynamics;
 pub mod integrate;
 pub mod model;
+pub mod rotor_set;
 pub mod state;
 pub mod telemetry;
 pub mod vehicle;

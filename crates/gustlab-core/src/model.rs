@@ -6,6 +6,7 @@ use crate::config::{ControllerKind, Fidelity, Integrator, SimConfig};
 use crate::control::ControlPlant;
 use crate::error::ConfigError;
 use crate::math::Vec3;
+use crate::rotor_set::RotorSet;
 use crate::wind::WindModel;
 
 /// Parameters shared by every vehicle of a batch. Read-only while stepping, except the control
@@ -14,6 +15,8 @@ use crate::wind::WindModel;
 pub struct VehicleModel {
     pub cfg: SimConfig,
     pub airframe: Airframe,
+    /// Per-rotor constants of the dynamics' inner loop (from `airframe` and `cfg.rotor`).
+    pub rotors: RotorSet,
     pub mixer: Mixer,
     pub wind: WindModel,
     pub plant: ControlPlant,
@@ -92,6 +95,7 @@ impl VehicleModel {
         };
         Ok(Self {
             cfg: cfg.clone(),
+            rotors: RotorSet::new(&airframe, &cfg.rotor),
             airframe,
             mixer,
             wind,

@@ -38,7 +38,7 @@ pub struct BodyState {
 
 impl BodyState {
     /// `self + h·d` for a derivative d.
-    #[inline]
+    #[inline(always)]
     pub fn add_scaled(&self, d: &BodyState, h: f64, n: usize) -> BodyState {
         let mut rotor_w = self.rotor_w;
         for k in 0..n {

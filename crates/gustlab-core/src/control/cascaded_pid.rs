@@ -102,7 +102,7 @@ fn leash_xy(e_a: f64, e_b: f64, prm: &mut PidParams, v_max: f64) -> (f64, f64) {
         return (e_a, e_b);
     }
     let e_max = g.kd * v_max / g.kp;
-    let n = e_a.hypot(e_b);
+    let n = if e_b == 0.0 { e_a.abs() } else { e_a.hypot(e_b) }; // hypot(x, 0) = |x| exactly
     if n > e_max && n.is_finite() {
         prm.gains.ki = 0.0;
         let s = e_max / n;
@@ -113,6 +113,7 @@ fn leash_xy(e_a: f64, e_b: f64, prm: &mut PidParams, v_max: f64) -> (f64, f64) {
 }
 
 /// Roll and pitch references, rad, from the position loop or the sticks.
+#[allow(clippy::too_many_arguments)]
 fn attitude_reference(
     cfg: &ControlConfig,
     plant: &ControlPlant,
@@ -121,6 +122,7 @@ fn attitude_reference(
     sp: &Setpoint,
     manual: &ManualInput,
     yaw: f64,
+    alpha: f64,
 ) -> (f64, f64) {
     let pc = &cfg.pid;
     let max_tilt = cfg.max_tilt_deg.to_radians();
@@ -129,8 +131,8 @@ fn attitude_reference(
         let a_lim = pc.max_horizontal_accel_mps2;
         let mut prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
         let e = leash_xy(sp.p_W.x - obs.p_W.x, sp.p_W.y - obs.p_W.y, &mut prm, pc.max_horizontal_speed_mps);
-        let a_x = st.position_x.update(&prm, e.0, Derivative::Rate(obs.v_W.x));
-        let a_y = st.position_y.update(&prm, e.1, Derivative::Rate(obs.v_W.y));
+        let a_x = st.position_x.update_with_alpha(&prm, alpha, e.0, Derivative::Rate(obs.v_W.x));
+        let a_y = st.position_y.update_with_alpha(&prm, alpha, e.1, Derivative::Rate(obs.v_W.y));
         let n = a_x.hypot(a_y);
         let s = if n > a_lim && n > 0.0 { a_lim / n } else { 1.0 };
         let (a_x, a_y) = (a_x * s, a_y * s);
@@ -167,14 +169,18 @@ pub fn control(
 
     let (roll, pitch, yaw) = obs.q_WB.euler_angles();
     let w = obs.w_B;
+    // Every loop shares dt and the derivative cut-off: one filter coefficient (one exp) per period.
+    let alpha = PidParams::symmetric(pc.rate, dt, 1.0, frac, fc).alpha();
+    let (sr, cr) = roll.sin_cos();
+    let (sp_, cp) = pitch.sin_cos();
 
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
         let hi = (t_max / m - g).max(0.0);
         let mut prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
         let e = leash_xy(sp.p_W.z - obs.p_W.z, 0.0, &mut prm, pc.max_vertical_speed_mps).0;
-        let a_z = st.altitude.update(&prm, e, Derivative::Rate(obs.v_W.z));
-        let c = (roll.cos() * pitch.cos()).max(0.5);
+        let a_z = st.altitude.update_with_alpha(&prm, alpha, e, Derivative::Rate(obs.v_W.z));
+        let c = (cr * cp).max(0.5);
         clamp(m * (g + a_z) / c, 0.0, t_max)
     } else {
         clamp(manual.thrust, 0.0, 1.0) * t_max
@@ -182,13 +188,11 @@ pub fn control(
 
     // Attitude → body-rate commands.
     let w_cmd = if cfg.keep_attitude {
-        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, obs, sp, manual, yaw);
+        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, obs, sp, manual, yaw, alpha);
         st.yaw_stick_rad = wrap_pi(st.yaw_stick_rad + clamp(manual.yaw_rate, -1.0, 1.0) * max_yaw_rate * dt);
         let yaw_sp = wrap_pi(sp.yaw_rad + st.yaw_stick_rad);
 
         // Measured Euler rates (for the D terms), cos θ kept away from 0.
-        let (sr, cr) = roll.sin_cos();
-        let (sp_, cp) = pitch.sin_cos();
         let cp_safe = if cp.abs() < 1e-3 { 1e-3_f64.copysign(cp) } else { cp };
         let roll_dot = w.x + (w.y * sr + w.z * cr) * sp_ / cp_safe;
         let pitch_dot = w.y * cr - w.z * sr;
@@ -196,9 +200,9 @@ pub fn control(
 
         let prm_att = PidParams::symmetric(pc.attitude, dt, max_rate, frac, fc);
         let prm_yaw = PidParams::symmetric(pc.yaw, dt, max_rate, frac, fc);
-        let rd = st.roll.update(&prm_att, wrap_pi(roll_ref - roll), Derivative::Rate(roll_dot));
-        let pd = st.pitch.update(&prm_att, wrap_pi(pitch_ref - pitch), Derivative::Rate(pitch_dot));
-        let yd = st.yaw.update(&prm_yaw, wrap_pi(yaw_sp - yaw), Derivative::Rate(yaw_dot));
+        let rd = st.roll.update_with_alpha(&prm_att, alpha, wrap_pi(roll_ref - roll), Derivative::Rate(roll_dot));
+        let pd = st.pitch.update_with_alpha(&prm_att, alpha, wrap_pi(pitch_ref - pitch), Derivative::Rate(pitch_dot));
+        let yd = st.yaw.update_with_alpha(&prm_yaw, alpha, wrap_pi(yaw_sp - yaw), Derivative::Rate(yaw_dot));
         Vec3::new(rd - sp_ * yd, cr * pd + sr * cp * yd, -sr * pd + cr * cp * yd)
     } else {
         Vec3::new(
@@ -214,9 +218,9 @@ pub fn control(
     let prm_rate = PidParams::symmetric(pc.rate, dt, a_lim, frac, fc);
     let prm_yaw_rate = PidParams::symmetric(pc.yaw_rate, dt, a_lim, frac, fc);
     let alpha = Vec3::new(
-        st.rate_x.update(&prm_rate, w_cmd.x - w.x, Derivative::Difference(w.x)),
-        st.rate_y.update(&prm_rate, w_cmd.y - w.y, Derivative::Difference(w.y)),
-        st.rate_z.update(&prm_yaw_rate, w_cmd.z - w.z, Derivative::Difference(w.z)),
+        st.rate_x.update_with_alpha(&prm_rate, alpha, w_cmd.x - w.x, Derivative::Difference(w.x)),
+        st.rate_y.update_with_alpha(&prm_rate, alpha, w_cmd.y - w.y, Derivative::Difference(w.y)),
+        st.rate_z.update_with_alpha(&prm_yaw_rate, alpha, w_cmd.z - w.z, Derivative::Difference(w.z)),
     );
     let j = plant.inertia_diag_kg_m2;
     let jw = j.component_mul(&w);

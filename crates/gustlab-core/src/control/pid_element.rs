@@ -122,8 +122,22 @@ impl PidState {
         self.update_terms(prm, error, derivative).out
     }
 
+    /// One update with the filter coefficient `alpha` = `prm.alpha()` computed by the caller
+    /// (the cascaded controller's loops share dt and cut-off, so it computes the exp once per
+    /// period instead of once per loop); returns the clamped output.
+    #[inline]
+    pub fn update_with_alpha(&mut self, prm: &PidParams, alpha: f64, error: f64, derivative: Derivative) -> f64 {
+        self.update_terms_with_alpha(prm, alpha, error, derivative).out
+    }
+
     /// One update; returns every term.
+    #[inline]
     pub fn update_terms(&mut self, prm: &PidParams, error: f64, derivative: Derivative) -> PidTerms {
+        self.update_terms_with_alpha(prm, prm.alpha(), error, derivative)
+    }
+
+    #[inline]
+    fn update_terms_with_alpha(&mut self, prm: &PidParams, alpha: f64, error: f64, derivative: Derivative) -> PidTerms {
         let g = &prm.gains;
         let dt_ok = prm.dt_s > 0.0 && prm.dt_s.is_finite();
         let dt = if dt_ok { prm.dt_s } else { 0.0 };
@@ -138,7 +152,7 @@ impl PidState {
                 r
             }
         };
-        self.rate_filtered += prm.alpha() * (raw_rate - self.rate_filtered);
+        self.rate_filtered += alpha * (raw_rate - self.rate_filtered);
 
         let p = g.kp * error;
         let d = -g.kd * self.rate_filtered;

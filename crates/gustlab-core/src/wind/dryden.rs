@@ -119,12 +119,11 @@ fn stationary_pair(rng: &mut Pcg64Mcg) -> [f64; 2] {
     [FRAC_1_SQRT_2 * n1, c * n1 + c * n2]
 }
 
-/// Exact step of the second-order filter over h = V dt / L (dimensionless, > 0).
+/// Exact step of the second-order filter over h = V dt / L (dimensionless, > 0), given
+/// e = e^{−h} and om = 1 − e^{−2h} (shared with the u filter when L_v = L_u).
 #[inline]
-fn step_pair(x: &mut [f64; 2], h: f64, rng: &mut Pcg64Mcg) {
-    let e = (-h).exp();
+fn step_pair(x: &mut [f64; 2], h: f64, e: f64, om: f64, rng: &mut Pcg64Mcg) {
     let e2 = e * e;
-    let om = -(-2.0 * h).exp_m1(); // 1 − e^{−2h}, accurate for small h
     let q11 = 0.5 * om;
     let q12 = 0.25 * om - 0.5 * e2 * h;
     let q22 = 0.25 * om - 0.5 * e2 * h * (1.0 + h);
@@ -136,6 +135,12 @@ fn step_pair(x: &mut [f64; 2], h: f64, rng: &mut Pcg64Mcg) {
     let x2 = e * (h * x[0] + x[1]);
     x[0] = x1 + l11 * n1;
     x[1] = x2 + l21 * n1 + l22 * n2;
+}
+
+/// (e^{−h}, 1 − e^{−2h}), the latter accurate for small h.
+#[inline]
+fn decay(h: f64) -> (f64, f64) {
+    ((-h).exp(), -(-2.0 * h).exp_m1())
 }
 
 /// Output of the second-order filter for unit σ.
@@ -151,9 +156,11 @@ impl DrydenWind {
         #[allow(clippy::manual_clamp)]
         let h_ft = (h_m / FT_M).max(H_MIN_FT).min(H_MAX_FT);
         let k = 0.177 + 0.000823 * h_ft;
-        let L_u_m = h_ft / k.powf(1.2) * FT_M;
+        // One pow per call (this runs every step): k^1.2 = k·√(k^0.4), to within 2 ulp.
+        let k_04 = k.powf(0.4);
+        let L_u_m = h_ft / (k * k_04.sqrt()) * FT_M;
         let sigma_w = 0.1 * self.wind_speed_20ft_mps;
-        let sigma_u = sigma_w / k.powf(0.4);
+        let sigma_u = sigma_w / k_04;
         DrydenScales {
             L_u_m,
             L_v_m: L_u_m,
@@ -185,11 +192,16 @@ impl DrydenWind {
         if dt_s > 0.0 && dt_s.is_finite() {
             let V = v_rel_W.norm().max(self.min_airspeed_mps); // NaN → min airspeed
             let h_u = V * dt_s / sc.L_u_m;
-            let phi = (-h_u).exp();
-            let g = (-(-2.0 * h_u).exp_m1()).sqrt(); // √(1 − φ²)
+            let (phi, om_u) = decay(h_u);
+            let g = om_u.sqrt(); // √(1 − φ²)
             s.x_u = phi * s.x_u + g * normal(rng);
-            step_pair(&mut s.x_v, V * dt_s / sc.L_v_m, rng);
-            step_pair(&mut s.x_w, V * dt_s / sc.L_w_m, rng);
+            // L_v = L_u: the v filter has the same h, so it reuses e^{−h} and 1 − e^{−2h}.
+            let h_v = V * dt_s / sc.L_v_m;
+            let (e_v, om_v) = if h_v == h_u { (phi, om_u) } else { decay(h_v) };
+            step_pair(&mut s.x_v, h_v, e_v, om_v, rng);
+            let h_w = V * dt_s / sc.L_w_m;
+            let (e_w, om_w) = decay(h_w);
+            step_pair(&mut s.x_w, h_w, e_w, om_w, rng);
         }
         out
     }
