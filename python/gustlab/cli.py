@@ -5,6 +5,7 @@
     gustlab fly --config my.toml --set airframe.rotors=6 --set airframe.tilt_deg=20 --csv
     gustlab validate my.toml              check a scenario file without running it
     gustlab bench                         engine throughput (release build), written to benchmarks/results/
+    gustlab report runs/rotors            box plots, tests and findings of a study's results (report.html/.md)
 
 Exit codes: 0 success, 2 bad input (config, option), 1 any other failure.
 """
@@ -65,6 +66,15 @@ def _build_parser() -> argparse.ArgumentParser:
                                        "benchmarks/results/bench.md and .json.")
     bench.add_argument("--out", metavar="DIR", default="benchmarks/results", help="where to write results")
     bench.add_argument("--quick", action="store_true", help="shorter runs (smoke test)")
+
+    rep = sub.add_parser("report", help="figures, statistics and findings of a study's results",
+                         description="Read DIR/study.json and DIR/results.parquet (the output of 'gustlab study') "
+                                     "and write DIR/figures/*.png|svg, DIR/report.md, DIR/report.html and "
+                                     "DIR/report.json: box plots per measure and axis, Kruskal–Wallis and "
+                                     "pairwise Mann–Whitney tests (Holm), effect sizes, bootstrap CIs of medians.")
+    rep.add_argument("dir", metavar="DIR", help="output folder of 'gustlab study FILE --out DIR'")
+    rep.add_argument("--statistic", metavar="NAME",
+                     help="per-run statistic to compare (default: study.json's, else mean), e.g. median or p95")
     return p
 
 
@@ -145,7 +155,46 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench}
+def _cmd_report(args: argparse.Namespace) -> int:
+    from .report import ReportInputError, build_report
+
+    folder = Path(args.dir)
+    if not folder.is_dir():
+        print(f"gustlab: error: {folder}: no such folder (expected the output folder of "
+              f"'gustlab study FILE --out DIR')", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        info = build_report(folder, statistic=args.statistic)
+    except ReportInputError as err:
+        print(f"gustlab: error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(f"wrote {info['report_html']} and {info['report_md']} "
+          f"({len(info['figures'])} figures in {folder / 'figures'}, numbers in {info['report_json']})")
+    for line in _headline_findings(info):
+        print(line)
+    return EXIT_OK
+
+
+def _headline_findings(info: dict) -> list[str]:
+    """One line per measure: per compared axis, how many of its panels show a significant effect."""
+    lines = []
+    for m in info["measures"]:
+        fams = [a for a in info["analyses"] if a["measure"] == m]
+        parts = []
+        for axis in dict.fromkeys(a["axis"] for a in fams):
+            sub = [a for a in fams if a["axis"] == axis]
+            sig = [a for a in sub if a["kruskal_wallis"]["significant"]]
+            if len(sub) == 1:
+                parts.append(sub[0]["finding"])
+            else:
+                where = ", ".join(f"{a['panel_axis']} = {a['panel']}" for a in sig)
+                parts.append(f"{axis}: significant in {len(sig)} of {len(sub)} panels" + (f" ({where})" if sig else ""))
+        lines.append(f"{m}: " + "; ".join(parts))
+    return lines
+
+
+COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench,
+            "report": _cmd_report}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -89,11 +89,11 @@ def build_report(out_dir: str | Path, *, statistic: str | None = None) -> dict[s
 
     study = data.meta.get("study") if isinstance(data.meta.get("study"), dict) else {}
     title = str(study.get("name") or study.get("title") or folder.name)
-    ctx = {"title": title, "header": _header(data), "notes": notes, "analyses": analyses, "figures": figures}
+    phrase = {m.column: statistic_phrase(data.statistic, m.symbol, data.window_s) for m in data.measures}
+    ctx = {"title": title, "header": _header(data), "notes": notes, "analyses": analyses, "figures": figures,
+           "phrase": phrase}
     numbers = {
-        "title": title, "folder": str(folder), "statistic": data.statistic,
-        "statistic_phrase": {m.column: statistic_phrase(data.statistic, m.symbol, data.window_s)
-                             for m in data.measures},
+        "title": title, "folder": str(folder), "statistic": data.statistic, "statistic_phrase": phrase,
         "alpha": stats.ALPHA, "confidence": stats.CONFIDENCE,
         "bootstrap": {"method": "percentile", "resamples": stats.BOOTSTRAP_RESAMPLES, "seed": stats.BOOTSTRAP_SEED},
         "measures": [m.column for m in data.measures],

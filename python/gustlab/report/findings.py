@@ -87,6 +87,11 @@ def _trend(a: Analysis, tested: list[Group]) -> str:
 
 def finding(a: Analysis) -> str:
     """The sentence for one family (see the module docstring for the template)."""
+    text = _sentence(a)
+    return text[:1].upper() + text[1:]
+
+
+def _sentence(a: Analysis) -> str:
     kw = a.kruskal
     sym = a.measure.symbol
     tested = [g for g in a.groups if g.n >= stats.MIN_TEST_N]

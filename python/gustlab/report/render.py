@@ -27,7 +27,9 @@ METHODS = (
     f"α = {stats.ALPHA}. Medians with {int(stats.CONFIDENCE * 100)} % percentile-bootstrap confidence intervals "
     f"({stats.BOOTSTRAP_RESAMPLES} resamples, fixed seed {stats.BOOTSTRAP_SEED}; no CI below {stats.MIN_CI_N} runs). "
     f"Groups with fewer than {stats.MIN_TEST_N} runs are not tested; a family whose values are all identical "
-    f"is reported as \"no variation\". Box plots: Tukey whiskers (1.5·IQR), outliers drawn."
+    f"is reported as \"no variation\". Box plots: Tukey whiskers (1.5·IQR), outliers drawn. "
+    f"There is no correction across families: among many findings, about one in twenty is expected to be "
+    f"\"significant\" at α = {stats.ALPHA} by chance when nothing matters."
 )
 
 
@@ -95,6 +97,7 @@ def render_markdown(ctx: dict[str, Any]) -> str:
         fam = [a for a in ctx["analyses"] if a.measure.column == fig["measure"] and a.axis.name == fig["axis"]]
         out += [f"## {fam[0].measure.symbol} ({fam[0].measure.what}) by {fig['axis']}"
                 + (f", per {fig['panel_axis']}" if fig["panel_axis"] else ""), ""]
+        out += [f"Each value: the {ctx['phrase'][fig['measure']]}.", ""]
         out += [f"![{fig['name']}]({fig['png_rel']})", "", f"[SVG]({fig['svg_rel']})", ""]
         for a in fam:
             out += [f"### {_title(a)}", "", a.finding, ""]
@@ -143,7 +146,7 @@ def render_html(ctx: dict[str, Any]) -> str:
         title = f"{fam[0].measure.symbol} ({fam[0].measure.what}) by {fig['axis']}" + \
             (f", per {fig['panel_axis']}" if fig["panel_axis"] else "")
         data = base64.b64encode(Path(fig["png"]).read_bytes()).decode("ascii")
-        parts += [f"<h2>{_h(title)}</h2>",
+        parts += [f"<h2>{_h(title)}</h2>", f"<p>Each value: the {_h(ctx['phrase'][fig['measure']])}.</p>",
                   f'<figure><img alt="{_h(fig["name"])}" src="data:image/png;base64,{data}"></figure>']
         for a in fam:
             head = [h.format(axis=a.axis.name, unit=a.measure.unit) for h in GROUP_HEAD]

@@ -234,10 +234,10 @@ def median_ci(values: Sequence[float], confidence: float = CONFIDENCE, n_resampl
     if x.size == 0:
         return MedianCI(0, nan, nan, nan, "empty")
     med = float(np.median(x))
-    if np.all(x == x[0]):
-        return MedianCI(x.size, med, med, med, "no variation")
     if x.size < MIN_CI_N:
         return MedianCI(x.size, med, nan, nan, "too few runs")
+    if np.all(x == x[0]):
+        return MedianCI(x.size, med, med, med, "no variation")
     res = sps.bootstrap((x,), np.median, confidence_level=confidence, n_resamples=n_resamples,
                         method="percentile", vectorized=True, **{_SEED_KW: np.random.default_rng(seed)})
     ci = res.confidence_interval
