@@ -223,3 +223,21 @@ def test_cli_report_bad_input_exits_2_with_a_clear_message(tmp_path):
     pq.write_table(pq.read_table(folder / "results.parquet").drop_columns(["crashed"]), folder / "results.parquet")
     out = _cli(str(folder))
     assert out.returncode == 2 and 'missing column "crashed"' in out.stderr and "Traceback" not in out.stderr
+
+
+def test_thesis_fig19_shape_rotor_count_matters_only_while_mass_grows(tmp_path):
+    """Thesis §7.3: with the mass growing with n, δ_att falls with the rotor count; at a constant
+    500 g it does not (the report must say so per panel, like Fig. 19 left/right)."""
+    def deltas(labels, rng):
+        kg = 0.1 * labels["rotors"] if labels["mass"] == "grows with n" else 0.5
+        return {"delta_att_rad_s": rng.lognormal(np.log(0.15 / kg), 0.1), "delta_alt_m": rng.uniform(),
+                "delta_pos_m": rng.uniform()}
+
+    folder = write_study(tmp_path / "fig19", {"rotors": ROTORS, "mass": ["grows with n", "500 g"]}, runs_per_cell=8,
+                         deltas=deltas, study={"measures": ["delta_att_rad_s"]})
+    info = build_report(folder)
+    grows = _finding(info, "delta_att_rad_s", "rotors", "grows with n")
+    const = _finding(info, "delta_att_rad_s", "rotors", "500 g")
+    assert grows.startswith("At mass = grows with n, rotor count has a significant effect on δ_att")
+    assert const.startswith("At mass = 500 g, rotor count has no significant effect on δ_att (Kruskal–Wallis H = ")
+    assert {f["name"] for f in info["figures"]} == {"delta_att_rad_s__rotors__by_mass", "delta_att_rad_s__mass__by_rotors"}
