@@ -71,7 +71,7 @@ def test_holm_hand_example():
 
 
 def test_holm_matches_statsmodels():
-    multitest = pytest.importorskip("statsmodels.stats.multitest")
+    from statsmodels.stats import multitest  # installed by the test extra; an independent Holm reference
     rng = np.random.default_rng(3)
     for m in (1, 2, 5, 15, 40):
         p = rng.uniform(0, 0.2, m) ** 2
