@@ -5,8 +5,9 @@
     gustlab fly --config my.toml --set airframe.rotors=6 --set airframe.tilt_deg=20 --csv
     gustlab validate my.toml              check a scenario file without running it
     gustlab bench                         engine throughput (release build), written to benchmarks/results/
+    gustlab study studies/thesis-tilt.toml --out runs/tilt     sweep × seeds → results.parquet (resumable)
 
-Exit codes: 0 success, 2 bad input (config, option), 1 any other failure.
+Exit codes: 0 success, 2 bad input (config, option), 1 any other failure, 130 interrupted.
 """
 
 from __future__ import annotations
@@ -65,7 +66,64 @@ def _build_parser() -> argparse.ArgumentParser:
                                        "benchmarks/results/bench.md and .json.")
     bench.add_argument("--out", metavar="DIR", default="benchmarks/results", help="where to write results")
     bench.add_argument("--quick", action="store_true", help="shorter runs (smoke test)")
+
+    study = sub.add_parser("study", help="run a study (sweep axes × seeds) into a results table",
+                           formatter_class=argparse.RawDescriptionHelpFormatter,
+                           description="Run every cell × seed of a study TOML file as batches in the engine and "
+                                       "write DIR/results.parquet (one row per run) and DIR/study.json. Every "
+                                       "chunk is saved as it completes (DIR/parts/); running the same command "
+                                       "again after Ctrl-C or a crash resumes without repeating a run.",
+                           epilog="Study files: see studies/*.toml and gustlab.study.spec.")
+    study.add_argument("file", metavar="FILE", help="study TOML file")
+    study.add_argument("--out", metavar="DIR", required=True, help="output folder (created; resumed if it holds "
+                                                                   "this study)")
+    study.add_argument("--workers", type=int, metavar="K", help="engine threads per batch (0 = all cores; "
+                                                                "default 0 locally, 1 per Dask task)")
+    study.add_argument("--scheduler", metavar="ADDRESS", help="run on a Dask cluster, e.g. tcp://10.0.0.5:8786")
+    study.add_argument("--no-report", action="store_true", help="do not build the report afterwards")
+    study.add_argument("--no-progress", action="store_true", help="no progress bar")
+    study.add_argument("--dry-run", action="store_true", help="validate every cell and print the plan; run nothing")
     return p
+
+
+def _cmd_study(args: argparse.Namespace) -> int:
+    from .study import load_study, plan_chunks, run_study
+
+    if args.workers is not None and args.workers < 0:
+        raise ConfigError("--workers", args.workers, "an integer ≥ 0 (0 = all cores)")
+    t0 = time.perf_counter()
+    study = load_study(args.file)
+    validate_s = time.perf_counter() - t0
+    s = study.settings
+    axes = "; ".join(f"{a.name} ({len(a.labels)})" for a in study.axes) or "no axes"
+    print(f"{s.name}: {len(study.cells)} cell(s) [{axes}] × {s.seeds} seed(s) = {study.n_runs} runs of "
+          f"{s.duration_s:g} s (window {study.window_s[0]:g}–{study.window_s[1]:g} s, {s.protocol} protocol); "
+          f"{len(plan_chunks(study))} batch(es); validated in {validate_s:.2f} s")
+    if args.dry_run:
+        return EXIT_OK
+    try:
+        outcome = run_study(study, args.out, workers=args.workers, scheduler=args.scheduler,
+                            progress=not args.no_progress, validate_s=validate_s, study_file=str(Path(args.file)))
+    except KeyboardInterrupt:
+        from .study import StudyStore
+
+        meta = StudyStore(args.out).read_meta() or {}
+        print(f"gustlab: interrupted; {meta.get('runs_done', 0)} of {study.n_runs} runs kept in {args.out}/parts. "
+              f"Run the same command again to resume.", file=sys.stderr)
+        return 130
+    t = outcome.timings
+    print(f"{outcome.runs_total} runs ({outcome.runs_run} run now, {outcome.runs_total - outcome.runs_run} already "
+          f"on disk), {outcome.crashed} crashed; simulation {t['simulate_s']:.2f} s, total {t['total_s']:.2f} s")
+    out = Path(args.out)
+    print(f"wrote {out / 'results.parquet'} and {out / 'study.json'}")
+    if not args.no_report:
+        try:
+            from .report import build_report
+        except ModuleNotFoundError:
+            print("report not available")
+        else:
+            build_report(out)
+    return EXIT_OK
 
 
 def _cmd_presets(_: argparse.Namespace) -> int:
@@ -145,7 +203,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench}
+COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench, "study": _cmd_study}
 
 
 def main(argv: Sequence[str] | None = None) -> int:
