@@ -113,7 +113,7 @@ def _cmd_study(args: argparse.Namespace) -> int:
         return 130
     t = outcome.timings
     print(f"{outcome.runs_total} runs ({outcome.runs_run} run now, {outcome.runs_total - outcome.runs_run} already "
-          f"on disk), {outcome.crashed} crashed; simulation {t['simulate_s']:.2f} s, total {t['total_s']:.2f} s")
+          f"on disk), {outcome.crashed} crashed; simulation {t['this_session_simulation_s']:.2f} s, total {t['this_session_total_s']:.2f} s")
     out = Path(args.out)
     print(f"wrote {out / 'results.parquet'} and {out / 'study.json'}")
     if not args.no_report:

@@ -21,18 +21,12 @@ from ..config import Scenario, load_preset, load_scenario
 from ..config.loading import read_toml_file, scenario_from_dict
 from ..config.overrides import _set, parse_key
 from ..errors import ConfigError, Problem, format_value
-from ..results import MEASURES
-from ..stats import STAT_NAMES
 from .spec import Axis, StudyFile, StudySettings
 
 #: Config paths the study itself sets (from its protocol and window); an axis may not sweep them.
 PROTOCOL_PATHS = ("run", "run.duration_s", "run.measure_start_s", "run.seed",
                   "initial", "initial.position_m", "initial.rotors_at_hover")
 
-#: Columns of results.parquet that are not axes (an axis may not take one of these names).
-FIXED_COLUMNS = ("cell", "seed", "run_index", "status", "crashed", "crash_time_s",
-                 "energy_j", "mean_power_w", "hover_power_w", "mass_kg")
-MEASURE_COLUMNS = tuple(f"{m}_{s}" for m in MEASURES for s in STAT_NAMES)
 
 _MAX_PROBLEMS = 20
 
@@ -112,7 +106,7 @@ class Study:
             "window_s": list(self.window_s),
             "base": self.base.to_dict(),
             "axes": [a.to_dict() for a in self.axes],
-            "cells": [{"cell": c.index, "labels": c.labels, "settings": c.settings} for c in self.cells],
+            "cells": [{"cell": c.index, "labels": c.labels, "overrides": c.settings} for c in self.cells],
         }
 
 
@@ -233,10 +227,7 @@ def _resolve_axes(axes: tuple[Axis, ...], base: Scenario) -> tuple[ResolvedAxis,
             dup = sorted({format_value(v) for v in labels if labels.count(v) > 1})
             problems.append(Problem(f"axis[{i}].{ax.members[0][2]}", list(labels_raw), "distinct values (they label "
                                     "the rows)", f"repeated: {', '.join(dup)}"))
-        if name in FIXED_COLUMNS or name in MEASURE_COLUMNS:
-            problems.append(Problem(tname, name, "a name that is not a results column: " + ", ".join(FIXED_COLUMNS),
-                                    "clashes with a results column; set name = \"...\""))
-        elif name in seen_names:
+        if name in seen_names:
             problems.append(Problem(tname, name, "a name no other axis has",
                                     f"same name as axis[{seen_names[name]}]; set name = \"...\""))
         seen_names[name] = i

@@ -14,11 +14,11 @@ from typing import Any
 
 import numpy as np
 
+from ..results import MEASURES
 from ..stats import STAT_NAMES
 from .cells import Study
 
 _ARROW_TYPES = {"bool": "bool_", "int": "int64", "float": "float64", "string": "string"}
-STATUS_TEXT = {0: "ok", 1: "crashed", 2: "diverged"}
 
 
 @dataclass(frozen=True)
@@ -39,16 +39,21 @@ def plan_chunks(study: Study) -> list[Chunk]:
     return [Chunk(c.index, a, min(size, seeds - a)) for c in study.cells for a in range(0, seeds, size)]
 
 
+def axis_column(name: str) -> str:
+    """Column of an axis in results.parquet: ``axis.<name>`` (docs/results-contract.md)."""
+    return f"axis.{name}"
+
+
 def results_schema(study: Study) -> "pyarrow.Schema":  # noqa: F821
     """Column names and types of results.parquet (and of every part)."""
     import pyarrow as pa
 
     fields = [pa.field("cell", pa.int64())]
-    fields += [pa.field(a.name, getattr(pa, _ARROW_TYPES[a.label_type])()) for a in study.axes]
+    fields += [pa.field(axis_column(a.name), getattr(pa, _ARROW_TYPES[a.label_type])()) for a in study.axes]
     fields += [pa.field("seed", pa.int64()), pa.field("run_index", pa.int64()),
-               pa.field("status", pa.string()), pa.field("crashed", pa.bool_()),
+               pa.field("status", pa.uint8()), pa.field("crashed", pa.bool_()),
                pa.field("crash_time_s", pa.float64())]
-    fields += [pa.field(f"{m}_{s}", pa.float64()) for m in study.settings.measures for s in STAT_NAMES]
+    fields += [pa.field(f"{m}_{s}", pa.float64()) for m in MEASURES for s in STAT_NAMES]
     fields += [pa.field(c, pa.float64()) for c in ("energy_j", "mean_power_w", "hover_power_w", "mass_kg")]
     return pa.schema(fields)
 
@@ -67,7 +72,6 @@ def chunk_task(study: Study, chunk: Chunk, threads: int) -> dict[str, Any]:
         "seed": study.settings.seed,
         "start": chunk.start,
         "count": chunk.count,
-        "measures": list(study.settings.measures),
         "threads": threads,
     }
 
@@ -95,13 +99,13 @@ def run_chunk(task: dict[str, Any]) -> tuple["pyarrow.Table", float]:  # noqa: F
     status = per["status"]
     cols: dict[str, Any] = {"cell": pa.array(np.full(n, task["cell"], np.int64))}
     for name, kind in task["label_types"].items():
-        cols[name] = pa.array([task["labels"][name]] * n, type=getattr(pa, _ARROW_TYPES[kind])())
+        cols[axis_column(name)] = pa.array([task["labels"][name]] * n, type=getattr(pa, _ARROW_TYPES[kind])())
     cols["seed"] = pa.array(np.full(n, task["seed"], np.int64))
     cols["run_index"] = pa.array(per["run_index"].astype(np.int64))
-    cols["status"] = pa.array([STATUS_TEXT.get(int(s), f"status-{int(s)}") for s in status], type=pa.string())
+    cols["status"] = pa.array(status.astype(np.uint8), type=pa.uint8())  # 0 ok, 1 crashed, 2 diverged
     cols["crashed"] = pa.array(per["crashed"].astype(bool))
     cols["crash_time_s"] = pa.array(np.where(status != 0, np.asarray(state["status_time_s"], float), np.nan))
-    for m in task["measures"]:
+    for m in MEASURES:
         for s in STAT_NAMES:
             cols[f"{m}_{s}"] = pa.array(np.asarray(per[f"{m}_{s}"], np.float64))
     energy = np.asarray(per["energy_j"], np.float64)

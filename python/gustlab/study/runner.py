@@ -79,6 +79,7 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
     session: dict[str, Any] = {"started_at": started, "executor": executor, "runs_on_disk": sum(
         c.count for c in chunks if c.name in done), "runs_to_run": sum(c.count for c in todo)}
     schema = results_schema(study)
+    resolved = study.to_dict()
     meta: dict[str, Any] = {
         "format": FORMAT,
         "name": study.settings.name,
@@ -88,21 +89,25 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
         "gustlab_version": __version__,
         "git_revision": rev,
         "git_dirty": dirty,
-        "fingerprint": study.fingerprint,
-        "fingerprint_inputs": study.fingerprint_inputs(),
+        "created_utc": old.get("created_utc", started),
+        "study": {k: v for k, v in resolved.items() if k != "cells"},
+        "axes": resolved["axes"],
+        "cells": resolved["cells"],
+        "seeds_per_cell": study.settings.seeds,
+        "seed": study.settings.seed,
+        "protocol": study.settings.protocol,
+        "window_s": list(study.window_s),
+        "duration_s": study.settings.duration_s,
+        "statistic": study.settings.statistic,
+        "measures": list(study.settings.measures),
         "status": "running",
         "runs_total": study.n_runs,
         "runs_done": session["runs_on_disk"],
-        "n_cells": len(study.cells),
-        "seeds": study.settings.seeds,
-        "statistic": study.settings.statistic,
-        "measures": list(study.settings.measures),
-        "window_s": list(study.window_s),
-        "duration_s": study.settings.duration_s,
+        "fingerprint": study.fingerprint,
+        "fingerprint_inputs": study.fingerprint_inputs(),
         "columns": [{"name": f.name, "type": str(f.type)} for f in schema],
-        "axes": [a.to_dict() for a in study.axes],
-        "resolved": study.to_dict(),
         "results": "results.parquet",
+        "timings": old.get("timings", {}),
         "sessions": sessions + [session],
     }
     store.write_meta(meta)
@@ -151,15 +156,19 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
     steps = sum(c.count for c in todo) * round(study.settings.duration_s / study.base.simulation.dt_s)
     total = time.perf_counter() - t_start + validate_s
     timings = {
+        # simulation_s, total_s: cumulative over every session that contributed rows (a resumed
+        # study sums its sessions); this_session_*: this invocation only.
+        "simulation_s": sim_s + sum(float(x.get("simulate_s", 0.0)) for x in sessions),
+        "total_s": total + sum(float(x.get("total_s", x.get("run_wall_s", 0.0))) for x in sessions),
+        "this_session_simulation_s": sim_s,
+        "this_session_total_s": total,
         "validate_s": validate_s,
-        "simulate_s": sim_s,
         "run_wall_s": run_wall,
         "concat_s": concat_s,
-        "total_s": total,
-        "runs_per_s": runs_run / run_wall if run_wall > 0 else float("nan"),
-        "vehicle_steps_per_s": steps / sim_s if sim_s > 0 else float("nan"),
+        "runs_per_s": runs_run / run_wall if run_wall > 0 else None,
+        "vehicle_steps_per_s": steps / sim_s if sim_s > 0 else None,
     }
-    session.update(finished_at=_now(), status="complete", timings=timings)
+    session.update(finished_at=_now(), status="complete", total_s=total)
     meta.update(status="complete", runs_done=study.n_runs, crashed=sum(per_cell.values()),
                 crashed_by_cell={str(k): v for k, v in per_cell.items()}, timings=timings,
                 finished_at=session["finished_at"])
