@@ -12,6 +12,7 @@ import itertools
 import json
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -288,7 +289,11 @@ def _build_cells(s: StudySettings, base: Scenario, axes: tuple[ResolvedAxis, ...
             _core.validate_config_json(sc.to_core_json())
         except _core.CoreConfigError as err:
             fld, msg = err.args if len(err.args) == 2 else ("config", str(err))
-            problems.append(_attribute(Problem(str(fld), None, "a configuration the engine can build",
+            value: Any = "…"
+            m = re.match(r"got (.+?); (.*)", str(msg), re.S)
+            if m:  # the engine's messages read "got <value>; <reason>"
+                value, msg = m.group(1), m.group(2)
+            problems.append(_attribute(Problem(str(fld), value, "a configuration the engine can build",
                                                f"rejected by the engine: {msg}"), where, index, cell_text))
             continue
         problems.extend(_window_problems(sc, s, index, cell_text))
