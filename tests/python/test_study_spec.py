@@ -151,7 +151,8 @@ def test_engine_rejection_is_reported_before_any_run():
     assert "arm_mass_kg=20.0" in err.field
 
 
-@pytest.mark.parametrize("path", ["run.duration_s", "run.seed", "initial.position_m", "initial"])
+@pytest.mark.parametrize("path", ["run.duration_s", "run.seed", "initial.position_m", "initial.position_m[2]",
+                                  "initial", "run"])
 def test_paths_the_study_sets_itself_cannot_be_swept(path):
     err = _error([{"path": path, "values": [1]}])
     assert err.field == "axis[0].path" and "set by the study" in str(err)

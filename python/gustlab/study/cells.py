@@ -199,7 +199,7 @@ def _resolve_axes(axes: tuple[Axis, ...], base: Scenario) -> tuple[ResolvedAxis,
                 problems.append(Problem(tpath, path, err.allowed, err.problems[0].reason))
                 continue
             norm = _norm_path(key)
-            if norm in PROTOCOL_PATHS or any(norm.startswith(p + ".") for p in PROTOCOL_PATHS):
+            if norm in PROTOCOL_PATHS or any(norm.startswith(p + "[") for p in PROTOCOL_PATHS):
                 problems.append(Problem(tpath, path, "a config path the study does not set itself",
                                         "set by the study (protocol, settle_s, measure_s, seed)"))
                 continue
