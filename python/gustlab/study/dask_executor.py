@@ -30,9 +30,10 @@ def run_dask(tasks: list[tuple[Chunk, dict[str, Any]]], address: str, key_prefix
         for chunk, task in tasks:
             fut = client.submit(run_chunk, task, key=f"{key_prefix}-{chunk.name}", pure=False, retries=1)
             futures[fut] = chunk
-        for fut in as_completed(list(futures)):
-            table, wall = fut.result()
-            yield futures[fut], table, wall
+        with client.as_current():  # as_completed looks up the current client
+            for fut in as_completed(list(futures)):
+                table, wall = fut.result()
+                yield futures[fut], table, wall
     finally:
         pending = [f for f in futures if not f.done()]
         if pending:
