@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import dask
 import pyarrow.parquet as pq
 import pytest
 from distributed import Client, LocalCluster
@@ -75,6 +76,6 @@ def test_dask_resumes_a_local_partial_run(cluster, tmp_path):
 
 def test_unreachable_scheduler_is_a_clear_error(tmp_path):
     study = load_study(write_study(tmp_path, seeds=1))
-    with pytest.raises(ConfigError) as info:
+    with dask.config.set({"distributed.comm.timeouts.connect": "2s"}), pytest.raises(ConfigError) as info:
         run_study(study, tmp_path / "o", scheduler="tcp://127.0.0.1:1", progress=False)
     assert info.value.field == "--scheduler" and "cannot connect" in str(info.value)

@@ -21,7 +21,7 @@ def run_dask(tasks: list[tuple[Chunk, dict[str, Any]]], address: str, key_prefix
         raise ConfigError("--scheduler", address, "an installed dask[distributed]", reason="distributed not installed") \
             from None
     try:
-        client = Client(address, set_as_default=False, timeout="20s")
+        client = Client(address, set_as_default=False)  # connect timeout: distributed.comm.timeouts.connect
     except (OSError, TimeoutError, ValueError) as err:
         raise ConfigError("--scheduler", address, "the address of a running Dask scheduler (tcp://host:port)",
                           reason=f"cannot connect: {err}") from None
