@@ -122,7 +122,11 @@ def _cmd_study(args: argparse.Namespace) -> int:
         except ModuleNotFoundError:
             print("report not available")
         else:
-            build_report(out)
+            try:
+                build_report(out)
+            except (GustlabError, OSError, ValueError) as err:  # the results are complete either way
+                print(f"gustlab: report failed: {err} (results are complete in {out})", file=sys.stderr)
+                return EXIT_FAILURE
     return EXIT_OK
 
 
