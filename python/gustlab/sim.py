@@ -224,7 +224,7 @@ class Simulator:
         if isinstance(hz, bool) or not isinstance(hz, (int, float)) or not np.isfinite(hz) or hz <= 0:
             raise ConfigError("telemetry_hz", hz, "a finite number > 0")
         per = 1.0 / (hz * self.dt_s)
-        if abs(per - round(per)) > 1e-6 or round(per) < 1:
+        if not np.isfinite(per) or abs(per - round(per)) > 1e-6 or round(per) < 1:
             raise ConfigError("telemetry_hz", hz, f"a rate that divides the physics rate {1 / self.dt_s:g} Hz")
         per = int(round(per))
         if total % per:

@@ -18,3 +18,5 @@ settings.load_profile("gustlab")
 
 def pytest_configure(config):
     config.addinivalue_line("filterwarnings", "error")
+    # hypothesis imports libcst to print a failure; libcst trips this third-party deprecation
+    config.addinivalue_line("filterwarnings", "ignore:mypy_extensions.TypedDict is deprecated:DeprecationWarning")

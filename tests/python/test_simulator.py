@@ -127,6 +127,7 @@ def test_user_controller_with_wrong_shape_is_a_clear_error():
         (lambda s: s.run(-1.0), "seconds"),
         (lambda s: s.run(0.0005), "seconds"),
         (lambda s: s.run(1.0, telemetry_hz=3.0), "telemetry_hz"),
+        (lambda s: s.run(1.0, telemetry_hz=2.2e-309), "telemetry_hz"),  # 1/(dt·rate) overflows
         (lambda s: s.run(1.0, record="some"), "record"),
         (lambda s: s.set_setpoint([0.0, 0.0]), "setpoint.position_m"),
         (lambda s: s.set_setpoint([0.0, 0.0, float("nan")]), "setpoint.position_m"),

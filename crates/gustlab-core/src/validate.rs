@@ -143,7 +143,7 @@ impl SimConfig {
         let c = &self.control;
         in_range("control.rate_hz", c.rate_hz, 1.0, 100_000.0)?;
         let ratio = 1.0 / (sim.dt_s * c.rate_hz);
-        if ratio < 0.999 || (ratio - ratio.round()).abs() > 1e-6 {
+        if !ratio.is_finite() || ratio < 0.999 || (ratio - ratio.round()).abs() > 1e-6 {
             return Err(ConfigError::new(
                 "control.rate_hz",
                 format!("got {}; must divide the physics rate 1/simulation.dt_s = {} Hz evenly", c.rate_hz, 1.0 / sim.dt_s),

@@ -7,6 +7,8 @@ in ``validate.rs``. World frame W: z up, gravity (0, 0, −g). Body frame B: x f
 
 from __future__ import annotations
 
+import math
+
 from typing import Literal
 
 from pydantic import model_validator
@@ -115,6 +117,8 @@ class SimulationConfig(Section):
 def rate_divides(rate_hz: float, dt_s: float) -> bool:
     """validate.rs's test that ``rate_hz`` divides the physics rate 1/dt evenly (and is ≤ it)."""
     ratio = 1.0 / (dt_s * rate_hz)
+    if not math.isfinite(ratio):  # a rate so small that 1/(dt·rate) overflows divides nothing
+        return False
     return not (ratio < 0.999 or abs(ratio - round(ratio)) > 1e-6)
 
 
