@@ -5,6 +5,8 @@
     gustlab fly --config my.toml --set airframe.rotors=6 --set airframe.tilt_deg=20 --csv
     gustlab validate my.toml              check a scenario file without running it
     gustlab bench                         engine throughput (release build), written to benchmarks/results/
+    gustlab serve                         interactive simulator at http://127.0.0.1:8765 (opens a browser)
+    gustlab serve --config my.toml --port 9000 --no-browser
 
 Exit codes: 0 success, 2 bad input (config, option), 1 any other failure.
 """
@@ -65,6 +67,22 @@ def _build_parser() -> argparse.ArgumentParser:
                                        "benchmarks/results/bench.md and .json.")
     bench.add_argument("--out", metavar="DIR", default="benchmarks/results", help="where to write results")
     bench.add_argument("--quick", action="store_true", help="shorter runs (smoke test)")
+
+    serve = sub.add_parser("serve", help="interactive simulator in the browser (3D view, flight, tuning, statistics)",
+                           description="Serve the interactive simulator on http://HOST:PORT and open a browser. "
+                                       "Without --config/--preset the last settings (saved as TOML on every Apply "
+                                       "or gain change) are restored; --fresh ignores them.")
+    ssrc = serve.add_mutually_exclusive_group()
+    ssrc.add_argument("--preset", metavar="NAME", help="built-in scenario to start from (default thesis-quad)")
+    ssrc.add_argument("--config", metavar="FILE", help="scenario TOML file to start from")
+    serve.add_argument("--set", metavar="KEY=VALUE", action="append", default=[], dest="overrides",
+                       help="override a config value (repeatable)")
+    serve.add_argument("--host", default="127.0.0.1", help="interface to bind (default 127.0.0.1: this machine only)")
+    serve.add_argument("--port", type=int, default=8765, help="TCP port (default 8765; 0 = any free port)")
+    serve.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    serve.add_argument("--settings-file", metavar="FILE", help="where the last settings persist (default "
+                       "$XDG_CONFIG_HOME/gustlab/serve-last.toml)")
+    serve.add_argument("--fresh", action="store_true", help="ignore the persisted last settings")
     return p
 
 
@@ -145,7 +163,16 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench}
+def _cmd_serve(args: argparse.Namespace) -> int:
+    from .server.serve import serve
+
+    if not 0 <= args.port <= 65535:
+        raise ConfigError("--port", args.port, "0 ≤ port ≤ 65535")
+    return serve(args)
+
+
+COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate, "bench": _cmd_bench,
+            "serve": _cmd_serve}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -199,6 +199,11 @@ class Simulator:
         """Advance every vehicle by ``steps`` physics steps."""
         self._batch.step(_int_arg("steps", steps, 0))
 
+    def step_sample(self, steps: int = 1) -> np.ndarray:
+        """Advance every vehicle by ``steps`` (≥ 1) physics steps and return the telemetry sample
+        after them: (N, C) over ``channels(full=True)`` (what the web server streams)."""
+        return self._batch.record(1, _int_arg("steps", steps, 1), True)[:, 0, :]
+
     def run(
         self,
         seconds: float | None = None,

@@ -1,0 +1,200 @@
+"""The ASGI app: the built web page as static files, one WebSocket (``/ws``) per session and the
+recording downloads. The server only drives :class:`gustlab.Simulator` (see session.py).
+
+Safety: the WebSocket accepts only same-origin pages (``http://127.0.0.1:<port>``,
+``http://localhost:<port>`` or the bound host) or clients that send no Origin (not a browser);
+a text frame above :data:`MAX_MESSAGE_BYTES` or more than :data:`MAX_MESSAGES_PER_S` messages a
+second gets an Error, and no bad message ever ends the session.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlsplit
+
+from pydantic import ValidationError
+from starlette.applications import Starlette
+from starlette.responses import HTMLResponse, JSONResponse, Response
+from starlette.routing import Mount, Route, WebSocketRoute
+from starlette.staticfiles import StaticFiles
+from starlette.websockets import WebSocket, WebSocketDisconnect
+
+from ..config import Scenario
+from ..errors import ConfigError, GustlabError
+from . import protocol as P
+from .session import STREAM_HZ, Session
+
+STATIC_DIR = Path(__file__).with_name("static")
+MAX_MESSAGE_BYTES = 64 * 1024
+"""Largest accepted client message (bigger ones are answered with an Error), bytes."""
+MAX_MESSAGES_PER_S = 200
+"""Sustained client message rate (token bucket of the same depth), 1/s."""
+LOCAL_HOSTS = ("127.0.0.1", "localhost", "[::1]")
+
+
+def validation_error(err: ValidationError) -> P.Error:
+    """The first problem of a pydantic error as {field, message}; the union tag is dropped."""
+    e = err.errors()[0]
+    loc = [str(x) for x in e["loc"]]
+    if e["type"] in ("union_tag_invalid", "union_tag_not_found"):
+        return P.Error(field="type", message=e["msg"])
+    if loc and loc[0] in P.CLIENT_TAGS:
+        loc = loc[1:]
+    field = ".".join(loc) or "message"
+    got = e.get("input")
+    shown = json.dumps(got)[:60] if isinstance(got, (int, float, str, bool)) or got is None else type(got).__name__
+    return P.Error(field=field, message=f"{field} = {shown}: {e['msg']}")
+
+
+def config_error(err: ConfigError) -> P.Error:
+    return P.Error(field=err.field, message=str(err))
+
+
+class TokenBucket:
+    def __init__(self, rate: float, depth: float) -> None:
+        self.rate, self.depth, self.tokens, self.t = rate, depth, depth, time.monotonic()
+
+    def take(self) -> bool:
+        t = time.monotonic()
+        self.tokens = min(self.depth, self.tokens + (t - self.t) * self.rate)
+        self.t = t
+        if self.tokens >= 1.0:
+            self.tokens -= 1.0
+            return True
+        return False
+
+
+def origin_allowed(origin: str | None, server_port: int | None, bind_host: str) -> bool:
+    if origin is None:
+        return True  # not a browser (browsers always send Origin on WebSockets)
+    parts = urlsplit(origin)
+    if parts.scheme not in ("http", "https") or parts.port != server_port:
+        return False
+    host = parts.hostname or ""
+    allowed = {h.strip("[]") for h in LOCAL_HOSTS} | {bind_host}
+    return host in allowed
+
+
+def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: str = "127.0.0.1",
+               static_dir: Path = STATIC_DIR) -> Starlette:
+    """The app serving ``scenario`` (each session starts from it and the last Apply persists to
+    ``persist_path`` as TOML)."""
+    sessions: dict[str, Session] = {}
+    state = {"scenario": scenario}
+
+    async def ws_endpoint(ws: WebSocket) -> None:
+        port = ws.scope.get("server", (None, None))[1]
+        if not origin_allowed(ws.headers.get("origin"), port, host):
+            await ws.close(code=1008)
+            return
+        await ws.accept()
+        try:
+            session = Session(state["scenario"], persist_path)
+        except GustlabError as err:  # e.g. persisted settings the engine rejects
+            await ws.send_text(P.Error(field="config", message=str(err)).model_dump_json())
+            await ws.close(code=1011)
+            return
+        sessions[session.id] = session
+        lock = asyncio.Lock()
+
+        async def send(msg: Any) -> None:
+            async with lock:
+                await ws.send_text(msg.model_dump_json())
+
+        async def stream() -> None:
+            period = 1.0 / STREAM_HZ
+            next_t = time.perf_counter()
+            while True:
+                await send(session.tick(time.perf_counter()))
+                next_t += period
+                delay = next_t - time.perf_counter()
+                if delay < -0.25:  # far behind (stalled): skip ahead rather than burst
+                    next_t = time.perf_counter()
+                    delay = 0.0
+                await asyncio.sleep(max(delay, 0.0))
+
+        bucket = TokenBucket(MAX_MESSAGES_PER_S, MAX_MESSAGES_PER_S)
+        last_rate_error = 0.0
+        await send(session.hello())
+        streamer = asyncio.create_task(stream())
+        try:
+            while True:
+                frame = await ws.receive()
+                if frame["type"] == "websocket.disconnect":
+                    break
+                text = frame.get("text")
+                if text is None:
+                    await send(P.Error(field="message", message="binary frames are not accepted; send JSON text"))
+                    continue
+                if len(text.encode("utf-8", "surrogatepass")) > MAX_MESSAGE_BYTES:
+                    await send(P.Error(field="message", message=f"message of {len(text)} characters exceeds "
+                                       f"the limit of {MAX_MESSAGE_BYTES} bytes"))
+                    continue
+                if not bucket.take():
+                    now = time.monotonic()
+                    if now - last_rate_error > 1.0:
+                        last_rate_error = now
+                        await send(P.Error(field="rate", message=f"more than {MAX_MESSAGES_PER_S} messages/s; "
+                                           "messages are being dropped"))
+                    continue
+                replies = handle_text(session, text)
+                for reply in replies:
+                    await send(reply)
+                if any(isinstance(r, P.Hello) for r in replies):
+                    state["scenario"] = session.sim.scenario  # new sessions start from the last Apply
+        except WebSocketDisconnect:
+            pass
+        finally:
+            streamer.cancel()
+            try:
+                await streamer
+            except (asyncio.CancelledError, Exception):
+                pass
+            sessions.pop(session.id, None)
+
+    async def recording(request) -> Response:
+        sid, fmt = request.path_params["sid"], request.path_params["fmt"]
+        session = sessions.get(sid)
+        if session is None or fmt not in ("csv", "parquet"):
+            return JSONResponse({"error": "no such session or format (csv, parquet)"}, status_code=404)
+        body = await asyncio.to_thread(session.recording_bytes, fmt)
+        media = "text/csv" if fmt == "csv" else "application/vnd.apache.parquet"
+        return Response(body, media_type=media,
+                        headers={"Content-Disposition": f'attachment; filename="gustlab-recording.{fmt}"'})
+
+    async def missing_bundle(request) -> Response:
+        return HTMLResponse("<h1>gustlab</h1><p>The web bundle is not built (cd web && npm ci && npm run build).</p>",
+                            status_code=503)
+
+    routes = [WebSocketRoute("/ws", ws_endpoint), Route("/recording/{sid}.{fmt}", recording)]
+    if (static_dir / "index.html").exists():
+        routes.append(Mount("/", StaticFiles(directory=static_dir, html=True)))
+    else:
+        routes.append(Route("/", missing_bundle))
+    app = Starlette(routes=routes)
+    app.state.sessions = sessions
+    return app
+
+
+def handle_text(session: Session, text: str) -> list[Any]:
+    """Parse, validate and apply one client message; every failure becomes an Error reply."""
+    try:
+        data = json.loads(text)
+    except (json.JSONDecodeError, RecursionError) as err:
+        return [P.Error(field="message", message=f"not valid JSON: {err}")]
+    if not isinstance(data, dict):
+        return [P.Error(field="message", message="a message is a JSON object with a \"type\"")]
+    try:
+        msg = P.CLIENT_ADAPTER.validate_python(data)
+    except ValidationError as err:
+        return [validation_error(err)]
+    try:
+        return session.handle(msg)
+    except ConfigError as err:
+        return [config_error(err)]
+    except GustlabError as err:
+        return [P.Error(field=getattr(msg, "type", "message"), message=str(err))]

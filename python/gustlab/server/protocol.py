@@ -1,0 +1,250 @@
+"""The wire protocol of the interactive simulator, defined once.
+
+Every message is a JSON object with a ``type`` tag. Client → server messages are validated with
+:data:`ClientMessage` (a discriminated union); the server answers anything invalid with an
+:class:`Error` naming the offending field and keeps the connection open. The TypeScript types of
+the web app (``web/src/protocol.ts``) are generated from these models by
+``python -m gustlab.server.gen_ts`` — never edit them by hand.
+
+Frames: world W is z-up (x east/forward, y left, z up), body B is FLU; quaternions are ``wxyz``.
+Units are SI and carried in the names (``_m``, ``_mps``, ``_deg``, ``_rad_s``, ``_n``).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+
+PROTOCOL_VERSION = 1
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Vec3 = tuple[Finite, Finite, Finite]
+Unit = Annotated[float, Field(ge=-1.0, le=1.0, allow_inf_nan=False)]
+
+
+class _Msg(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# --- client → server --------------------------------------------------------------------------
+class SetSetpoint(_Msg):
+    """Hold set-point (used by the position/altitude loops)."""
+
+    type: Literal["setpoint"]
+    position_m: Vec3 = Field(description="Set-point position, world frame [m]")
+    yaw_deg: Finite = Field(0.0, description="Heading set-point, CCW from +x world [deg]")
+
+
+class SetManual(_Msg):
+    """Stick input for what the keep-modes leave free; ``seq`` is echoed in State.input_seq."""
+
+    type: Literal["manual"]
+    thrust: float = Field(0.0, ge=0.0, le=1.0, allow_inf_nan=False, description="Collective thrust 0..1")
+    roll: Unit = Field(0.0, description="Roll stick −1..1")
+    pitch: Unit = Field(0.0, description="Pitch stick −1..1")
+    yaw_rate: Unit = Field(0.0, description="Yaw-rate stick −1..1")
+    seq: int = Field(0, ge=0, description="Client counter, echoed as State.input_seq")
+
+
+class SetModes(_Msg):
+    """Keep attitude / altitude / position toggles (omitted = unchanged)."""
+
+    type: Literal["modes"]
+    keep_attitude: bool | None = None
+    keep_altitude: bool | None = None
+    keep_position: bool | None = None
+
+
+LoopName = Literal["position", "altitude", "attitude", "yaw", "rate", "yaw_rate"]
+
+
+class SetGains(_Msg):
+    """Gains of one loop, applied live (omitted gains unchanged). ``pid`` has every loop,
+    ``thesis_pid`` has position, altitude, attitude and yaw."""
+
+    type: Literal["gains"]
+    controller: Literal["pid", "thesis_pid"]
+    loop: LoopName
+    kp: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
+    ki: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
+    kd: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
+
+
+class SimCommand(_Msg):
+    """Run control: pause, resume, reset to the initial state, or one control period while paused."""
+
+    type: Literal["sim"]
+    action: Literal["pause", "resume", "reset", "step"]
+
+
+class SetTimeScale(_Msg):
+    """Simulated seconds per wall-clock second."""
+
+    type: Literal["time_scale"]
+    value: float = Field(ge=0.1, le=10.0, allow_inf_nan=False)
+
+
+WindKind = Literal["none", "thesis", "constant", "dryden"]
+
+
+class WindSettings(_Msg):
+    """One wind component (or none). ``strength``: thesis intensity for ``thesis``, speed in m/s
+    for ``constant``, speed at 20 ft in m/s for ``dryden``."""
+
+    kind: WindKind = "none"
+    direction_deg: Finite = 0.0
+    strength: float = Field(0.0, ge=0.0, le=50.0, allow_inf_nan=False)
+
+
+class Settings(_Msg):
+    """The Settings panel: what Apply rebuilds the vehicle from. Ranges are checked by the
+    scenario validation (errors name e.g. ``airframe.rotors``)."""
+
+    rotors: int
+    tilt_deg: Finite
+    arm_length_m: Finite
+    center_mass_kg: Finite
+    arm_mass_kg: Finite
+    payload_kg: Finite
+    fidelity: Literal["physical", "thesis"]
+    wind: WindSettings
+
+
+class ApplySettings(_Msg):
+    """Rebuild the vehicle from new settings; the session (and its connection) stays."""
+
+    type: Literal["apply"]
+    settings: Settings
+
+
+class RecordCommand(_Msg):
+    """Start or stop recording the streamed samples (downloads: GET /recording/<session>.csv|.parquet)."""
+
+    type: Literal["record"]
+    action: Literal["start", "stop"]
+
+
+class Ping(_Msg):
+    """Round-trip probe; answered with Pong carrying the same id."""
+
+    type: Literal["ping"]
+    id: int = Field(ge=0)
+
+
+ClientMessage = Annotated[
+    Union[SetSetpoint, SetManual, SetModes, SetGains, SimCommand, SetTimeScale, ApplySettings, RecordCommand, Ping],
+    Field(discriminator="type"),
+]
+CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
+
+
+# --- server → client --------------------------------------------------------------------------
+class ModelInfo(_Msg):
+    """The vehicle as built by the engine (what the page draws)."""
+
+    mass_kg: float
+    rotors: int
+    rotor_position_B_m: list[tuple[float, float, float]] = Field(description="(n, 3) rotor hubs, body frame [m]")
+    rotor_axis_B: list[tuple[float, float, float]] = Field(description="(n, 3) unit thrust axes, body frame")
+    rotor_spin: list[float] = Field(description="(n,) +1 CCW / −1 CW seen from above")
+    hover_thrust_per_rotor_n: float
+    rotor_thrust_max_n: float
+    body_size_m: tuple[float, float, float]
+
+
+class Gains(_Msg):
+    kp: float
+    ki: float
+    kd: float
+
+
+class ControlState(_Msg):
+    """The control section the server is flying with right now."""
+
+    controller: Literal["thesis-pid", "pid", "open-loop"]
+    keep_attitude: bool
+    keep_altitude: bool
+    keep_position: bool
+    setpoint_position_m: tuple[float, float, float]
+    setpoint_yaw_deg: float
+    pid: dict[str, Gains]
+    thesis_pid: dict[str, Gains]
+
+
+class Hello(_Msg):
+    """First message of a session, and again after every Apply (the vehicle was rebuilt)."""
+
+    type: Literal["hello"] = "hello"
+    protocol_version: int = PROTOCOL_VERSION
+    session: str
+    scenario_name: str
+    dt_s: float
+    stream_hz: float
+    model: ModelInfo
+    settings: Settings
+    control: ControlState
+    channels: list[str]
+
+
+class State(_Msg):
+    """One streamed sample (about 60 per second)."""
+
+    type: Literal["state"] = "state"
+    t_s: float
+    p_W: tuple[float, float, float] = Field(description="Position, world [m]")
+    v_W: tuple[float, float, float] = Field(description="Velocity, world [m/s]")
+    q_WB_wxyz: tuple[float, float, float, float] = Field(description="Attitude body → world, w x y z")
+    w_B: tuple[float, float, float] = Field(description="Body rates [rad/s]")
+    rotor_speed_rad_s: list[float]
+    rotor_thrust_n: list[float]
+    wind_v_W: tuple[float, float, float] = Field(description="Wind at the vehicle, world [m/s]")
+    delta_att_rad_s: float
+    delta_alt_m: float
+    delta_pos_m: float
+    status: Literal["ok", "crashed", "diverged"]
+    paused: bool
+    time_scale: float
+    input_seq: int = Field(description="seq of the last Manual input applied before this sample")
+    recording: bool
+
+
+class ControlUpdate(_Msg):
+    """The control section after a modes/gains/set-point change (what the server now uses)."""
+
+    type: Literal["control"] = "control"
+    control: ControlState
+
+
+class Error(_Msg):
+    """An incoming message was rejected (the connection stays usable)."""
+
+    type: Literal["error"] = "error"
+    field: str = Field(description="Dotted path of the offending field, e.g. settings.rotors")
+    message: str
+
+
+class RecordingStatus(_Msg):
+    type: Literal["recording"] = "recording"
+    active: bool
+    rows: int
+    csv_url: str
+    parquet_url: str
+
+
+class Pong(_Msg):
+    type: Literal["pong"] = "pong"
+    id: int
+    t_s: float
+
+
+ServerMessage = Annotated[
+    Union[Hello, State, ControlUpdate, Error, RecordingStatus, Pong], Field(discriminator="type")
+]
+
+CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SimCommand, SetTimeScale,
+                                              ApplySettings, RecordCommand, Ping)
+SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, Pong)
+SHARED_MODELS: tuple[type[BaseModel], ...] = (WindSettings, Settings, ModelInfo, Gains, ControlState)
+
+CLIENT_TAGS: frozenset[str] = frozenset(m.model_fields["type"].annotation.__args__[0] for m in CLIENT_MODELS)

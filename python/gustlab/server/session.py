@@ -1,0 +1,280 @@
+"""One interactive session: a Simulator of N = 1, stepped in real time, streamed as State.
+
+No physics here: the session validates messages, maps them onto :class:`gustlab.Simulator`
+calls and turns telemetry samples into :class:`~.protocol.State` messages. Everything the
+vehicle does is computed by the engine.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import secrets
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..config import Scenario
+from ..errors import ConfigError, GustlabError
+from ..sim import STATUS_NAMES, Simulator
+from . import protocol as P
+
+STREAM_HZ = 60.0
+"""State messages per wall-clock second."""
+MAX_CATCH_UP_S = 0.1
+"""Longest wall-clock gap simulated in one tick (a stalled loop does not cause a burst), s."""
+MAX_RECORD_ROWS = 60 * 3600
+"""A recording stops growing after an hour of samples at the stream rate."""
+
+_THESIS_WIND_DEFAULTS = {"direction_fluctuation": 1.0, "intensity_fluctuation": 1.0,
+                         "speed_per_intensity_mps": 5.0, "noise_rate_per_s": 0.1}
+
+
+def settings_of(sc: Scenario) -> P.Settings:
+    """The Settings panel's view of a scenario (first wind component only)."""
+    a = sc.airframe
+    wind = P.WindSettings()
+    if sc.wind:
+        w = sc.wind[0]
+        if w.type == "thesis":
+            wind = P.WindSettings(kind="thesis", direction_deg=w.direction_deg, strength=w.intensity)
+        elif w.type == "constant":
+            vx, vy, _ = w.velocity_mps
+            wind = P.WindSettings(kind="constant", direction_deg=math.degrees(math.atan2(vy, vx)),
+                                  strength=min(50.0, math.hypot(vx, vy)))
+        elif w.type == "dryden":
+            wind = P.WindSettings(kind="dryden", direction_deg=w.direction_deg, strength=w.wind_speed_20ft_mps)
+    return P.Settings(rotors=a.rotors, tilt_deg=a.tilt_deg, arm_length_m=a.arm_length_m,
+                      center_mass_kg=a.center_mass_kg, arm_mass_kg=a.arm_mass_kg, payload_kg=a.payload_kg,
+                      fidelity=sc.fidelity, wind=wind)
+
+
+def apply_settings(sc: Scenario, s: P.Settings) -> Scenario:
+    """A new scenario with the Settings laid over ``sc`` (validated; raises ConfigError)."""
+    w = s.wind
+    if w.kind == "none":
+        wind: list[dict[str, Any]] = []
+    elif w.kind == "thesis":
+        old = next((c.to_dict() for c in sc.wind if c.type == "thesis"), {})
+        wind = [{**_THESIS_WIND_DEFAULTS, **old, "type": "thesis", "direction_deg": w.direction_deg,
+                 "intensity": w.strength}]
+    elif w.kind == "constant":
+        d = math.radians(w.direction_deg)
+        wind = [{"type": "constant", "velocity_mps": [w.strength * math.cos(d), w.strength * math.sin(d), 0.0]}]
+    else:
+        wind = [{"type": "dryden", "wind_speed_20ft_mps": w.strength, "direction_deg": w.direction_deg,
+                 "altitude_m": -1.0, "min_airspeed_mps": 1.0}]
+    air = {"rotors": s.rotors, "tilt_deg": s.tilt_deg, "arm_length_m": s.arm_length_m,
+           "center_mass_kg": s.center_mass_kg, "arm_mass_kg": s.arm_mass_kg, "payload_kg": s.payload_kg}
+    if s.rotors == 3:  # a tricopter needs its yaw servo (the config says so if it is off)
+        air["yaw_servo"] = {"enabled": True}
+    return sc.with_updates({"airframe": air, "fidelity": s.fidelity, "wind": wind})
+
+
+def control_state(sc: Scenario) -> P.ControlState:
+    c = sc.control.to_dict()
+    loops = lambda d: {k: P.Gains(**v) for k, v in d.items() if isinstance(v, dict)}  # noqa: E731
+    return P.ControlState(controller=c["controller"], keep_attitude=c["keep_attitude"],
+                          keep_altitude=c["keep_altitude"], keep_position=c["keep_position"],
+                          setpoint_position_m=tuple(c["setpoint_position_m"]),
+                          setpoint_yaw_deg=c["setpoint_yaw_deg"], pid=loops(c["pid"]),
+                          thesis_pid=loops(c["thesis_pid"]))
+
+
+def model_of(sim: Simulator) -> P.ModelInfo:
+    m = sim.model_info
+    return P.ModelInfo(mass_kg=float(m["mass_kg"]), rotors=sim.n_rotors,
+                       rotor_position_B_m=[tuple(map(float, r)) for r in m["rotor_position_B_m"]],
+                       rotor_axis_B=[tuple(map(float, r)) for r in m["rotor_axis_B"]],
+                       rotor_spin=[float(x) for x in m["rotor_spin"]],
+                       hover_thrust_per_rotor_n=float(m["hover_thrust_per_rotor_n"]),
+                       rotor_thrust_max_n=float(m["rotor_thrust_max_n"]),
+                       body_size_m=tuple(sim.scenario.airframe.body_size_m))
+
+
+class Session:
+    """The state of one WebSocket session. Call :meth:`tick` about :data:`STREAM_HZ` times a
+    second with the wall clock; call :meth:`handle` with each validated client message."""
+
+    def __init__(self, scenario: Scenario, persist_path: Path | None = None) -> None:
+        self.id = secrets.token_urlsafe(9)
+        self.persist_path = persist_path
+        self.paused = False
+        self.time_scale = 1.0
+        self.input_seq = 0
+        self._wall: float | None = None
+        self._debt_s = 0.0
+        self._build(scenario)
+        self.recording = False
+        self.rows: list[np.ndarray] = []
+
+    # -- building ------------------------------------------------------------------------------
+    def _build(self, scenario: Scenario) -> None:
+        sim = Simulator(scenario, n=1, threads=1)  # raises ConfigError; the old vehicle stays
+        self.sim = sim
+        self.channels = sim.channels(True)
+        col = {c: i for i, c in enumerate(self.channels)}
+        n = sim.n_rotors
+        self._speed_cols = [col[f"rotor{k + 1}_speed_rad_s"] for k in range(n)]
+        self._thrust_cols = [col[f"rotor{k + 1}_thrust_n"] for k in range(n)]
+        self._col = col
+        self._sample = sim.step_sample(1)[0]
+        self.sim.reset()
+        self._sample = self._sample_now()
+
+    def _sample_now(self) -> np.ndarray:
+        """A sample of the current state without stepping (rotor thrust/δ from the last sample)."""
+        st = self.sim.state
+        row = self._sample.copy() if hasattr(self, "_sample") else np.zeros(len(self.channels))
+        c = self._col
+        row[c["t_s"]] = st["t_s"]
+        row[[c["x_m"], c["y_m"], c["z_m"]]] = st["p_W"][0]
+        row[[c["vx_mps"], c["vy_mps"], c["vz_mps"]]] = st["v_W"][0]
+        row[[c["qw"], c["qx"], c["qy"], c["qz"]]] = st["q_WB_wxyz"][0]
+        row[[c["wx_rad_s"], c["wy_rad_s"], c["wz_rad_s"]]] = st["w_B"][0]
+        row[[c["wind_x_mps"], c["wind_y_mps"], c["wind_z_mps"]]] = st["wind_v_W"][0]
+        row[c["status"]] = st["status"][0]
+        return row
+
+    def hello(self) -> P.Hello:
+        return P.Hello(session=self.id, scenario_name=self.sim.scenario.meta.name, dt_s=self.sim.dt_s,
+                       stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(self.sim.scenario),
+                       control=control_state(self.sim.scenario), channels=self.channels)
+
+    def persist(self) -> None:
+        """Write the current scenario (settings, gains, modes) as TOML in the CLI schema."""
+        if self.persist_path is None:
+            return
+        from ..output import atomic_path
+
+        try:
+            with atomic_path(self.persist_path) as tmp:
+                tmp.write_text(self.sim.scenario.to_toml(), encoding="utf-8")
+        except OSError:
+            pass  # persistence is a convenience; never fail the session for it
+
+    # -- stepping ------------------------------------------------------------------------------
+    def tick(self, wall_s: float) -> P.State:
+        """Advance the simulation by the wall time since the last tick × time scale."""
+        last, self._wall = self._wall, wall_s
+        if last is not None and not self.paused:
+            self._debt_s += min(wall_s - last, MAX_CATCH_UP_S) * self.time_scale
+            steps = int(self._debt_s / self.sim.dt_s + 1e-9)
+            if steps >= 1:
+                self._debt_s -= steps * self.sim.dt_s
+                self._sample = self.sim.step_sample(steps)[0]
+                self._record()
+        return self.state_message()
+
+    def _record(self) -> None:
+        if self.recording and len(self.rows) < MAX_RECORD_ROWS:
+            self.rows.append(self._sample.copy())
+
+    def state_message(self) -> P.State:
+        r, c = self._sample, self._col
+        v = lambda *names: tuple(float(r[c[n]]) for n in names)  # noqa: E731
+        return P.State(
+            t_s=float(r[c["t_s"]]), p_W=v("x_m", "y_m", "z_m"), v_W=v("vx_mps", "vy_mps", "vz_mps"),
+            q_WB_wxyz=v("qw", "qx", "qy", "qz"), w_B=v("wx_rad_s", "wy_rad_s", "wz_rad_s"),
+            rotor_speed_rad_s=[float(r[i]) for i in self._speed_cols],
+            rotor_thrust_n=[float(r[i]) for i in self._thrust_cols],
+            wind_v_W=v("wind_x_mps", "wind_y_mps", "wind_z_mps"),
+            delta_att_rad_s=float(r[c["delta_att_rad_s"]]), delta_alt_m=float(r[c["delta_alt_m"]]),
+            delta_pos_m=float(r[c["delta_pos_m"]]), status=STATUS_NAMES.get(int(r[c["status"]]), "diverged"),
+            paused=self.paused, time_scale=self.time_scale, input_seq=self.input_seq, recording=self.recording)
+
+    # -- messages ------------------------------------------------------------------------------
+    def handle(self, msg: Any) -> list[Any]:
+        """Apply one validated client message; returns the messages to send back.
+        Raises ConfigError (bad value) — the caller turns it into an Error message."""
+        sc = self.sim.scenario
+        if isinstance(msg, P.SetManual):
+            self.sim.set_manual(msg.thrust, msg.roll, msg.pitch, msg.yaw_rate)
+            self.input_seq = msg.seq
+            return []
+        if isinstance(msg, P.SetSetpoint):
+            self.sim.set_control({"setpoint_position_m": list(msg.position_m), "setpoint_yaw_deg": msg.yaw_deg})
+            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+        if isinstance(msg, P.SetModes):
+            upd = {k: v for k, v in msg.model_dump(exclude={"type"}).items() if v is not None}
+            if upd:
+                self.sim.set_control(upd)
+            self.persist()
+            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+        if isinstance(msg, P.SetGains):
+            loops = getattr(sc.control, msg.controller)
+            if msg.loop not in type(loops).model_fields:
+                raise ConfigError("loop", msg.loop, f"one of the {msg.controller} loops: "
+                                  + ", ".join(k for k, f in type(loops).model_fields.items()
+                                              if f.annotation is type(loops.position)))
+            gains = {k: getattr(msg, k) for k in ("kp", "ki", "kd") if getattr(msg, k) is not None}
+            self.sim.set_control({msg.controller: {msg.loop: gains}})
+            self.persist()
+            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+        if isinstance(msg, P.SimCommand):
+            if msg.action == "pause":
+                self.paused = True
+            elif msg.action == "resume":
+                self.paused, self._debt_s = False, 0.0
+            elif msg.action == "reset":
+                self._reset_keep_control()
+            elif msg.action == "step":
+                self.paused = True
+                self._sample = self.sim.step_sample(max(1, round(self.sim.control_dt_s / self.sim.dt_s)))[0]
+                self._record()
+            return [self.state_message()]
+        if isinstance(msg, P.SetTimeScale):
+            self.time_scale = msg.value
+            return []
+        if isinstance(msg, P.ApplySettings):
+            new = apply_settings(sc, msg.settings)
+            self._build(new)
+            self.sim.set_setpoint(new.control.setpoint_position_m, new.control.setpoint_yaw_deg)
+            self.rows = []
+            self.persist()
+            return [self.hello()]
+        if isinstance(msg, P.RecordCommand):
+            if msg.action == "start":
+                self.rows, self.recording = [], True
+            else:
+                self.recording = False
+            return [self.recording_status()]
+        if isinstance(msg, P.Ping):
+            return [P.Pong(id=msg.id, t_s=self.sim.time_s)]
+        raise GustlabError(f"unhandled message {type(msg).__name__}")  # pragma: no cover
+
+    def _reset_keep_control(self) -> None:
+        c = self.sim.scenario.control
+        self.sim.reset()  # clears inputs; the set-point comes back from the scenario's control
+        self.sim.set_setpoint(c.setpoint_position_m, c.setpoint_yaw_deg)
+        self._debt_s = 0.0
+        self._sample = self._sample_now()
+
+    # -- recordings ----------------------------------------------------------------------------
+    def recording_status(self) -> P.RecordingStatus:
+        return P.RecordingStatus(active=self.recording, rows=len(self.rows),
+                                 csv_url=f"/recording/{self.id}.csv", parquet_url=f"/recording/{self.id}.parquet")
+
+    def recording_table(self):
+        import pyarrow as pa
+
+        data = np.array(self.rows, dtype=float).reshape(-1, len(self.channels))
+        return pa.table({c: (data[:, i].astype(np.uint8) if c == "status" else data[:, i])
+                         for i, c in enumerate(self.channels)})
+
+    def recording_bytes(self, fmt: str) -> bytes:
+        import pyarrow.csv as pacsv
+        import pyarrow.parquet as pq
+
+        buf = io.BytesIO()
+        if fmt == "csv":
+            pacsv.write_csv(self.recording_table(), buf)
+        else:
+            pq.write_table(self.recording_table(), buf, compression="zstd")
+        return buf.getvalue()
+
+
+def now() -> float:
+    return time.perf_counter()

@@ -1,0 +1,36 @@
+"""A real uvicorn serving the gustlab app on 127.0.0.1 (a free port), in a background thread."""
+
+from __future__ import annotations
+
+import threading
+import time
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Iterator
+
+import uvicorn
+
+from gustlab.config import load_preset
+from gustlab.server.app import create_app
+
+
+@contextmanager
+def running_server(persist_path: Path | None = None, preset: str = "thesis-quad") -> Iterator[str]:
+    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app."""
+    app = create_app(load_preset(preset), persist_path=persist_path)
+    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", ws="websockets-sansio",
+                            ws_max_size=1 << 20, lifespan="off")
+    server = uvicorn.Server(config)
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 10
+    while not server.started:
+        if time.monotonic() > deadline or not thread.is_alive():
+            raise RuntimeError("uvicorn did not start")
+        time.sleep(0.02)
+    port = server.servers[0].sockets[0].getsockname()[1]
+    try:
+        yield f"http://127.0.0.1:{port}"
+    finally:
+        server.should_exit = True
+        thread.join(timeout=10)

@@ -1,0 +1,291 @@
+"""The web server over a real uvicorn on loopback, driven by a `websockets` client."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import time
+import urllib.request
+
+import pytest
+from websockets.asyncio.client import connect
+from websockets.exceptions import InvalidStatus
+
+from server_util import running_server
+
+SETTINGS = {"rotors": 4, "tilt_deg": 0.0, "arm_length_m": 0.15, "center_mass_kg": 0.2, "arm_mass_kg": 0.125,
+            "payload_kg": 0.0, "fidelity": "thesis", "wind": {"kind": "none", "direction_deg": 0.0, "strength": 0.0}}
+
+
+@pytest.fixture(scope="module")
+def base(tmp_path_factory):
+    with running_server(tmp_path_factory.mktemp("persist") / "last.toml") as url:
+        yield url
+
+
+def ws_url(base: str) -> str:
+    return base.replace("http://", "ws://") + "/ws"
+
+
+async def next_of(ws, kind: str, timeout: float = 3.0) -> dict:
+    """The next message of type ``kind`` (states in between are skipped)."""
+    end = time.monotonic() + timeout
+    while True:
+        msg = json.loads(await asyncio.wait_for(ws.recv(), max(0.01, end - time.monotonic())))
+        if msg["type"] == kind:
+            return msg
+
+
+async def state_after(ws, seconds: float) -> dict:
+    end = time.monotonic() + seconds
+    while True:
+        msg = await next_of(ws, "state")
+        if time.monotonic() >= end:
+            return msg
+
+
+def run(coro):
+    return asyncio.run(coro)
+
+
+def test_hello_then_state_stream_at_least_60_hz(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            hello = await next_of(ws, "hello")
+            assert hello["model"]["rotors"] == 4 and hello["protocol_version"] == 1
+            first = await next_of(ws, "state")
+            t0, n = time.monotonic(), 0
+            while time.monotonic() - t0 < 2.0:
+                last = await next_of(ws, "state")
+                n += 1
+            wall = time.monotonic() - t0
+            return n / wall, (last["t_s"] - first["t_s"]) / wall
+
+    rate, rtf = run(go())
+    print(f"state stream: {rate:.1f} Hz, real-time factor {rtf:.3f}")
+    assert rate >= 55.0
+    assert 0.9 < rtf < 1.1
+
+
+def test_setpoint_moves_the_vehicle(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "time_scale", "value": 10.0}))
+            await ws.send(json.dumps({"type": "setpoint", "position_m": [4.0, 0.0, 15.0]}))
+            ctl = await next_of(ws, "control")
+            assert ctl["control"]["setpoint_position_m"] == [4.0, 0.0, 15.0]
+            return await state_after(ws, 1.5)  # ≈ 15 s simulated
+
+    s = run(go())
+    assert s["p_W"][0] > 3.0 and s["time_scale"] == 10.0
+
+
+def test_manual_input_changes_the_state_and_is_acknowledged(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "modes", "keep_position": False}))
+            assert (await next_of(ws, "control"))["control"]["keep_position"] is False
+            await ws.send(json.dumps({"type": "time_scale", "value": 5.0}))
+            await state_after(ws, 0.8)
+            await ws.send(json.dumps({"type": "manual", "pitch": 0.6, "seq": 7}))
+            sent = time.monotonic()
+            while (s := await next_of(ws, "state"))["input_seq"] != 7:
+                pass
+            latency = time.monotonic() - sent
+            later = await state_after(ws, 1.0)
+            return s, later, latency
+
+    s, later, latency = run(go())
+    print(f"manual input → first state reflecting it: {latency * 1000:.1f} ms")
+    assert latency < 0.1
+    assert abs(later["v_W"][0]) + abs(later["v_W"][1]) > 1.0  # a pitched vehicle accelerates
+
+
+@pytest.mark.parametrize("text, field", [
+    ("{not json", "message"),
+    ('{"type": "warp"}', "type"),
+    ('{"type": "manual", "thrust": 3}', "thrust"),
+    ('{"type": "time_scale", "value": 50}', "value"),
+    ('{"type": "setpoint", "position_m": [0, 0, "high"]}', "position_m.2"),
+    ('{"type": "gains", "controller": "thesis_pid", "loop": "rate", "kp": 1}', "loop"),
+    ('{"type": "manual", "roll": 0, "extra": 1}', "extra"),
+])
+def test_invalid_message_gets_an_error_naming_the_field_and_the_connection_stays(base, text, field):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(text)
+            err = await next_of(ws, "error")
+            await ws.send(json.dumps({"type": "ping", "id": 5}))
+            pong = await next_of(ws, "pong")
+            return err, pong
+
+    err, pong = run(go())
+    assert err["field"] == field, err
+    assert pong["id"] == 5
+
+
+def test_bad_origin_is_rejected(base):
+    async def go():
+        async with connect(ws_url(base), origin="http://evil.example:8765"):
+            pass
+
+    with pytest.raises(InvalidStatus) as info:
+        run(go())
+    assert info.value.response.status_code == 403
+
+
+def test_same_origin_is_accepted(base):
+    async def go():
+        async with connect(ws_url(base), origin=base) as ws:
+            return await next_of(ws, "hello")
+
+    assert run(go())["type"] == "hello"
+
+
+def test_oversize_message_is_rejected_and_the_connection_stays(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "ping", "id": 1, "pad": "x" * 70_000}))
+            err = await next_of(ws, "error")
+            await ws.send(json.dumps({"type": "ping", "id": 2}))
+            return err, await next_of(ws, "pong")
+
+    err, pong = run(go())
+    assert err["field"] == "message" and "limit" in err["message"]
+    assert pong["id"] == 2
+
+
+def test_message_flood_is_rate_limited(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            for i in range(600):
+                await ws.send(json.dumps({"type": "time_scale", "value": 1.0}))
+            return await next_of(ws, "error")
+
+    assert run(go())["field"] == "rate"
+
+
+def test_apply_six_rotors_rebuilds_and_bad_apply_keeps_the_old_vehicle(base, tmp_path):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "apply", "settings": {**SETTINGS, "rotors": 6}}))
+            hello = await next_of(ws, "hello")
+            s6 = await next_of(ws, "state")
+            await ws.send(json.dumps({"type": "apply", "settings": {**SETTINGS, "rotors": 13}}))
+            err = await next_of(ws, "error")
+            s_after = await state_after(ws, 0.3)
+            return hello, s6, err, s_after
+
+    hello, s6, err, s_after = run(go())
+    assert hello["model"]["rotors"] == 6 and len(hello["model"]["rotor_position_B_m"]) == 6
+    assert hello["model"]["mass_kg"] == pytest.approx(0.2 + 6 * 0.125)
+    assert len(s6["rotor_thrust_n"]) == 6
+    assert err["field"] == "airframe.rotors" and "12" in err["message"]
+    assert len(s_after["rotor_thrust_n"]) == 6 and s_after["status"] == "ok"
+
+
+def test_apply_persists_the_settings_as_cli_toml(tmp_path):
+    from gustlab.config import load_scenario
+
+    path = tmp_path / "last.toml"
+    with running_server(path) as url:
+        async def go():
+            async with connect(ws_url(url)) as ws:
+                await next_of(ws, "hello")
+                await ws.send(json.dumps({"type": "apply", "settings": {**SETTINGS, "rotors": 6, "tilt_deg": 10.0}}))
+                await next_of(ws, "hello")
+        run(go())
+    sc = load_scenario(path)
+    assert sc.airframe.rotors == 6 and sc.airframe.tilt_deg == 10.0
+
+
+def test_gains_are_applied_live(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "gains", "controller": "thesis_pid", "loop": "altitude", "kp": 3.5}))
+            return await next_of(ws, "control")
+
+    ctl = run(go())["control"]
+    assert ctl["thesis_pid"]["altitude"] == {"kp": 3.5, "ki": 0.001, "kd": 50.0}
+
+
+def test_pause_step_resume_reset(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await state_after(ws, 0.3)
+            await ws.send(json.dumps({"type": "sim", "action": "pause"}))
+            while not (p := await next_of(ws, "state"))["paused"]:
+                pass
+            a = await state_after(ws, 0.3)
+            await ws.send(json.dumps({"type": "sim", "action": "step"}))
+            while (b := await next_of(ws, "state"))["t_s"] == a["t_s"]:
+                pass
+            await ws.send(json.dumps({"type": "sim", "action": "reset"}))
+            while (c := await next_of(ws, "state"))["t_s"] != 0.0:
+                pass
+            return p, a, b, c
+
+    p, a, b, c = run(go())
+    assert p["paused"] and a["t_s"] == p["t_s"]
+    assert b["t_s"] == pytest.approx(a["t_s"] + 0.02)
+    assert c["t_s"] == 0.0
+
+
+def test_recording_downloads_csv_and_parquet_with_rows(base):
+    import io
+
+    import pyarrow.parquet as pq
+
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            hello = await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "record", "action": "start"}))
+            await next_of(ws, "recording")
+            await state_after(ws, 0.5)
+            await ws.send(json.dumps({"type": "record", "action": "stop"}))
+            status = await next_of(ws, "recording")
+            csv = urllib.request.urlopen(base + status["csv_url"]).read().decode()
+            parquet = urllib.request.urlopen(base + status["parquet_url"]).read()
+            return hello, status, csv, parquet
+
+    hello, status, csv, parquet = run(go())
+    lines = csv.strip().splitlines()
+    assert status["rows"] >= 20 and len(lines) == status["rows"] + 1
+    assert "delta_pos_m" in lines[0]
+    assert pq.read_table(io.BytesIO(parquet)).num_rows == status["rows"]
+
+
+def test_cli_serve_starts_and_serves_the_page(tmp_path):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2] / "python")}
+    proc = subprocess.Popen([sys.executable, "-m", "gustlab", "serve", "--no-browser", "--port", "0", "--fresh",
+                             "--settings-file", str(tmp_path / "last.toml")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        line = proc.stdout.readline()
+        assert "http://127.0.0.1:" in line, line + proc.stderr.read()
+        url = line.split(" at ")[1].split()[0]
+        page = urllib.request.urlopen(url).read().decode()
+        assert "<title>gustlab" in page
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+@pytest.mark.parametrize("argv", [["--port", "70000"], ["--config", "does-not-exist.toml"], ["--set", "airframe.rotors=13"]])
+def test_cli_serve_bad_input_exits_2(argv, tmp_path):
+    from gustlab.cli import main
+
+    assert main(["serve", "--no-browser", "--settings-file", str(tmp_path / "x.toml"), *argv]) == 2
