@@ -1,0 +1,138 @@
+// The four panels: Control, Settings, PID tuning, Statistics. They only send messages.
+import type { Connection } from "./connection";
+import { el, num, row } from "./dom";
+import { KEYS } from "./input";
+import type { ControlState, Gains, RecordingStatus, Settings } from "./protocol";
+import type { CameraMode } from "./scene";
+
+const body = (id: string) => document.querySelector(`#${id} .body`) as HTMLElement;
+
+export function controlPanel(conn: Connection, onCamera: (m: CameraMode) => void): (c: ControlState) => void {
+  const b = body("panel-control");
+  const toggles = (["keep_attitude", "keep_altitude", "keep_position"] as const).map((k) => {
+    const box = el("input", { id: k, type: "checkbox" });
+    box.addEventListener("change", () => conn.send({ type: "modes", [k]: box.checked }));
+    b.append(row(k.replace("_", " "), box));
+    return [k, box] as const;
+  });
+  const sx = num("sp-x", 0), sy = num("sp-y", 0), sz = num("sp-z", 15);
+  const go = el("button", { id: "sp-go" }, "Go to set-point");
+  go.addEventListener("click", () => conn.send({ type: "setpoint", position_m: [+sx.value, +sy.value, +sz.value] }));
+  b.append(row("set-point x m", sx), row("set-point y m", sy), row("altitude m", sz), go);
+  const btn = (id: string, text: string, f: () => void) => { const x = el("button", { id }, text); x.addEventListener("click", f); return x; };
+  b.append(el("div", { class: "buttons" },
+    btn("pause", "Pause", () => conn.send({ type: "sim", action: "pause" })),
+    btn("resume", "Resume", () => conn.send({ type: "sim", action: "resume" })),
+    btn("step", "Step", () => conn.send({ type: "sim", action: "step" })),
+    btn("reset", "Reset", () => conn.send({ type: "sim", action: "reset" }))));
+  const scale = el("select", { id: "time-scale" });
+  for (const v of [0.1, 0.25, 0.5, 1, 2, 5, 10]) scale.append(el("option", { value: String(v) }, `${v}×`));
+  scale.value = "1";
+  scale.addEventListener("change", () => conn.send({ type: "time_scale", value: +scale.value }));
+  const cam = el("select", { id: "camera" });
+  for (const v of ["pursuit", "orbit", "onboard"]) cam.append(el("option", { value: v }, v));
+  cam.addEventListener("change", () => onCamera(cam.value as CameraMode));
+  b.append(row("time scale", scale), row("camera", cam));
+  b.append(el("table", { class: "keys" }, ...KEYS.map(([k, d]) => el("tr", {}, el("td", {}, el("kbd", {}, k)), el("td", {}, d)))),
+    el("p", { class: "note" }, "Gamepad: left stick yaw/up-down, right stick roll/pitch."));
+  return (c) => {
+    for (const [k, box] of toggles) box.checked = c[k];
+    if (document.activeElement?.id?.startsWith("sp-") !== true) {
+      [sx.value, sy.value, sz.value] = c.setpoint_position_m.map((v) => v.toFixed(2));
+    }
+  };
+}
+
+export function settingsPanel(conn: Connection): (s: Settings) => void {
+  const b = body("panel-settings");
+  const f = {
+    rotors: num("set-rotors", 4, "1", 3, 12), tilt_deg: num("set-tilt", 0, "any", -60, 60),
+    arm_length_m: num("set-arm", 0.15), center_mass_kg: num("set-mc", 0.2), arm_mass_kg: num("set-ma", 0.125),
+    payload_kg: num("set-payload", 0),
+  };
+  const fid = el("select", { id: "set-fidelity" }, el("option", { value: "thesis" }, "thesis"), el("option", { value: "physical" }, "physical"));
+  const wk = el("select", { id: "set-wind" });
+  for (const v of ["none", "thesis", "constant", "dryden"]) wk.append(el("option", { value: v }, v));
+  const wd = num("set-wind-dir", 0), ws = num("set-wind-strength", 0, "any", 0, 50);
+  b.append(row("rotors", f.rotors), row("tilt deg", f.tilt_deg), row("arm length m", f.arm_length_m),
+    row("centre mass kg", f.center_mass_kg), row("arm mass kg", f.arm_mass_kg), row("payload kg", f.payload_kg),
+    row("fidelity", fid), row("wind", wk), row("wind direction deg", wd), row("wind strength", ws),
+    el("p", { class: "note" }, "strength: thesis intensity, or m/s (constant; Dryden at 20 ft)"));
+  const apply = el("button", { id: "apply" }, "Apply (rebuild vehicle)");
+  apply.addEventListener("click", () => conn.send({ type: "apply", settings: {
+    rotors: Math.round(+f.rotors.value), tilt_deg: +f.tilt_deg.value, arm_length_m: +f.arm_length_m.value,
+    center_mass_kg: +f.center_mass_kg.value, arm_mass_kg: +f.arm_mass_kg.value, payload_kg: +f.payload_kg.value,
+    fidelity: fid.value as Settings["fidelity"],
+    wind: { kind: wk.value as "none", direction_deg: +wd.value, strength: +ws.value } } }));
+  b.append(apply);
+  return (s) => {
+    for (const k of Object.keys(f) as (keyof typeof f)[]) f[k].value = String(s[k]);
+    fid.value = s.fidelity;
+    wk.value = s.wind.kind ?? "none";
+    wd.value = String(s.wind.direction_deg ?? 0);
+    ws.value = String(s.wind.strength ?? 0);
+  };
+}
+
+export function pidPanel(conn: Connection): (c: ControlState) => void {
+  const b = body("panel-pid");
+  let builtFor = "";
+  const inputs = new Map<string, [HTMLInputElement, HTMLInputElement]>();
+  return (c) => {
+    const ctl = c.controller === "pid" ? "pid" : "thesis_pid";
+    const loops = c[ctl];
+    const key = ctl + Object.keys(loops).join();
+    if (key !== builtFor) {
+      builtFor = key;
+      b.replaceChildren(el("p", { class: "note" }, `controller: ${c.controller} (gains applied live)`));
+      inputs.clear();
+      for (const [loop, g] of Object.entries(loops)) {
+        b.append(el("h4", {}, loop));
+        for (const k of ["kp", "ki", "kd"] as const) {
+          const v = g[k];
+          const max = Math.max(1, 4 * v);
+          const slider = el("input", { id: `pid-${loop}-${k}`, type: "range", min: "0", max: String(max), step: String(max / 400) });
+          const box = num(`pidn-${loop}-${k}`, v, "any", 0);
+          slider.value = String(v);
+          const send = (x: number) => conn.send({ type: "gains", controller: ctl, loop: loop as "position", [k]: x });
+          slider.addEventListener("input", () => { box.value = slider.value; send(+slider.value); });
+          box.addEventListener("change", () => { slider.value = box.value; send(+box.value); });
+          b.append(row(k, slider, box));
+          inputs.set(`${loop}.${k}`, [slider, box]);
+        }
+      }
+    }
+    for (const [loop, g] of Object.entries(loops) as [string, Gains][]) {
+      for (const k of ["kp", "ki", "kd"] as const) {
+        const pair = inputs.get(`${loop}.${k}`);
+        if (pair && document.activeElement !== pair[0] && document.activeElement !== pair[1]) {
+          pair[1].value = String(g[k]);
+          if (+pair[0].max < g[k]) pair[0].max = String(2 * g[k]);
+          pair[0].value = String(g[k]);
+        }
+      }
+    }
+  };
+}
+
+export function statsPanel(conn: Connection): { live: HTMLElement; plots: HTMLElement; recording: (r: RecordingStatus) => void } {
+  const b = body("panel-stats");
+  const live = el("div", { id: "live" });
+  const start = el("button", { id: "rec-start" }, "Record");
+  const stop = el("button", { id: "rec-stop" }, "Stop");
+  start.addEventListener("click", () => conn.send({ type: "record", action: "start" }));
+  stop.addEventListener("click", () => conn.send({ type: "record", action: "stop" }));
+  const csv = el("a", { id: "dl-csv", download: "gustlab-recording.csv" }, "CSV");
+  const pq = el("a", { id: "dl-parquet", download: "gustlab-recording.parquet" }, "Parquet");
+  const status = el("span", { id: "rec-status" }, "not recording");
+  const plots = el("div", { id: "plots" });
+  b.append(live, el("div", { class: "buttons" }, start, stop, status), el("div", {}, "download: ", csv, " · ", pq), plots);
+  return {
+    live, plots,
+    recording: (r) => {
+      status.textContent = r.active ? "recording…" : `${r.rows} rows recorded`;
+      csv.href = r.csv_url;
+      pq.href = r.parquet_url;
+    },
+  };
+}
