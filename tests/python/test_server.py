@@ -252,8 +252,10 @@ def test_recording_downloads_csv_and_parquet_with_rows(base):
             await state_after(ws, 0.5)
             await ws.send(json.dumps({"type": "record", "action": "stop"}))
             status = await next_of(ws, "recording")
-            csv = urllib.request.urlopen(base + status["csv_url"]).read().decode()
-            parquet = urllib.request.urlopen(base + status["parquet_url"]).read()
+            with urllib.request.urlopen(base + status["csv_url"]) as r:
+                csv = r.read().decode()
+            with urllib.request.urlopen(base + status["parquet_url"]) as r:
+                parquet = r.read()
             return hello, status, csv, parquet
 
     hello, status, csv, parquet = run(go())
@@ -270,18 +272,19 @@ def test_cli_serve_starts_and_serves_the_page(tmp_path):
     from pathlib import Path
 
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2] / "python")}
-    proc = subprocess.Popen([sys.executable, "-m", "gustlab", "serve", "--no-browser", "--port", "0", "--fresh",
-                             "--settings-file", str(tmp_path / "last.toml")],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    try:
-        line = proc.stdout.readline()
-        assert "http://127.0.0.1:" in line, line + proc.stderr.read()
-        url = line.split(" at ")[1].split()[0]
-        page = urllib.request.urlopen(url).read().decode()
-        assert "<title>gustlab" in page
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
+    with subprocess.Popen([sys.executable, "-m", "gustlab", "serve", "--no-browser", "--port", "0", "--fresh",
+                           "--settings-file", str(tmp_path / "last.toml")],
+                          stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, env=env) as proc:
+        try:
+            line = proc.stdout.readline()
+            assert "http://127.0.0.1:" in line, line
+            url = line.split(" at ")[1].split()[0]
+            with urllib.request.urlopen(url) as r:
+                page = r.read().decode()
+            assert "<title>gustlab" in page
+        finally:
+            proc.terminate()
+            proc.wait(timeout=10)
 
 
 @pytest.mark.parametrize("argv", [["--port", "70000"], ["--config", "does-not-exist.toml"], ["--set", "airframe.rotors=13"]])
