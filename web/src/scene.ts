@@ -27,8 +27,8 @@ export class View {
   private propAngle = 0;
 
   constructor(host: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    this.renderer.setPixelRatio(1);
     host.appendChild(this.renderer.domElement);
     this.scene.background = new THREE.Color(0xdfe8f0);
     this.world.rotation.x = -Math.PI / 2; // W z-up → three y-up
