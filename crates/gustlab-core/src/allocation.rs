@@ -173,9 +173,15 @@ impl Mixer {
         let a_t = self.column3([1.0, 0.0, 0.0]);
         let u_rp = self.column3([0.0, torque_B.x, torque_B.y]);
 
-        // Stage 1: attitude, then collective.
+        // Stage 1: attitude, then collective. Fast path: when the requested collective with the
+        // whole roll/pitch torque already fits every rotor, it lies inside the feasible interval
+        // (clamping to it would return it unchanged), so the interval is not computed.
+        let fits = (0..self.n).all(|j| {
+            let v = thrust_n * a_t[j] + u_rp[j];
+            v >= self.thrust_min_n && v <= self.thrust_max_n
+        });
         let mut s_rp = 1.0;
-        let (mut lo, mut hi) = self.collective_interval(&a_t, &u_rp, 1.0);
+        let (mut lo, mut hi) = if fits { (thrust_n, thrust_n) } else { self.collective_interval(&a_t, &u_rp, 1.0) };
         if lo > hi {
             let (mut a, mut b) = (0.0, 1.0);
             for _ in 0..40 {

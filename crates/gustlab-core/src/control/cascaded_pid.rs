@@ -67,6 +67,10 @@ pub struct CascadedPidState {
 /// Angle wrapped to (−π, π]; non-finite → 0.
 #[inline]
 pub fn wrap_pi(a: f64) -> f64 {
+    // Fast path, bit-identical to the general formula: for |a| < 3 < π the floor below is 0.
+    if a.abs() < 3.0 {
+        return a;
+    }
     if !a.is_finite() {
         return 0.0;
     }
@@ -79,16 +83,60 @@ pub fn wrap_pi(a: f64) -> f64 {
     }
 }
 
+/// √(x² + y²) by one sqrt (within 1 ulp of `hypot`, several times cheaper); falls back to
+/// `hypot` where the squares would overflow or underflow.
+#[inline]
+pub fn fast_hypot(x: f64, y: f64) -> f64 {
+    let s = x * x + y * y;
+    if s.is_finite() && s > 1e-290 {
+        s.sqrt()
+    } else {
+        x.hypot(y)
+    }
+}
+
+/// Z-Y-X Euler angles (roll φ, pitch θ, yaw ψ), rad, of a unit quaternion and their sines and
+/// cosines `(sin φ, cos φ, sin θ, cos θ, sin ψ, cos ψ)`, from the rotation-matrix entries:
+/// θ = −asin R₂₀, φ = atan2(R₂₁, R₂₂), ψ = atan2(R₁₀, R₀₀); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with
+/// ρ_φ = √(R₂₁² + R₂₂²) (likewise for ψ), cos θ = √((1 − R₂₀)(1 + R₂₀)). Three libm calls instead of
+/// the seven of `euler_angles` + three `sin_cos`; equal to them up to rounding. Near gimbal lock
+/// (ρ < 1e-6) or for non-finite input it falls back to `euler_angles` + `sin_cos`.
+#[inline]
+pub fn euler_with_trig(q: &crate::math::Quat) -> ((f64, f64, f64), [f64; 6]) {
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    // The entries of R(q) for a unit q (as nalgebra's to_rotation_matrix).
+    let r00 = w * w + x * x - y * y - z * z;
+    let r10 = 2.0 * (x * y + w * z);
+    let r20 = 2.0 * (x * z - w * y);
+    let r21 = 2.0 * (y * z + w * x);
+    let r22 = w * w - x * x - y * y + z * z;
+    let rho_r = fast_hypot(r21, r22);
+    let rho_y = fast_hypot(r10, r00);
+    if rho_r > 1e-6 && rho_y > 1e-6 && r20.abs() < 1.0 && rho_r.is_finite() && rho_y.is_finite() {
+        let pitch = -r20.asin();
+        let roll = r21.atan2(r22);
+        let yaw = r10.atan2(r00);
+        let cp = ((1.0 - r20) * (1.0 + r20)).sqrt();
+        ((roll, pitch, yaw), [r21 / rho_r, r22 / rho_r, -r20, cp, r10 / rho_y, r00 / rho_y])
+    } else {
+        let (roll, pitch, yaw) = q.euler_angles();
+        let ((sr, cr), (sp, cp), (sy, cy)) = (roll.sin_cos(), pitch.sin_cos(), yaw.sin_cos());
+        ((roll, pitch, yaw), [sr, cr, sp, cp, sy, cy])
+    }
+}
+
 /// (roll, pitch), rad, of the level-yaw attitude whose thrust axis is parallel to
 /// (t_f, t_l, 1) in the yaw frame, with the tilt limited to `max_tilt_rad`.
 pub fn attitude_from_tilt_vector(t_f: f64, t_l: f64, max_tilt_rad: f64) -> (f64, f64) {
     let t_f = finite_or(t_f, 0.0);
     let t_l = finite_or(t_l, 0.0);
     let lim = max_tilt_rad.clamp(0.0, 1.5).tan();
-    let n = t_f.hypot(t_l);
+    let n = fast_hypot(t_f, t_l);
     let s = if n > lim && n.is_finite() { lim / n } else if n.is_finite() { 1.0 } else { 0.0 };
-    let pitch = (t_f * s).atan();
-    let roll = -(t_l * s * pitch.cos()).atan();
+    let x = t_f * s;
+    let pitch = x.atan();
+    // cos(atan x) = 1/√(1 + x²) (x finite here): one sqrt instead of a cos.
+    let roll = -(t_l * s / (1.0 + x * x).sqrt()).atan();
     (roll, pitch)
 }
 
@@ -102,7 +150,7 @@ fn leash_xy(e_a: f64, e_b: f64, prm: &mut PidParams, v_max: f64) -> (f64, f64) {
         return (e_a, e_b);
     }
     let e_max = g.kd * v_max / g.kp;
-    let n = if e_b == 0.0 { e_a.abs() } else { e_a.hypot(e_b) }; // hypot(x, 0) = |x| exactly
+    let n = if e_b == 0.0 { e_a.abs() } else { fast_hypot(e_a, e_b) };
     if n > e_max && n.is_finite() {
         prm.gains.ki = 0.0;
         let s = e_max / n;
@@ -121,7 +169,7 @@ fn attitude_reference(
     obs: &Observation,
     sp: &Setpoint,
     manual: &ManualInput,
-    yaw: f64,
+    (sy, cy): (f64, f64),
     alpha: f64,
 ) -> (f64, f64) {
     let pc = &cfg.pid;
@@ -133,10 +181,9 @@ fn attitude_reference(
         let e = leash_xy(sp.p_W.x - obs.p_W.x, sp.p_W.y - obs.p_W.y, &mut prm, pc.max_horizontal_speed_mps);
         let a_x = st.position_x.update_with_alpha(&prm, alpha, e.0, Derivative::Rate(obs.v_W.x));
         let a_y = st.position_y.update_with_alpha(&prm, alpha, e.1, Derivative::Rate(obs.v_W.y));
-        let n = a_x.hypot(a_y);
+        let n = fast_hypot(a_x, a_y);
         let s = if n > a_lim && n > 0.0 { a_lim / n } else { 1.0 };
         let (a_x, a_y) = (a_x * s, a_y * s);
-        let (sy, cy) = yaw.sin_cos();
         let a_f = cy * a_x + sy * a_y;
         let a_l = -sy * a_x + cy * a_y;
         attitude_from_tilt_vector(a_f / g, a_l / g, max_tilt)
@@ -167,12 +214,10 @@ pub fn control(
     let max_rate = pc.max_rate_rad_s.max(0.0);
     let max_yaw_rate = cfg.max_yaw_rate_deg_s.to_radians();
 
-    let (roll, pitch, yaw) = obs.q_WB.euler_angles();
+    let ((roll, pitch, yaw), [sr, cr, sp_, cp, sy, cy]) = euler_with_trig(&obs.q_WB);
     let w = obs.w_B;
     // Every loop shares dt and the derivative cut-off: one filter coefficient (one exp) per period.
     let alpha = PidParams::symmetric(pc.rate, dt, 1.0, frac, fc).alpha();
-    let (sr, cr) = roll.sin_cos();
-    let (sp_, cp) = pitch.sin_cos();
 
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
@@ -188,7 +233,7 @@ pub fn control(
 
     // Attitude → body-rate commands.
     let w_cmd = if cfg.keep_attitude {
-        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, obs, sp, manual, yaw, alpha);
+        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, obs, sp, manual, (sy, cy), alpha);
         st.yaw_stick_rad = wrap_pi(st.yaw_stick_rad + clamp(manual.yaw_rate, -1.0, 1.0) * max_yaw_rate * dt);
         let yaw_sp = wrap_pi(sp.yaw_rad + st.yaw_stick_rad);
 
@@ -237,6 +282,35 @@ mod tests {
     fn wrap_maps_into_half_open_interval() {
         for (a, e) in [(0.0, 0.0), (PI, PI), (-PI, PI), (3.0 * PI, PI), (0.5 - 4.0 * PI, 0.5), (7.0, 7.0 - 2.0 * PI)] {
             assert!((wrap_pi(a) - e).abs() < 1e-12, "{a} -> {} want {e}", wrap_pi(a));
+        }
+    }
+
+    #[test]
+    fn euler_with_trig_matches_euler_angles_and_sin_cos() {
+        use crate::math::quat_from_rpy;
+        let mut cases = vec![];
+        for i in 0..200 {
+            let t = i as f64;
+            cases.push(quat_from_rpy(1.4 * (0.37 * t).sin(), 1.5 * (0.11 * t).cos(), 3.1 * (0.23 * t).sin()));
+        }
+        // Gimbal lock takes the fallback.
+        cases.push(quat_from_rpy(0.3, std::f64::consts::FRAC_PI_2, 0.2));
+        for q in cases {
+            let ((r, p, y), t) = euler_with_trig(&q);
+            let (r0, p0, y0) = q.euler_angles();
+            let want = [r0.sin(), r0.cos(), p0.sin(), p0.cos(), y0.sin(), y0.cos()];
+            for (a, b) in [(r, r0), (p, p0), (y, y0)].into_iter().chain(t.into_iter().zip(want)) {
+                assert!((a - b).abs() < 1e-9, "{q:?}: {a} vs {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn wrap_fast_path_is_bit_identical() {
+        for i in -3000..3000 {
+            let a = i as f64 * 1e-3;
+            let w = a - 2.0 * PI * ((a + PI) / (2.0 * PI)).floor();
+            assert_eq!(wrap_pi(a).to_bits(), w.to_bits());
         }
     }
 
