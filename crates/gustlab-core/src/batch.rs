@@ -10,6 +10,7 @@ use rayon::prelude::*;
 use crate::config::{ControlConfig, SimConfig};
 use crate::control::{ManualInput, Setpoint};
 use crate::error::ConfigError;
+use crate::lanes::{self, Kernel, LANES};
 use crate::model::VehicleModel;
 use crate::state::{OpenLoop, VehicleState};
 use crate::telemetry::{self, Layout};
@@ -22,6 +23,8 @@ pub struct Batch {
     seed: u64,
     first_run_index: u64,
     pool: rayon::ThreadPool,
+    /// How the vehicles are integrated (chosen once: [`Kernel::best`] for the model and CPU).
+    kernel: Kernel,
 }
 
 impl Batch {
@@ -37,7 +40,8 @@ impl Batch {
             .num_threads(threads)
             .build()
             .map_err(|e| ConfigError::new("threads", format!("cannot start {threads} threads: {e}")))?;
-        Ok(Self { model, states, seed, first_run_index, pool })
+        let kernel = Kernel::best(&model);
+        Ok(Self { model, states, seed, first_run_index, pool, kernel })
     }
 
     pub fn model(&self) -> &VehicleModel {
@@ -73,16 +77,37 @@ impl Batch {
         }
     }
 
+    /// The integration kernel in use.
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
+    }
+
+    /// Use `kernel` (downgraded to what the model and CPU support; see [`Kernel::supported`]).
+    /// Every kernel gives bit-identical results; this exists for tests and benchmarks.
+    pub fn set_kernel(&mut self, kernel: Kernel) {
+        self.kernel = Kernel::supported(&self.model, kernel);
+    }
+
     /// Advance every vehicle by `steps` physics steps.
+    ///
+    /// Scalar kernel: each vehicle runs all `steps` on its own (its record stays in L1). Lane
+    /// kernels: each group of [`LANES`] consecutive vehicles runs all `steps` together. Rayon
+    /// splits the batch into whole vehicles (groups) of at least 8 vehicles per task.
     pub fn step(&mut self, steps: u64) {
         let m = &self.model;
         let states = &mut self.states;
-        self.pool.install(|| {
-            states.par_iter_mut().with_min_len(8).for_each(|st| {
+        let kernel = self.kernel;
+        self.pool.install(|| match kernel {
+            Kernel::Scalar => states.par_iter_mut().with_min_len(8).for_each(|st| {
                 for _ in 0..steps {
                     vehicle::step(m, st);
                 }
-            })
+            }),
+            _ => states.par_chunks_mut(LANES).with_min_len(8 / LANES).for_each(|group| {
+                for _ in 0..steps {
+                    lanes::step_group(kernel, m, group);
+                }
+            }),
         });
     }
 
@@ -96,15 +121,33 @@ impl Batch {
             return buf;
         }
         let states = &mut self.states;
-        self.pool.install(|| {
-            states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
-                for s in 0..samples {
-                    for _ in 0..steps_per_sample {
-                        vehicle::step(m, st);
+        let kernel = self.kernel;
+        self.pool.install(|| match kernel {
+            Kernel::Scalar => {
+                states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
+                    for s in 0..samples {
+                        for _ in 0..steps_per_sample {
+                            vehicle::step(m, st);
+                        }
+                        telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
                     }
-                    telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
-                }
-            })
+                })
+            }
+            _ => states
+                .par_chunks_mut(LANES)
+                .zip(buf.par_chunks_mut(LANES * samples * w))
+                .with_min_len(8 / LANES)
+                .for_each(|(group, out)| {
+                    for s in 0..samples {
+                        for _ in 0..steps_per_sample {
+                            lanes::step_group(kernel, m, group);
+                        }
+                        for (j, st) in group.iter().enumerate() {
+                            let o = (j * samples + s) * w;
+                            telemetry::write_sample(m, st, layout, &mut out[o..o + w]);
+                        }
+                    }
+                }),
         });
         buf
     }
@@ -115,6 +158,7 @@ impl Batch {
         let mut cfg = self.model.cfg.clone();
         cfg.control = control;
         let model = VehicleModel::new(&cfg)?;
+        self.kernel = Kernel::supported(&model, self.kernel);
         self.model = model;
         Ok(())
     }

@@ -265,6 +265,11 @@ mod tests {
         tri.rotor.drag_coefficient = 2e-4;
         tri.rotor.ground_effect = true;
         cases.push(tri);
+        let mut quad_ge = quad.clone();
+        quad_ge.rotor.drag_coefficient = 2e-4;
+        quad_ge.rotor.ground_effect = true;
+        quad_ge.airframe.tilt_deg = 8.0;
+        cases.push(quad_ge);
         let mut hexa = quad.clone();
         hexa.airframe.rotors = 6;
         hexa.airframe.rotor_height_m = 0.03;
@@ -312,6 +317,12 @@ mod tests {
                     assert!(close(*p, *q, 1.0), "{:?} case {s}: {p} vs {q}", cfg.airframe.rotors);
                 }
                 assert_eq!(a.servo_rad, b.servo_rad);
+                if cfg.fidelity == Fidelity::Physical && m.rotors.servo_rotor.is_none() {
+                    // The lane kernel: the same operations as the fast path, so the same bits
+                    // (and hence within 1e-12 of the reference).
+                    let l = crate::lanes::derivative_one(&m, &x, &u);
+                    assert_eq!(l, a, "lane derivative differs from the scalar one, case {s}");
+                }
             }
         }
     }

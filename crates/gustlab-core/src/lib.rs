@@ -24,6 +24,7 @@ pub mod allocation;
 pub mod batch;
 pub mod dynamics;
 pub mod integrate;
+pub mod lanes;
 pub mod model;
 pub mod rotor_set;
 pub mod state;

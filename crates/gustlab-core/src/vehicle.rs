@@ -157,10 +157,20 @@ fn freeze(st: &mut VehicleState, status: Status, t_s: f64) {
 /// Advance one vehicle by one physics step. Frozen vehicles (crashed, diverged) do not move, but
 /// their time advances with the batch.
 pub fn step(m: &VehicleModel, st: &mut VehicleState) {
+    if let Some(u) = begin_step(m, st) {
+        let next = integrate(m, &st.body, &u, m.dt_s());
+        finish_step(m, st, &u, next);
+    }
+}
+
+/// First half of [`step`]: control (at its rate), motor failures and wind, giving the inputs held
+/// over the step. A frozen vehicle only advances its clock and yields `None` (then the step is done).
+#[inline]
+pub fn begin_step(m: &VehicleModel, st: &mut VehicleState) -> Option<StepInputs> {
     if st.status != Status::Ok {
         // Frozen: the state stays, the clock runs on (every vehicle of a batch shares the time).
         st.step_index += 1;
-        return;
+        return None;
     }
     let dt = m.dt_s();
     if st.step_index % m.steps_per_control == 0 {
@@ -170,17 +180,22 @@ pub fn step(m: &VehicleModel, st: &mut VehicleState) {
     let health = rotor_health(m, t);
     let wind = m.wind.advance(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W);
     st.wind_v_W = wind.v_wind_W;
-    let u = StepInputs {
+    Some(StepInputs {
         rotor_cmd_rad_s: st.rotor_cmd_rad_s,
         servo_cmd_rad: st.servo_cmd_rad,
         rotor_health: health,
         wind,
         thesis_thrust_per_rotor_n: st.thesis_thrust_per_rotor_n,
         thesis_torque_units_B: st.thesis_torque_units_B,
-    };
-    let mut next = integrate(m, &st.body, &u, dt);
-    let t_next = t + dt;
+    })
+}
 
+/// Second half of [`step`]: given the integrated state `next` (from `begin_step`'s inputs `u`),
+/// check divergence, resolve ground contact, account energy and commit.
+#[inline]
+pub fn finish_step(m: &VehicleModel, st: &mut VehicleState, u: &StepInputs, mut next: BodyState) {
+    let dt = m.dt_s();
+    let t_next = st.step_index as f64 * dt + dt;
     let n = m.airframe.n;
     if !next.is_finite(n)
         || next.p_W.norm() > MAX_POSITION_M
@@ -219,7 +234,7 @@ pub fn step(m: &VehicleModel, st: &mut VehicleState) {
         st.on_ground = false;
     }
 
-    st.energy_j += power_w(m, &next, &u) * dt;
+    st.energy_j += power_w(m, &next, u) * dt;
     st.body = next;
     st.step_index += 1;
 }

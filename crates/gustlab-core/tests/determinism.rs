@@ -82,3 +82,23 @@ fn offset_batches_agree_with_one_big_batch() {
     let other = record(&cfg, 1, SEED + 1, 0, 1, 1.0, 20);
     assert_ne!(bits(&other, 0), bits(&all, 0));
 }
+
+#[test]
+fn batch_size_not_a_multiple_of_the_lane_width() {
+    // 37 = 9 lane groups of 4 + one padded group of 1 (see lanes.rs); every member equals its
+    // run alone, whichever group (and lane) it landed in, on 1 or 2 threads.
+    let cfg = config();
+    assert_ne!(37 % gustlab_core::lanes::LANES, 0);
+    let batch = record(&cfg, 37, SEED, 0, 2, 2.0, 20);
+    let batch1 = record(&cfg, 37, SEED, 0, 1, 2.0, 20);
+    for k in [0usize, 3, 4, 35, 36] {
+        let alone = record(&cfg, 1, SEED, k as u64, 1, 2.0, 20);
+        assert_same(&alone, 0, &batch, k, &format!("run {k} alone vs member of 37 (2 threads)"));
+        assert_same(&batch1, k, &batch, k, &format!("run {k}, 1 vs 2 threads"));
+    }
+    // Offset batch: runs 5..10 put run 5 in lane 0 instead of lane 1.
+    let part = record(&cfg, 5, SEED, 5, 1, 2.0, 20);
+    for v in 0..5 {
+        assert_same(&part, v, &batch, 5 + v, &format!("run {}", 5 + v));
+    }
+}

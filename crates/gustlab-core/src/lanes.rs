@@ -1,0 +1,486 @@
+//! RK4 of the rigid body + rotors for [`LANES`] vehicles at once (structure of arrays).
+//!
+//! # What and why
+//! The per-vehicle derivative ([`crate::dynamics::derivative`]) is a few hundred flops of
+//! straight-line arithmetic on 3-vectors: too narrow to fill a SIMD register. Here the same
+//! arithmetic runs on a *lane group* of 4 vehicles: every scalar of the per-vehicle kernel becomes
+//! an [`F4`] (4 × f64, one lane per vehicle) and every operation is applied lane-wise. With AVX2
+//! one `F4` operation is one instruction; the portable build (SSE2, 2 × f64) needs two.
+//!
+//! # Bit-identical to the per-vehicle kernel
+//! The lane kernel performs, for every lane, *exactly* the IEEE operations of the scalar path
+//! ([`crate::dynamics::derivative`] physical branch + the RK4 of [`crate::integrate::integrate`] +
+//! the quaternion renormalisation), in the same order: the same association of sums (as nalgebra
+//! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the Hamilton product term by term, the
+//! quaternion norm as `(x² + z²) + (y² + w²)`), the same divisions (not reciprocals), no fused
+//! multiply-add (Rust never contracts `a*b + c`, and [`F4`] has no `mul_add`), and only
+//! correctly-rounded operations (+ − × ÷ √, max, abs). So a vehicle's result does not depend on
+//! which lane it occupies, on the other lanes, on the group size or on the instruction set: the
+//! AVX2 build (`#[target_feature(enable = "avx2")]`, chosen at run time with
+//! `is_x86_feature_detected!`) and the portable build give the same bits, and both equal the scalar
+//! path. `tests/lanes_differential.rs` checks all three against each other bit for bit over 2 s of
+//! flight, and `dynamics.rs`'s unit tests check the lane derivative against the test-only
+//! reference derivative to 1e-12.
+//!
+//! # Padding
+//! A group that is not full (the batch size is not a multiple of 4, or a single vehicle) is padded
+//! with inert copies of its first vehicle; frozen vehicles (crashed, diverged) ride along as
+//! inert lanes too. Inert lanes are integrated and their results thrown away; lanes never mix, so
+//! they cannot affect the others (even if they produced NaN).
+//!
+//! # Coverage
+//! The lane path covers physical fidelity with RK4, with or without rotor drag and ground effect,
+//! without a yaw servo (the servo's per-vehicle deflected axis would need per-lane geometry). Every
+//! other configuration uses the per-vehicle path; the choice ([`Kernel`]) is made once per model,
+//! so it is the same for every vehicle of a batch.
+
+use crate::airframe::MAX_ROTORS;
+use crate::config::{Fidelity, Integrator};
+use crate::dynamics::StepInputs;
+use crate::model::VehicleModel;
+use crate::state::{BodyState, VehicleState};
+use crate::vehicle;
+
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Vehicles per lane group.
+pub const LANES: usize = 4;
+
+/// How a batch integrates its vehicles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kernel {
+    /// One vehicle at a time ([`crate::integrate::integrate`]).
+    Scalar,
+    /// Lane groups, portable code (whatever the build's baseline instruction set vectorises to).
+    LanesPortable,
+    /// Lane groups, compiled for AVX2 (only chosen when the CPU has it).
+    LanesAvx2,
+}
+
+impl Kernel {
+    /// Whether the lane path can integrate this model.
+    pub fn lanes_supported(m: &VehicleModel) -> bool {
+        m.cfg.fidelity == Fidelity::Physical && m.integrator() == Integrator::Rk4 && m.rotors.servo_rotor.is_none()
+    }
+
+    /// The fastest kernel for this model on this CPU.
+    pub fn best(m: &VehicleModel) -> Kernel {
+        if !Self::lanes_supported(m) {
+            Kernel::Scalar
+        } else if avx2_available() {
+            Kernel::LanesAvx2
+        } else {
+            Kernel::LanesPortable
+        }
+    }
+
+    /// `requested`, downgraded to what the model and CPU support (never an unsupported kernel).
+    pub fn supported(m: &VehicleModel, requested: Kernel) -> Kernel {
+        match requested {
+            Kernel::Scalar => Kernel::Scalar,
+            _ if !Self::lanes_supported(m) => Kernel::Scalar,
+            Kernel::LanesAvx2 if !avx2_available() => Kernel::LanesPortable,
+            k => k,
+        }
+    }
+}
+
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// One f64 per lane.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(32))]
+pub struct F4(pub [f64; LANES]);
+
+macro_rules! lanewise {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for F4 {
+            type Output = F4;
+            #[inline(always)]
+            fn $f(self, o: F4) -> F4 {
+                let (a, b) = (self.0, o.0);
+                F4([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
+            }
+        }
+    };
+}
+lanewise!(Add, add, +);
+lanewise!(Sub, sub, -);
+lanewise!(Mul, mul, *);
+lanewise!(Div, div, /);
+
+impl Neg for F4 {
+    type Output = F4;
+    #[inline(always)]
+    fn neg(self) -> F4 {
+        F4(self.0.map(|x| -x))
+    }
+}
+
+impl F4 {
+    #[inline(always)]
+    pub fn splat(x: f64) -> F4 {
+        F4([x; LANES])
+    }
+    /// `f64::max` lane-wise (NaN → the other operand, as the scalar code).
+    #[inline(always)]
+    fn max(self, o: F4) -> F4 {
+        let (a, b) = (self.0, o.0);
+        F4([a[0].max(b[0]), a[1].max(b[1]), a[2].max(b[2]), a[3].max(b[3])])
+    }
+    #[inline(always)]
+    fn abs(self) -> F4 {
+        F4(self.0.map(f64::abs))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> F4 {
+        F4(self.0.map(f64::sqrt))
+    }
+}
+
+type V3 = [F4; 3];
+
+#[inline(always)]
+fn cross(a: &V3, b: &V3) -> V3 {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+/// Lane group of body states (same fields, units and frames as [`BodyState`]); quaternion
+/// `q_WB` = [w, x, y, z].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BodyLanes {
+    pub p_W: V3,
+    pub v_W: V3,
+    pub q_WB: [F4; 4],
+    pub w_B: V3,
+    pub rotor_w: [F4; MAX_ROTORS],
+    pub servo_rad: F4,
+}
+
+/// Lane group of the inputs held over one step (the physical-fidelity part of [`StepInputs`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct InputLanes {
+    pub rotor_cmd_rad_s: [F4; MAX_ROTORS],
+    pub rotor_health: [F4; MAX_ROTORS],
+    pub v_wind_W: V3,
+    pub force_W: V3,
+    pub torque_W: V3,
+}
+
+impl BodyLanes {
+    /// Write vehicle `x` into lane `l` (rotors `0..n`).
+    #[inline]
+    pub fn set(&mut self, l: usize, x: &BodyState, n: usize) {
+        for i in 0..3 {
+            self.p_W[i].0[l] = x.p_W[i];
+            self.v_W[i].0[l] = x.v_W[i];
+            self.w_B[i].0[l] = x.w_B[i];
+        }
+        let q = &x.q_WB;
+        self.q_WB[0].0[l] = q.w;
+        self.q_WB[1].0[l] = q.i;
+        self.q_WB[2].0[l] = q.j;
+        self.q_WB[3].0[l] = q.k;
+        for k in 0..n {
+            self.rotor_w[k].0[l] = x.rotor_w[k];
+        }
+        self.servo_rad.0[l] = x.servo_rad;
+    }
+
+    /// Vehicle of lane `l`: rotors `0..n` from the lane, the unused entries from `base`.
+    #[inline]
+    pub fn get(&self, l: usize, base: &BodyState, n: usize) -> BodyState {
+        let mut x = BodyState {
+            p_W: crate::math::Vec3::new(self.p_W[0].0[l], self.p_W[1].0[l], self.p_W[2].0[l]),
+            v_W: crate::math::Vec3::new(self.v_W[0].0[l], self.v_W[1].0[l], self.v_W[2].0[l]),
+            q_WB: crate::math::Quaternion::new(self.q_WB[0].0[l], self.q_WB[1].0[l], self.q_WB[2].0[l], self.q_WB[3].0[l]),
+            w_B: crate::math::Vec3::new(self.w_B[0].0[l], self.w_B[1].0[l], self.w_B[2].0[l]),
+            rotor_w: base.rotor_w,
+            servo_rad: self.servo_rad.0[l],
+        };
+        for k in 0..n {
+            x.rotor_w[k] = self.rotor_w[k].0[l];
+        }
+        x
+    }
+
+    /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
+    #[inline(always)]
+    fn add_scaled(&self, d: &BodyLanes, h: F4, n: usize) -> BodyLanes {
+        let mut r = *self;
+        for i in 0..3 {
+            r.p_W[i] = self.p_W[i] + d.p_W[i] * h;
+            r.v_W[i] = self.v_W[i] + d.v_W[i] * h;
+            r.w_B[i] = self.w_B[i] + d.w_B[i] * h;
+        }
+        for i in 0..4 {
+            r.q_WB[i] = self.q_WB[i] + d.q_WB[i] * h;
+        }
+        for k in 0..n {
+            r.rotor_w[k] = self.rotor_w[k] + h * d.rotor_w[k];
+        }
+        r.servo_rad = self.servo_rad + h * d.servo_rad;
+        r
+    }
+}
+
+impl InputLanes {
+    /// Write vehicle inputs `u` into lane `l` (rotors `0..n`).
+    #[inline]
+    pub fn set(&mut self, l: usize, u: &StepInputs, n: usize) {
+        for k in 0..n {
+            self.rotor_cmd_rad_s[k].0[l] = u.rotor_cmd_rad_s[k];
+            self.rotor_health[k].0[l] = u.rotor_health[k];
+        }
+        for i in 0..3 {
+            self.v_wind_W[i].0[l] = u.wind.v_wind_W[i];
+            self.force_W[i].0[l] = u.wind.force_W[i];
+            self.torque_W[i].0[l] = u.wind.torque_W[i];
+        }
+    }
+}
+
+/// R·v for R given by rows.
+#[inline(always)]
+fn mat_vec(r: &[V3; 3], v: &V3) -> V3 {
+    [
+        r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
+        r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
+        r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
+    ]
+}
+
+/// Rᵀ·v for R given by rows.
+#[inline(always)]
+fn mat_tr_vec(r: &[V3; 3], v: &V3) -> V3 {
+    [
+        r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
+        r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
+        r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
+    ]
+}
+
+/// A constant 3 × 3 matrix broadcast to every lane, by rows.
+#[inline(always)]
+fn splat_mat(m: &crate::math::Mat3) -> [V3; 3] {
+    let s = F4::splat;
+    [
+        [s(m[(0, 0)]), s(m[(0, 1)]), s(m[(0, 2)])],
+        [s(m[(1, 0)]), s(m[(1, 1)]), s(m[(1, 2)])],
+        [s(m[(2, 0)]), s(m[(2, 1)]), s(m[(2, 2)])],
+    ]
+}
+
+/// Physical-fidelity derivative, lane-wise; the operations of `dynamics::derivative_physical`
+/// (without the yaw-servo branch) in the same order.
+#[inline(always)]
+fn derivative(m: &VehicleModel, x: &BodyLanes, u: &InputLanes) -> BodyLanes {
+    let rs = &m.rotors;
+    let aero = &m.cfg.aero;
+    let s = F4::splat;
+    let zero = s(0.0);
+
+    // rotation_matrix(q) (math.rs).
+    let [w, qx, qy, qz] = x.q_WB;
+    let sc = s(2.0) / (w * w + qx * qx + qy * qy + qz * qz);
+    let (xs, ys, zs) = (qx * sc, qy * sc, qz * sc);
+    let (wx, wy, wz) = (w * xs, w * ys, w * zs);
+    let (xx, xy, xz) = (qx * xs, qx * ys, qx * zs);
+    let (yy, yz, zz) = (qy * ys, qy * zs, qz * zs);
+    let one = s(1.0);
+    let r: [V3; 3] = [
+        [one - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, one - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, one - (xx + yy)],
+    ];
+    let dv = [x.v_W[0] - u.v_wind_W[0], x.v_W[1] - u.v_wind_W[1], x.v_W[2] - u.v_wind_W[2]];
+    let v_rel_B = mat_tr_vec(&r, &dv);
+
+    let mut f_B = [zero; 3];
+    let mut tau_B = [zero; 3];
+    let mut rotor_w = [zero; MAX_ROTORS];
+    let (k_f, tau_m) = (s(rs.k_f), s(rs.motor_time_constant_s));
+    for k in 0..rs.n {
+        let omega = x.rotor_w[k].max(zero);
+        let health = u.rotor_health[k];
+        let mut thrust = health * k_f * omega * omega;
+        let p_k = [s(rs.p_B[k].x), s(rs.p_B[k].y), s(rs.p_B[k].z)];
+        if rs.ground_effect {
+            let rotor_z_W = x.p_W[2] + (r[2][0] * p_k[0] + r[2][1] * p_k[1] + r[2][2] * p_k[2]);
+            // ground_effect_factor (dynamics.rs).
+            let rad = s(rs.prop_radius_m);
+            let z = rotor_z_W.max(s(0.5) * rad);
+            let q = rad / (s(4.0) * z);
+            thrust = thrust * (one / (one - q * q));
+        }
+        let reaction = s(rs.spin_k_m[k]) * health * omega * omega;
+        let axis = [s(rs.axis_B[k].x), s(rs.axis_B[k].y), s(rs.axis_B[k].z)];
+        let arm = [s(rs.p_cross_axis_B[k].x), s(rs.p_cross_axis_B[k].y), s(rs.p_cross_axis_B[k].z)];
+        for i in 0..3 {
+            f_B[i] = f_B[i] + axis[i] * thrust;
+        }
+        for i in 0..3 {
+            tau_B[i] = tau_B[i] + (arm[i] * thrust - axis[i] * reaction);
+        }
+        if rs.rotor_drag {
+            let along = v_rel_B[0] * axis[0] + v_rel_B[1] * axis[1] + v_rel_B[2] * axis[2];
+            let v_perp = [v_rel_B[0] - axis[0] * along, v_rel_B[1] - axis[1] * along, v_rel_B[2] - axis[2] * along];
+            let c = s(-rs.drag_coefficient) * omega;
+            let h = [v_perp[0] * c, v_perp[1] * c, v_perp[2] * c];
+            for i in 0..3 {
+                f_B[i] = f_B[i] + h[i];
+            }
+            let t = cross(&p_k, &h);
+            for i in 0..3 {
+                tau_B[i] = tau_B[i] + t[i];
+            }
+        }
+        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / tau_m;
+    }
+    for i in 0..3 {
+        let vi = v_rel_B[i];
+        f_B[i] = f_B[i] - (s(aero.drag_linear[i]) * vi + s(aero.drag_quadratic[i]) * vi.abs() * vi);
+        tau_B[i] = tau_B[i] - s(aero.angular_damping[i]) * x.w_B[i];
+    }
+    let tw = mat_tr_vec(&r, &u.torque_W);
+    let tau_B = [tau_B[0] + tw[0], tau_B[1] + tw[1], tau_B[2] + tw[2]];
+
+    // rigid_body_rates (dynamics.rs).
+    let af = &m.airframe;
+    let rf = mat_vec(&r, &f_B);
+    let mass = s(af.mass_kg);
+    let a_W = [
+        (rf[0] + u.force_W[0]) / mass + s(m.g_W.x),
+        (rf[1] + u.force_W[1]) / mass + s(m.g_W.y),
+        (rf[2] + u.force_W[2]) / mass + s(m.g_W.z),
+    ];
+    let jw = mat_vec(&splat_mat(&af.inertia_B), &x.w_B);
+    let wxjw = cross(&x.w_B, &jw);
+    let wdot = mat_vec(&splat_mat(&af.inertia_inv_B), &[tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]]);
+    // ½·q ⊗ (0, w_B), nalgebra's Hamilton product term by term.
+    let [ox, oy, oz] = x.w_B;
+    let half = s(0.5);
+    let qdot = [
+        (w * zero - qx * ox - qy * oy - qz * oz) * half,
+        (w * ox + qx * zero + qy * oz - qz * oy) * half,
+        (w * oy - qx * oz + qy * zero + qz * ox) * half,
+        (w * oz + qx * oy - qy * ox + qz * zero) * half,
+    ];
+    BodyLanes { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: zero }
+}
+
+/// One RK4 step of `h` s and the quaternion renormalisation, as `integrate::integrate`.
+#[inline(always)]
+fn rk4_impl(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+    let n = m.rotors.n;
+    let s = F4::splat;
+    let k1 = derivative(m, x, u);
+    let k2 = derivative(m, &x.add_scaled(&k1, s(0.5 * h), n), u);
+    let k3 = derivative(m, &x.add_scaled(&k2, s(0.5 * h), n), u);
+    let k4 = derivative(m, &x.add_scaled(&k3, s(h), n), u);
+    let mut sum = k1.add_scaled(&k2, s(2.0), n);
+    sum = sum.add_scaled(&k3, s(2.0), n);
+    sum = sum.add_scaled(&k4, s(1.0), n);
+    let mut next = x.add_scaled(&sum, s(h / 6.0), n);
+    // nalgebra's norm of the coordinates [x, y, z, w]: 0 + ((x² + z²) + (y² + w²)) (its unrolled
+    // 4-vector dot product).
+    let [w, qx, qy, qz] = next.q_WB;
+    let norm = (s(0.0) + ((qx * qx + qz * qz) + (qy * qy + w * w))).sqrt();
+    for l in 0..LANES {
+        let nl = norm.0[l];
+        if nl > 0.0 && nl.is_finite() {
+            for c in next.q_WB.iter_mut() {
+                c.0[l] /= nl;
+            }
+        }
+    }
+    next
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn rk4_avx2(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+    rk4_impl(m, x, u, h)
+}
+
+#[inline(never)]
+fn rk4_portable(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+    rk4_impl(m, x, u, h)
+}
+
+/// One RK4 step of a lane group with `kernel` (a lane kernel; `Scalar` is treated as portable).
+/// The caller guarantees [`Kernel::lanes_supported`]; `LanesAvx2` must come from
+/// [`Kernel::best`] or [`Kernel::supported`] (it is checked again here, so it is never unsound).
+pub fn rk4(kernel: Kernel, m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if kernel == Kernel::LanesAvx2 && avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { rk4_avx2(m, x, u, h) };
+        }
+    }
+    let _ = kernel;
+    rk4_portable(m, x, u, h)
+}
+
+/// One physics step of a lane group (1..=[`LANES`] vehicles): per vehicle
+/// [`vehicle::begin_step`] (control, wind), then one lane-wise RK4 step, then per vehicle
+/// [`vehicle::finish_step`]. Frozen vehicles and the lanes beyond the group are inert copies of the
+/// group's first active vehicle; their results are discarded. A group with a single active vehicle
+/// takes the scalar kernel instead (the same operations, so the same bits). Never allocates.
+#[inline]
+pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) {
+    let n = m.rotors.n;
+    let mut inputs: [Option<StepInputs>; LANES] = [None; LANES];
+    for (u, st) in inputs.iter_mut().zip(group.iter_mut()) {
+        *u = vehicle::begin_step(m, st);
+    }
+    let Some(first) = inputs.iter().position(Option::is_some) else { return };
+    if inputs.iter().filter(|u| u.is_some()).count() == 1 {
+        // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
+        // same operations (bit-identical, tested) at a quarter of the work.
+        if let Some(u) = &inputs[first] {
+            let st = &mut group[first];
+            let next = crate::integrate::integrate(m, &st.body, u, m.dt_s());
+            vehicle::finish_step(m, st, u, next);
+        }
+        return;
+    }
+    let (mut xl, mut ul) = (BodyLanes::default(), InputLanes::default());
+    for l in 0..LANES {
+        let src = if inputs[l].is_some() { l } else { first };
+        if let Some(u) = &inputs[src] {
+            xl.set(l, &group[src].body, n);
+            ul.set(l, u, n);
+        }
+    }
+    let next = rk4(kernel, m, &xl, &ul, m.dt_s());
+    for (l, (u, st)) in inputs.iter().zip(group.iter_mut()).enumerate() {
+        if let Some(u) = u {
+            let x = next.get(l, &st.body, n);
+            vehicle::finish_step(m, st, u, x);
+        }
+    }
+}
+
+/// The lane derivative of one vehicle (lane 0; the others hold copies) — for the unit test
+/// against the reference derivative.
+#[cfg(test)]
+pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+    let n = m.rotors.n;
+    let (mut xl, mut ul) = (BodyLanes::default(), InputLanes::default());
+    for l in 0..LANES {
+        xl.set(l, x, n);
+        ul.set(l, u, n);
+    }
+    derivative(m, &xl, &ul).get(0, x, n)
+}

@@ -1,0 +1,83 @@
+//! Differential test of the lane kernel (`lanes.rs`): the batch stepped in lane groups (AVX2 when
+//! the CPU has it, and the portable build forced) equals the scalar per-vehicle path bit for bit
+//! over 2 s of flight, for batch sizes that are and are not a multiple of the lane width, with
+//! frozen vehicles among the lanes. The lane kernel performs the same IEEE operations as the
+//! scalar one in the same order, so the tolerance is zero.
+
+mod common;
+
+use common::table1_wind;
+use gustlab_core::batch::Batch;
+use gustlab_core::config::{SimConfig, WindComponentConfig};
+use gustlab_core::lanes::{Kernel, LANES};
+use gustlab_core::math::Vec3;
+use gustlab_core::state::{OpenLoop, Status};
+use gustlab_core::telemetry::Layout;
+
+const SEED: u64 = 424242;
+
+fn config() -> SimConfig {
+    let mut c = SimConfig::default();
+    c.initial.position_m = [0.0, 0.0, 10.0];
+    c.initial.rotors_at_hover = true;
+    c.control.setpoint_position_m = [1.0, -2.0, 11.0];
+    c.aero.drag_linear = [0.01, 0.02, 0.03];
+    c.wind = vec![
+        table1_wind(),
+        WindComponentConfig::Dryden { wind_speed_20ft_mps: 8.0, direction_deg: 30.0, altitude_m: -1.0, min_airspeed_mps: 1.0 },
+    ];
+    c
+}
+
+/// 2 s recorded every 10 ms with `kernel`; vehicle 2 is given an absurd spin (it diverges on its
+/// first step and freezes) and vehicle 3 has its rotors switched off (it falls, and crashes if it
+/// reaches the ground), to put frozen vehicles in lane groups.
+fn run(cfg: &SimConfig, n: usize, kernel: Kernel, threads: usize) -> (Vec<u64>, Vec<Status>) {
+    let mut b = Batch::new(cfg, n, SEED, 0, threads).unwrap();
+    b.set_kernel(kernel);
+    assert_eq!(b.kernel(), Kernel::supported(b.model(), kernel));
+    if n > 3 {
+        b.states_mut()[2].body.w_B = Vec3::new(3e4, 0.0, 0.0);
+        b.set_open_loop(3, OpenLoop::RotorSpeeds { rad_s: [0.0; 12], servo_rad: 0.0 });
+    }
+    let dt = b.model().dt_s();
+    let per = (0.01 / dt).round() as u64;
+    let data = b.record(200, per, Layout::Full);
+    (data.iter().map(|x| x.to_bits()).collect(), b.states().iter().map(|s| s.status).collect())
+}
+
+#[test]
+fn lane_kernels_equal_the_scalar_path_bit_for_bit() {
+    let mut with_effects = config();
+    with_effects.rotor.drag_coefficient = 2e-4;
+    with_effects.rotor.ground_effect = true;
+    with_effects.airframe.rotors = 6;
+    with_effects.initial.position_m = [0.0, 0.0, 0.4];
+    for cfg in [config(), with_effects] {
+        let m = gustlab_core::model::VehicleModel::new(&cfg).unwrap();
+        assert!(Kernel::lanes_supported(&m));
+        // 1, 2·LANES + 3 (not a multiple of the lane width) and 4·LANES vehicles.
+        for n in [1usize, 2 * LANES + 3, 4 * LANES] {
+            let (scalar, st_s) = run(&cfg, n, Kernel::Scalar, 1);
+            if n > 3 {
+                assert_eq!(st_s[2], Status::Diverged, "the frozen-lane case did not happen");
+            }
+            for (kernel, threads) in [(Kernel::LanesPortable, 1), (Kernel::LanesAvx2, 1), (Kernel::LanesAvx2, 2)] {
+                let (lanes, st_l) = run(&cfg, n, kernel, threads);
+                assert_eq!(st_s, st_l);
+                if let Some(i) = scalar.iter().zip(&lanes).position(|(a, b)| a != b) {
+                    panic!("n = {n}, {kernel:?}, {threads} threads: first difference at value {i}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn unsupported_configs_fall_back_to_scalar() {
+    let mut tri = config();
+    tri.airframe.rotors = 3;
+    tri.airframe.yaw_servo.enabled = true;
+    let b = Batch::new(&tri, 5, SEED, 0, 1).unwrap();
+    assert_eq!(b.kernel(), Kernel::Scalar);
+}
