@@ -492,11 +492,27 @@ pub struct SimulationConfig {
     pub integrator: Integrator,
     /// Gravitational acceleration, m/s² (acts along −z world).
     pub gravity_mps2: f64,
+    /// Update rate of the Dryden turbulence filters, Hz. Default 0 = the control rate
+    /// (`control.rate_hz`). Otherwise it must divide the physics rate 1/`dt_s` evenly. Every
+    /// 1/`wind_update_hz` s the filters advance over that whole interval (the discretisation is
+    /// exact for any interval, so the turbulence statistics do not change) and the turbulence
+    /// velocity is held until the next update. The other wind components are evaluated every
+    /// physics step (the thesis wind keeps its own `thesis_model.frame_rate_hz`). Set it to
+    /// 1/`dt_s` for a turbulence update every physics step.
+    pub wind_update_hz: f64,
 }
 
 impl Default for SimulationConfig {
     fn default() -> Self {
-        Self { dt_s: 0.001, integrator: Integrator::Rk4, gravity_mps2: 9.81 }
+        Self { dt_s: 0.001, integrator: Integrator::Rk4, gravity_mps2: 9.81, wind_update_hz: 0.0 }
+    }
+}
+
+impl SimulationConfig {
+    /// Physics steps per Dryden update (`wind_update_hz`, 0 → `control_rate_hz`); ≥ 1.
+    pub fn wind_update_steps(&self, control_rate_hz: f64) -> u64 {
+        let hz = if self.wind_update_hz == 0.0 { control_rate_hz } else { self.wind_update_hz };
+        (1.0 / (self.dt_s * hz)).round().max(1.0) as u64
     }
 }
 

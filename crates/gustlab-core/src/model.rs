@@ -44,7 +44,8 @@ impl VehicleModel {
         let thrust_min_n = r.thrust_coefficient * r.speed_min_rad_s.powi(2);
         let thrust_max_n = r.thrust_coefficient * r.speed_max_rad_s.powi(2);
         let mixer = Mixer::new(&airframe, r.thrust_coefficient, r.torque_coefficient, thrust_min_n, thrust_max_n)?;
-        let wind = WindModel::new(&cfg.wind, cfg.fidelity, cfg.thesis_model.frame_rate_hz)?;
+        let wind = WindModel::new(&cfg.wind, cfg.fidelity, cfg.thesis_model.frame_rate_hz)?
+            .with_dryden_update_steps(cfg.simulation.wind_update_steps(cfg.control.rate_hz));
         let n = airframe.n;
         let axis_z_sum: f64 = airframe.axis_B.iter().take(n).map(|a| a.z).sum();
         if axis_z_sum <= 1e-6 {

@@ -149,6 +149,20 @@ impl SimConfig {
                 format!("got {}; must divide the physics rate 1/simulation.dt_s = {} Hz evenly", c.rate_hz, 1.0 / sim.dt_s),
             ));
         }
+        if sim.wind_update_hz != 0.0 {
+            in_range("simulation.wind_update_hz", sim.wind_update_hz, 1.0, 100_000.0)?;
+            let ratio = 1.0 / (sim.dt_s * sim.wind_update_hz);
+            if ratio < 0.999 || (ratio - ratio.round()).abs() > 1e-6 {
+                return Err(ConfigError::new(
+                    "simulation.wind_update_hz",
+                    format!(
+                        "got {}; must be 0 (= control.rate_hz) or divide the physics rate 1/simulation.dt_s = {} Hz evenly",
+                        sim.wind_update_hz,
+                        1.0 / sim.dt_s
+                    ),
+                ));
+            }
+        }
         all_finite("control.setpoint_position_m", &c.setpoint_position_m)?;
         finite("control.setpoint_yaw_deg", c.setpoint_yaw_deg)?;
         in_range("control.max_tilt_deg", c.max_tilt_deg, 1.0, 80.0)?;
@@ -233,6 +247,29 @@ impl SimConfig {
                 in_range(&format!("{path}.altitude_m"), *altitude_m, -1.0, 304.8)?;
                 in_range(&format!("{path}.min_airspeed_mps"), *min_airspeed_mps, 0.1, 100.0)
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod wind_update_tests {
+    use crate::config::SimConfig;
+
+    #[test]
+    fn wind_update_hz_must_divide_the_physics_rate() {
+        let mut c = SimConfig::default();
+        assert_eq!(c.simulation.wind_update_hz, 0.0, "default: the control rate");
+        assert!(c.validate().is_ok());
+        assert_eq!(c.simulation.wind_update_steps(c.control.rate_hz), 2);
+        c.simulation.wind_update_hz = 1000.0;
+        assert!(c.validate().is_ok());
+        assert_eq!(c.simulation.wind_update_steps(c.control.rate_hz), 1);
+        c.simulation.wind_update_hz = 250.0;
+        assert_eq!(c.simulation.wind_update_steps(c.control.rate_hz), 4);
+        for bad in [300.0, 2000.0, -1.0, f64::NAN, 0.5] {
+            c.simulation.wind_update_hz = bad;
+            let e = c.validate().unwrap_err();
+            assert!(e.to_string().contains("simulation.wind_update_hz"), "{bad}: {e}");
         }
     }
 }

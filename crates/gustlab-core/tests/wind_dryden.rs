@@ -58,22 +58,31 @@ struct Series {
 
 fn series() -> &'static Series {
     static S: OnceLock<Series> = OnceLock::new();
-    S.get_or_init(|| {
-        let cfg = [WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }, dryden_cfg(1.0)];
-        let m = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap();
-        let mut s = m.init_state(2024, 0);
-        let (e_u, e_v) = (Vec3::new(FRAC_PI_6.cos(), FRAC_PI_6.sin(), 0.0), Vec3::new(-FRAC_PI_6.sin(), FRAC_PI_6.cos(), 0.0));
-        let v_W = Vec3::new(-15.0, 0.0, 0.0);
-        let p_W = Vec3::new(0.0, 0.0, 50.0); // ignored: altitude is fixed
-        let mut out = Series { u: Vec::with_capacity(STEPS), v: Vec::with_capacity(STEPS), w: Vec::with_capacity(STEPS) };
-        for n in 0..STEPS {
-            let turb = m.advance(&mut s, n as f64 * DT, DT, &p_W, &v_W).v_wind_W - Vec3::new(5.0, 0.0, 0.0);
-            out.u.push(turb.dot(&e_u));
-            out.v.push(turb.dot(&e_v));
-            out.w.push(turb.z);
-        }
-        out
-    })
+    S.get_or_init(|| make_series(1))
+}
+
+/// The same, with the filters updated every 2 physics steps (`simulation.wind_update_hz` = half
+/// the physics rate, the engine default with pid at 500 Hz and dt = 1 ms) and held in between.
+fn series_held() -> &'static Series {
+    static S: OnceLock<Series> = OnceLock::new();
+    S.get_or_init(|| make_series(2))
+}
+
+fn make_series(every: u64) -> Series {
+    let cfg = [WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }, dryden_cfg(1.0)];
+    let m = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap().with_dryden_update_steps(every);
+    let mut s = m.init_state(2024, 0);
+    let (e_u, e_v) = (Vec3::new(FRAC_PI_6.cos(), FRAC_PI_6.sin(), 0.0), Vec3::new(-FRAC_PI_6.sin(), FRAC_PI_6.cos(), 0.0));
+    let v_W = Vec3::new(-15.0, 0.0, 0.0);
+    let p_W = Vec3::new(0.0, 0.0, 50.0); // ignored: altitude is fixed
+    let mut out = Series { u: Vec::with_capacity(STEPS), v: Vec::with_capacity(STEPS), w: Vec::with_capacity(STEPS) };
+    for n in 0..STEPS {
+        let turb = m.advance(&mut s, n as f64 * DT, DT, &p_W, &v_W).v_wind_W - Vec3::new(5.0, 0.0, 0.0);
+        out.u.push(turb.dot(&e_u));
+        out.v.push(turb.dot(&e_v));
+        out.w.push(turb.z);
+    }
+    out
 }
 
 fn mean(x: &[f64]) -> f64 {
@@ -100,7 +109,33 @@ fn rho_lat(tau: f64, l: f64) -> f64 {
 
 #[test]
 fn dryden_sample_sigma_matches_mil_f_8785c_intensities() {
-    let s = series();
+    check_sigma(series());
+}
+
+#[test]
+fn dryden_held_at_half_rate_keeps_sigma_and_autocorrelation() {
+    check_sigma(series_held());
+    check_autocorrelation(series_held(), 2);
+}
+
+#[test]
+fn dryden_update_every_k_steps_is_the_exact_process_at_k_dt_held() {
+    // Updating every 2 steps of dt = the every-step model with step 2·dt, each sample held twice.
+    let cfg = [WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }, dryden_cfg(1.0)];
+    let held = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap().with_dryden_update_steps(2);
+    let coarse = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap();
+    let (mut a, mut b) = (held.init_state(5, 3), coarse.init_state(5, 3));
+    let (p, v) = (Vec3::new(0.0, 0.0, 20.0), Vec3::new(-3.0, 1.0, 0.0));
+    for j in 0..5000 {
+        let want = coarse.advance(&mut b, j as f64 * 2.0 * DT, 2.0 * DT, &p, &v).v_wind_W;
+        for i in 0..2 {
+            let got = held.advance(&mut a, (2 * j + i) as f64 * DT, DT, &p, &v).v_wind_W;
+            assert_eq!(got, want, "step {}", 2 * j + i);
+        }
+    }
+}
+
+fn check_sigma(s: &Series) {
     for (name, x, want, l) in [("u", &s.u, sigma_uv(), l_uv()), ("v", &s.v, sigma_uv(), l_uv()), ("w", &s.w, sigma_w(), l_w())] {
         let got = std(x);
         let rel = (got / want - 1.0).abs();
@@ -114,11 +149,16 @@ fn dryden_sample_sigma_matches_mil_f_8785c_intensities() {
 
 #[test]
 fn dryden_autocorrelation_matches_analytic_dryden_forms() {
-    let s = series();
+    check_autocorrelation(series(), 1);
+}
+
+/// Autocorrelation at lags that are multiples of `every` steps (where a held sample-and-hold
+/// process has exactly the filter's correlation).
+fn check_autocorrelation(s: &Series, every: usize) {
     // u at τ ≈ L/V (→ e⁻¹) and 2L/V; v and w at τ ≈ L/2V, L/V (→ e⁻¹/2) and 2L/V (→ 0).
     let t_uv = l_uv() / V;
     let t_w = l_w() / V;
-    let lags = |t: f64, f: f64| ((f * t) / DT).round() as usize;
+    let lags = |t: f64, f: f64| ((f * t) / (DT * every as f64)).round() as usize * every;
     let mut checks = Vec::new();
     for f in [1.0, 2.0] {
         let k = lags(t_uv, f);

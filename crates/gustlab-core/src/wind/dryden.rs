@@ -104,6 +104,12 @@ pub struct DrydenState {
     pub x_v: [f64; 2],
     /// w filter states (x₁, x₂), same stationary law as v.
     pub x_w: [f64; 2],
+    /// Turbulence velocity of the last update, held between updates, world, m/s.
+    #[serde(default)]
+    pub held_v_W: Vec3,
+    /// Physics steps left before the next update (0 = update at this step).
+    #[serde(default)]
+    pub steps_to_update: u64,
 }
 
 #[inline]
@@ -176,7 +182,21 @@ impl DrydenWind {
         let x_u = normal(rng);
         let x_v = stationary_pair(rng);
         let x_w = stationary_pair(rng);
-        DrydenState { x_u, x_v, x_w }
+        DrydenState { x_u, x_v, x_w, held_v_W: Vec3::zeros(), steps_to_update: 0 }
+    }
+
+    /// The turbulence for one physics step of `dt_s` with updates every `every` steps: at an
+    /// update step, [`Self::advance`] over `every · dt_s` (sample now, propagate over the whole
+    /// interval) and hold the sample; in between, the held sample. `every` = 1 is `advance`.
+    #[inline]
+    pub fn advance_held(&self, s: &mut DrydenState, rng: &mut Pcg64Mcg, dt_s: f64, every: u64, p_W: &Vec3, v_rel_W: &Vec3) -> Vec3 {
+        if s.steps_to_update == 0 {
+            s.held_v_W = self.advance(s, rng, dt_s * every as f64, p_W, v_rel_W);
+            s.steps_to_update = every.max(1) - 1;
+        } else {
+            s.steps_to_update -= 1;
+        }
+        s.held_v_W
     }
 
     /// Turbulence air velocity for this step (world frame, m/s), then propagate the states by

@@ -81,6 +81,9 @@ enum ComponentState {
 pub struct WindModel {
     /// Components in configuration order.
     components: Vec<Component>,
+    /// Physics steps per Dryden update (≥ 1; 1 = every step). See
+    /// `SimulationConfig::wind_update_hz`.
+    dryden_update_steps: u64,
 }
 
 /// Per-vehicle wind state (noise coordinates, filter states, RNG). Serialisable.
@@ -166,7 +169,20 @@ impl WindModel {
                 }
             });
         }
-        Ok(Self { components })
+        Ok(Self { components, dryden_update_steps: 1 })
+    }
+
+    /// Update the Dryden filters every `steps` physics steps (≥ 1; the default 1 updates them
+    /// every step), holding their output in between; the engine sets it from
+    /// `simulation.wind_update_hz`.
+    pub fn with_dryden_update_steps(mut self, steps: u64) -> Self {
+        self.dryden_update_steps = steps.max(1);
+        self
+    }
+
+    /// Physics steps per Dryden update.
+    pub fn dryden_update_steps(&self) -> u64 {
+        self.dryden_update_steps
     }
 
     /// The wind state of vehicle `run_index` in a study seeded with `seed` (allocates once).
@@ -203,7 +219,7 @@ impl WindModel {
         let v_rel_W = total.v_wind_W - v_W;
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
             if let (Component::Dryden(m), ComponentState::Dryden(s)) = (c, s) {
-                total.v_wind_W += m.advance(s, &mut state.rng, dt_s, p_W, &v_rel_W);
+                total.v_wind_W += m.advance_held(s, &mut state.rng, dt_s, self.dryden_update_steps, p_W, &v_rel_W);
             }
         }
         total
