@@ -1,7 +1,7 @@
 //! Quick throughput figures of the engine on the benchmark scenario (see
 //! `benches/scenario/mod.rs`): physics steps/s of one vehicle, vehicle-steps/s of batches.
 //!
-//! `cargo run --release -p gustlab-core --example throughput [-- --quick]`
+//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps]]`
 //!
 //! Each figure is the best of a few repetitions (wall clock) after a warm-up; the batch figures
 //! use every core (rayon, `threads = 0`) unless `GUSTLAB_THREADS` is set.
@@ -116,6 +116,16 @@ fn main() {
         for (name, cfg) in digest_configs() {
             println!("{:<40}{:016x}", name, digest(&cfg, 8, 3000));
         }
+        return;
+    }
+    let args: Vec<String> = std::env::args().collect();
+    if let Some(i) = args.iter().position(|a| a == "--batch") {
+        // Only one batch size (for `perf stat`): `--batch N [steps]`.
+        let n: usize = args.get(i + 1).and_then(|s| s.parse().ok()).expect("--batch N [steps]");
+        let steps: u64 = args.get(i + 2).and_then(|s| s.parse().ok()).unwrap_or(200);
+        let threads: usize = std::env::var("GUSTLAB_THREADS").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+        let (r, cpu) = rate(&scenario::config(), n, steps, threads, 3);
+        println!("N = {n:>6}  {r:>14.0} vehicle-steps/s  cpu {cpu:>6.0} ns/vehicle-step");
         return;
     }
     let quick = std::env::args().any(|a| a == "--quick");

@@ -76,7 +76,7 @@ pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState 
 #[inline(always)]
 fn rigid_body_rates(m: &VehicleModel, x: &BodyState, R_WB: &Mat3, f_B: Vec3, f_W: Vec3, tau_B: Vec3) -> (Vec3, Quaternion<f64>, Vec3) {
     let af = &m.airframe;
-    let a_W = (R_WB * f_B + f_W) / af.mass_kg + m.g_W;
+    let a_W = (R_WB * f_B + f_W) * m.inv_mass_per_kg + m.g_W;
     let jw = af.inertia_B * x.w_B;
     let wdot = af.inertia_inv_B * (tau_B - x.w_B.cross(&jw));
     (a_W, quat_rate(&x.q_WB, &x.w_B), wdot)
@@ -116,7 +116,7 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
             f_B += h;
             tau_B += rs.p_B[k].cross(&h);
         }
-        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / rs.motor_time_constant_s;
+        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) * rs.inv_motor_time_constant_per_s;
     }
     for i in 0..3 {
         let vi = v_rel_B[i];

@@ -30,11 +30,11 @@
 //!
 //! # Coverage
 //! The lane path covers physical fidelity with RK4, with or without rotor drag and ground effect,
-//! without a yaw servo (the servo's per-vehicle deflected axis would need per-lane geometry). Every
+//! without a yaw servo (the servo's per-vehicle deflected axis would need per-lane geometry), for
+//! 3, 4, 6 or 8 rotors (one instance per rotor count, so the rotor loops unroll). Every
 //! other configuration uses the per-vehicle path; the choice ([`Kernel`]) is made once per model,
 //! so it is the same for every vehicle of a batch.
 
-use crate::airframe::MAX_ROTORS;
 use crate::config::{Fidelity, Integrator};
 use crate::dynamics::StepInputs;
 use crate::model::VehicleModel;
@@ -60,7 +60,10 @@ pub enum Kernel {
 impl Kernel {
     /// Whether the lane path can integrate this model.
     pub fn lanes_supported(m: &VehicleModel) -> bool {
-        m.cfg.fidelity == Fidelity::Physical && m.integrator() == Integrator::Rk4 && m.rotors.servo_rotor.is_none()
+        m.cfg.fidelity == Fidelity::Physical
+            && m.integrator() == Integrator::Rk4
+            && m.rotors.servo_rotor.is_none()
+            && LANE_ROTOR_COUNTS.contains(&m.rotors.n)
     }
 
     /// The fastest kernel for this model on this CPU.
@@ -156,30 +159,37 @@ fn cross(a: &V3, b: &V3) -> V3 {
 
 /// Lane group of body states (same fields, units and frames as [`BodyState`]); quaternion
 /// `q_WB` = [w, x, y, z].
-#[derive(Clone, Copy, Debug, Default)]
-pub struct BodyLanes {
+#[derive(Clone, Copy, Debug)]
+pub struct BodyLanes<const R: usize> {
     pub p_W: V3,
     pub v_W: V3,
     pub q_WB: [F4; 4],
     pub w_B: V3,
-    pub rotor_w: [F4; MAX_ROTORS],
+    pub rotor_w: [F4; R],
     pub servo_rad: F4,
 }
 
 /// Lane group of the inputs held over one step (the physical-fidelity part of [`StepInputs`]).
-#[derive(Clone, Copy, Debug, Default)]
-pub struct InputLanes {
-    pub rotor_cmd_rad_s: [F4; MAX_ROTORS],
-    pub rotor_health: [F4; MAX_ROTORS],
+#[derive(Clone, Copy, Debug)]
+pub struct InputLanes<const R: usize> {
+    pub rotor_cmd_rad_s: [F4; R],
+    pub rotor_health: [F4; R],
     pub v_wind_W: V3,
     pub force_W: V3,
     pub torque_W: V3,
 }
 
-impl BodyLanes {
-    /// Write vehicle `x` into lane `l` (rotors `0..n`).
+impl<const R: usize> BodyLanes<R> {
+    /// All lanes zero.
+    #[inline(always)]
+    pub fn zero() -> Self {
+        let z = F4::splat(0.0);
+        Self { p_W: [z; 3], v_W: [z; 3], q_WB: [z; 4], w_B: [z; 3], rotor_w: [z; R], servo_rad: z }
+    }
+
+    /// Write vehicle `x` into lane `l` (its R rotors).
     #[inline]
-    pub fn set(&mut self, l: usize, x: &BodyState, n: usize) {
+    pub fn set(&mut self, l: usize, x: &BodyState) {
         for i in 0..3 {
             self.p_W[i].0[l] = x.p_W[i];
             self.v_W[i].0[l] = x.v_W[i];
@@ -190,15 +200,15 @@ impl BodyLanes {
         self.q_WB[1].0[l] = q.i;
         self.q_WB[2].0[l] = q.j;
         self.q_WB[3].0[l] = q.k;
-        for k in 0..n {
+        for k in 0..R {
             self.rotor_w[k].0[l] = x.rotor_w[k];
         }
         self.servo_rad.0[l] = x.servo_rad;
     }
 
-    /// Vehicle of lane `l`: rotors `0..n` from the lane, the unused entries from `base`.
+    /// Vehicle of lane `l`: rotors `0..R` from the lane, the unused entries from `base`.
     #[inline]
-    pub fn get(&self, l: usize, base: &BodyState, n: usize) -> BodyState {
+    pub fn get(&self, l: usize, base: &BodyState) -> BodyState {
         let mut x = BodyState {
             p_W: crate::math::Vec3::new(self.p_W[0].0[l], self.p_W[1].0[l], self.p_W[2].0[l]),
             v_W: crate::math::Vec3::new(self.v_W[0].0[l], self.v_W[1].0[l], self.v_W[2].0[l]),
@@ -207,7 +217,7 @@ impl BodyLanes {
             rotor_w: base.rotor_w,
             servo_rad: self.servo_rad.0[l],
         };
-        for k in 0..n {
+        for k in 0..R {
             x.rotor_w[k] = self.rotor_w[k].0[l];
         }
         x
@@ -215,7 +225,7 @@ impl BodyLanes {
 
     /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
     #[inline(always)]
-    fn add_scaled(&self, d: &BodyLanes, h: F4, n: usize) -> BodyLanes {
+    fn add_scaled(&self, d: &Self, h: F4) -> Self {
         let mut r = *self;
         for i in 0..3 {
             r.p_W[i] = self.p_W[i] + d.p_W[i] * h;
@@ -225,7 +235,7 @@ impl BodyLanes {
         for i in 0..4 {
             r.q_WB[i] = self.q_WB[i] + d.q_WB[i] * h;
         }
-        for k in 0..n {
+        for k in 0..R {
             r.rotor_w[k] = self.rotor_w[k] + h * d.rotor_w[k];
         }
         r.servo_rad = self.servo_rad + h * d.servo_rad;
@@ -233,11 +243,18 @@ impl BodyLanes {
     }
 }
 
-impl InputLanes {
-    /// Write vehicle inputs `u` into lane `l` (rotors `0..n`).
+impl<const R: usize> InputLanes<R> {
+    /// All lanes zero.
+    #[inline(always)]
+    pub fn zero() -> Self {
+        let z = F4::splat(0.0);
+        Self { rotor_cmd_rad_s: [z; R], rotor_health: [z; R], v_wind_W: [z; 3], force_W: [z; 3], torque_W: [z; 3] }
+    }
+
+    /// Write vehicle inputs `u` into lane `l` (its R rotors).
     #[inline]
-    pub fn set(&mut self, l: usize, u: &StepInputs, n: usize) {
-        for k in 0..n {
+    pub fn set(&mut self, l: usize, u: &StepInputs) {
+        for k in 0..R {
             self.rotor_cmd_rad_s[k].0[l] = u.rotor_cmd_rad_s[k];
             self.rotor_health[k].0[l] = u.rotor_health[k];
         }
@@ -283,7 +300,7 @@ fn splat_mat(m: &crate::math::Mat3) -> [V3; 3] {
 /// Physical-fidelity derivative, lane-wise; the operations of `dynamics::derivative_physical`
 /// (without the yaw-servo branch) in the same order.
 #[inline(always)]
-fn derivative(m: &VehicleModel, x: &BodyLanes, u: &InputLanes) -> BodyLanes {
+fn derivative<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> BodyLanes<R> {
     let rs = &m.rotors;
     let aero = &m.cfg.aero;
     let s = F4::splat;
@@ -307,9 +324,9 @@ fn derivative(m: &VehicleModel, x: &BodyLanes, u: &InputLanes) -> BodyLanes {
 
     let mut f_B = [zero; 3];
     let mut tau_B = [zero; 3];
-    let mut rotor_w = [zero; MAX_ROTORS];
-    let (k_f, tau_m) = (s(rs.k_f), s(rs.motor_time_constant_s));
-    for k in 0..rs.n {
+    let mut rotor_w = [zero; R];
+    let (k_f, inv_tau_m) = (s(rs.k_f), s(rs.inv_motor_time_constant_per_s));
+    for k in 0..R {
         let omega = x.rotor_w[k].max(zero);
         let health = u.rotor_health[k];
         let mut thrust = health * k_f * omega * omega;
@@ -344,7 +361,7 @@ fn derivative(m: &VehicleModel, x: &BodyLanes, u: &InputLanes) -> BodyLanes {
                 tau_B[i] = tau_B[i] + t[i];
             }
         }
-        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / tau_m;
+        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) * inv_tau_m;
     }
     for i in 0..3 {
         let vi = v_rel_B[i];
@@ -357,11 +374,11 @@ fn derivative(m: &VehicleModel, x: &BodyLanes, u: &InputLanes) -> BodyLanes {
     // rigid_body_rates (dynamics.rs).
     let af = &m.airframe;
     let rf = mat_vec(&r, &f_B);
-    let mass = s(af.mass_kg);
+    let inv_mass = s(m.inv_mass_per_kg);
     let a_W = [
-        (rf[0] + u.force_W[0]) / mass + s(m.g_W.x),
-        (rf[1] + u.force_W[1]) / mass + s(m.g_W.y),
-        (rf[2] + u.force_W[2]) / mass + s(m.g_W.z),
+        (rf[0] + u.force_W[0]) * inv_mass + s(m.g_W.x),
+        (rf[1] + u.force_W[1]) * inv_mass + s(m.g_W.y),
+        (rf[2] + u.force_W[2]) * inv_mass + s(m.g_W.z),
     ];
     let jw = mat_vec(&splat_mat(&af.inertia_B), &x.w_B);
     let wxjw = cross(&x.w_B, &jw);
@@ -380,17 +397,16 @@ fn derivative(m: &VehicleModel, x: &BodyLanes, u: &InputLanes) -> BodyLanes {
 
 /// One RK4 step of `h` s and the quaternion renormalisation, as `integrate::integrate`.
 #[inline(always)]
-fn rk4_impl(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
-    let n = m.rotors.n;
+fn rk4_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
     let s = F4::splat;
     let k1 = derivative(m, x, u);
-    let k2 = derivative(m, &x.add_scaled(&k1, s(0.5 * h), n), u);
-    let k3 = derivative(m, &x.add_scaled(&k2, s(0.5 * h), n), u);
-    let k4 = derivative(m, &x.add_scaled(&k3, s(h), n), u);
-    let mut sum = k1.add_scaled(&k2, s(2.0), n);
-    sum = sum.add_scaled(&k3, s(2.0), n);
-    sum = sum.add_scaled(&k4, s(1.0), n);
-    let mut next = x.add_scaled(&sum, s(h / 6.0), n);
+    let k2 = derivative(m, &x.add_scaled(&k1, s(0.5 * h)), u);
+    let k3 = derivative(m, &x.add_scaled(&k2, s(0.5 * h)), u);
+    let k4 = derivative(m, &x.add_scaled(&k3, s(h)), u);
+    let mut sum = k1.add_scaled(&k2, s(2.0));
+    sum = sum.add_scaled(&k3, s(2.0));
+    sum = sum.add_scaled(&k4, s(1.0));
+    let mut next = x.add_scaled(&sum, s(h / 6.0));
     // nalgebra's norm of the coordinates [x, y, z, w]: 0 + ((x² + z²) + (y² + w²)) (its unrolled
     // 4-vector dot product).
     let [w, qx, qy, qz] = next.q_WB;
@@ -408,19 +424,20 @@ fn rk4_impl(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLane
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn rk4_avx2(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+unsafe fn rk4_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
     rk4_impl(m, x, u, h)
 }
 
 #[inline(never)]
-fn rk4_portable(m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+fn rk4_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
     rk4_impl(m, x, u, h)
 }
 
-/// One RK4 step of a lane group with `kernel` (a lane kernel; `Scalar` is treated as portable).
-/// The caller guarantees [`Kernel::lanes_supported`]; `LanesAvx2` must come from
-/// [`Kernel::best`] or [`Kernel::supported`] (it is checked again here, so it is never unsound).
-pub fn rk4(kernel: Kernel, m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f64) -> BodyLanes {
+/// One RK4 step of a lane group of R-rotor vehicles (R = the model's rotor count) with `kernel`
+/// (a lane kernel; `Scalar` is treated as portable). `LanesAvx2` is checked against the CPU here,
+/// so it is never unsound.
+pub fn rk4<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+    debug_assert_eq!(m.rotors.n, R);
     #[cfg(target_arch = "x86_64")]
     {
         if kernel == Kernel::LanesAvx2 && avx2_available() {
@@ -432,6 +449,9 @@ pub fn rk4(kernel: Kernel, m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f
     rk4_portable(m, x, u, h)
 }
 
+/// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
+pub const LANE_ROTOR_COUNTS: [usize; 4] = [3, 4, 6, 8];
+
 /// One physics step of a lane group (1..=[`LANES`] vehicles): per vehicle
 /// [`vehicle::begin_step`] (control, wind), then one lane-wise RK4 step, then per vehicle
 /// [`vehicle::finish_step`]. Frozen vehicles and the lanes beyond the group are inert copies of the
@@ -439,7 +459,18 @@ pub fn rk4(kernel: Kernel, m: &VehicleModel, x: &BodyLanes, u: &InputLanes, h: f
 /// takes the scalar kernel instead (the same operations, so the same bits). Never allocates.
 #[inline]
 pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) {
-    let n = m.rotors.n;
+    match m.rotors.n {
+        3 => step_group_n::<3>(kernel, m, group),
+        4 => step_group_n::<4>(kernel, m, group),
+        6 => step_group_n::<6>(kernel, m, group),
+        8 => step_group_n::<8>(kernel, m, group),
+        // Not reached (Kernel::lanes_supported); stay correct anyway.
+        _ => group.iter_mut().for_each(|st| vehicle::step(m, st)),
+    }
+}
+
+#[inline]
+fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) {
     let mut inputs: [Option<StepInputs>; LANES] = [None; LANES];
     for (u, st) in inputs.iter_mut().zip(group.iter_mut()) {
         *u = vehicle::begin_step(m, st);
@@ -455,18 +486,18 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) 
         }
         return;
     }
-    let (mut xl, mut ul) = (BodyLanes::default(), InputLanes::default());
+    let (mut xl, mut ul) = (BodyLanes::<R>::zero(), InputLanes::<R>::zero());
     for l in 0..LANES {
         let src = if inputs[l].is_some() { l } else { first };
         if let Some(u) = &inputs[src] {
-            xl.set(l, &group[src].body, n);
-            ul.set(l, u, n);
+            xl.set(l, &group[src].body);
+            ul.set(l, u);
         }
     }
     let next = rk4(kernel, m, &xl, &ul, m.dt_s());
     for (l, (u, st)) in inputs.iter().zip(group.iter_mut()).enumerate() {
         if let Some(u) = u {
-            let x = next.get(l, &st.body, n);
+            let x = next.get(l, &st.body);
             vehicle::finish_step(m, st, u, x);
         }
     }
@@ -476,11 +507,19 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) 
 /// against the reference derivative.
 #[cfg(test)]
 pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-    let n = m.rotors.n;
-    let (mut xl, mut ul) = (BodyLanes::default(), InputLanes::default());
-    for l in 0..LANES {
-        xl.set(l, x, n);
-        ul.set(l, u, n);
+    fn one<const R: usize>(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+        let (mut xl, mut ul) = (BodyLanes::<R>::zero(), InputLanes::<R>::zero());
+        for l in 0..LANES {
+            xl.set(l, x);
+            ul.set(l, u);
+        }
+        derivative(m, &xl, &ul).get(0, x)
     }
-    derivative(m, &xl, &ul).get(0, x, n)
+    match m.rotors.n {
+        3 => one::<3>(m, x, u),
+        4 => one::<4>(m, x, u),
+        6 => one::<6>(m, x, u),
+        8 => one::<8>(m, x, u),
+        n => panic!("no lane kernel for {n} rotors"),
+    }
 }

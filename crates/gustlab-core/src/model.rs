@@ -24,6 +24,8 @@ pub struct VehicleModel {
     pub steps_per_control: u64,
     /// Gravity vector, world, m/s².
     pub g_W: Vec3,
+    /// 1/mass, 1/kg (the dynamics multiply by it rather than dividing by the mass).
+    pub inv_mass_per_kg: f64,
     /// Rotor thrust limits, N.
     pub thrust_min_n: f64,
     pub thrust_max_n: f64,
@@ -94,6 +96,7 @@ impl VehicleModel {
             thesis_thrust_max_n: cfg.thesis_model.thrust_max_n,
             thesis_torque_input_max: cfg.thesis_model.torque_input_max,
         };
+        let inv_mass_per_kg = 1.0 / airframe.mass_kg;
         Ok(Self {
             cfg: cfg.clone(),
             rotors: RotorSet::new(&airframe, &cfg.rotor),
@@ -103,6 +106,7 @@ impl VehicleModel {
             plant,
             steps_per_control,
             g_W: Vec3::new(0.0, 0.0, -g),
+            inv_mass_per_kg,
             thrust_min_n,
             thrust_max_n,
             hover_speed_rad_s,

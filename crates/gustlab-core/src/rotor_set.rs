@@ -23,6 +23,8 @@ pub struct RotorSet {
     pub k_f: f64,
     /// Motor time constant τ_m, s.
     pub motor_time_constant_s: f64,
+    /// 1/τ_m, 1/s (the motor lag multiplies by it rather than dividing by τ_m).
+    pub inv_motor_time_constant_per_s: f64,
     /// Rotor drag coefficient k_d (> 0 when rotor drag is on), N/((rad/s)·(m/s)).
     pub drag_coefficient: f64,
     /// Whether rotor drag is on (k_d > 0).
@@ -51,6 +53,7 @@ impl RotorSet {
             spin_k_m,
             k_f: rc.thrust_coefficient,
             motor_time_constant_s: rc.motor_time_constant_s,
+            inv_motor_time_constant_per_s: 1.0 / rc.motor_time_constant_s,
             drag_coefficient: rc.drag_coefficient,
             rotor_drag: rc.drag_coefficient > 0.0,
             ground_effect: rc.ground_effect,

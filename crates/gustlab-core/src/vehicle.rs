@@ -198,9 +198,10 @@ pub fn finish_step(m: &VehicleModel, st: &mut VehicleState, u: &StepInputs, mut 
     let t_next = st.step_index as f64 * dt + dt;
     let n = m.airframe.n;
     if !next.is_finite(n)
-        || next.p_W.norm() > MAX_POSITION_M
-        || next.v_W.norm() > MAX_SPEED_MPS
-        || next.w_B.norm() > MAX_BODY_RATE_RAD_S
+        // Squared norms against squared limits (exact squares): no square roots.
+        || next.p_W.norm_squared() > MAX_POSITION_M * MAX_POSITION_M
+        || next.v_W.norm_squared() > MAX_SPEED_MPS * MAX_SPEED_MPS
+        || next.w_B.norm_squared() > MAX_BODY_RATE_RAD_S * MAX_BODY_RATE_RAD_S
     {
         st.step_index += 1;
         freeze(st, Status::Diverged, t_next);
