@@ -103,11 +103,7 @@ impl Batch {
                     vehicle::step(m, st);
                 }
             }),
-            _ => states.par_chunks_mut(LANES).with_min_len(8 / LANES).for_each(|group| {
-                for _ in 0..steps {
-                    lanes::step_group(kernel, m, group);
-                }
-            }),
+            _ => states.par_chunks_mut(LANES).with_min_len(8 / LANES).for_each(|group| lanes::step_group(kernel, m, group, steps)),
         });
     }
 
@@ -139,9 +135,7 @@ impl Batch {
                 .with_min_len(8 / LANES)
                 .for_each(|(group, out)| {
                     for s in 0..samples {
-                        for _ in 0..steps_per_sample {
-                            lanes::step_group(kernel, m, group);
-                        }
+                        lanes::step_group(kernel, m, group, steps_per_sample);
                         for (j, st) in group.iter().enumerate() {
                             let o = (j * samples + s) * w;
                             telemetry::write_sample(m, st, layout, &mut out[o..o + w]);

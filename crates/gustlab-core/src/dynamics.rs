@@ -24,7 +24,7 @@ use crate::model::VehicleModel;
 use crate::state::BodyState;
 use crate::wind::WindSample;
 
-/// Inputs held constant over one physics step.
+/// Inputs held constant over one physics step. `Default`: no commands, full health, no wind.
 #[derive(Clone, Copy, Debug)]
 pub struct StepInputs {
     pub rotor_cmd_rad_s: [f64; MAX_ROTORS],
@@ -34,6 +34,19 @@ pub struct StepInputs {
     pub wind: WindSample,
     pub thesis_thrust_per_rotor_n: f64,
     pub thesis_torque_units_B: Vec3,
+}
+
+impl Default for StepInputs {
+    fn default() -> Self {
+        Self {
+            rotor_cmd_rad_s: [0.0; MAX_ROTORS],
+            servo_cmd_rad: 0.0,
+            rotor_health: [1.0; MAX_ROTORS],
+            wind: WindSample::default(),
+            thesis_thrust_per_rotor_n: 0.0,
+            thesis_torque_units_B: Vec3::zeros(),
+        }
+    }
 }
 
 /// Cheeseman–Bennett ground-effect factor T_IGE/T_OGE = 1/(1 − (R/4z)²), with the rotor height

@@ -226,20 +226,18 @@ impl<const R: usize> BodyLanes<R> {
     /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
     #[inline(always)]
     fn add_scaled(&self, d: &Self, h: F4) -> Self {
-        let mut r = *self;
-        for i in 0..3 {
-            r.p_W[i] = self.p_W[i] + d.p_W[i] * h;
-            r.v_W[i] = self.v_W[i] + d.v_W[i] * h;
-            r.w_B[i] = self.w_B[i] + d.w_B[i] * h;
+        // Built field by field (no copy of `self` first: a whole-struct copy becomes a memcpy call).
+        let v3 = |a: &V3, b: &V3| [a[0] + b[0] * h, a[1] + b[1] * h, a[2] + b[2] * h];
+        let q = &self.q_WB;
+        let dq = &d.q_WB;
+        Self {
+            p_W: v3(&self.p_W, &d.p_W),
+            v_W: v3(&self.v_W, &d.v_W),
+            q_WB: [q[0] + dq[0] * h, q[1] + dq[1] * h, q[2] + dq[2] * h, q[3] + dq[3] * h],
+            w_B: v3(&self.w_B, &d.w_B),
+            rotor_w: std::array::from_fn(|k| self.rotor_w[k] + h * d.rotor_w[k]),
+            servo_rad: self.servo_rad + h * d.servo_rad,
         }
-        for i in 0..4 {
-            r.q_WB[i] = self.q_WB[i] + d.q_WB[i] * h;
-        }
-        for k in 0..R {
-            r.rotor_w[k] = self.rotor_w[k] + h * d.rotor_w[k];
-        }
-        r.servo_rad = self.servo_rad + h * d.servo_rad;
-        r
     }
 }
 
@@ -452,53 +450,54 @@ pub fn rk4<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
 pub const LANE_ROTOR_COUNTS: [usize; 4] = [3, 4, 6, 8];
 
-/// One physics step of a lane group (1..=[`LANES`] vehicles): per vehicle
+/// `steps` physics steps of a lane group (1..=[`LANES`] vehicles); each step: per vehicle
 /// [`vehicle::begin_step`] (control, wind), then one lane-wise RK4 step, then per vehicle
 /// [`vehicle::finish_step`]. Frozen vehicles and the lanes beyond the group are inert copies of the
 /// group's first active vehicle; their results are discarded. A group with a single active vehicle
 /// takes the scalar kernel instead (the same operations, so the same bits). Never allocates.
 #[inline]
-pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) {
+pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
     match m.rotors.n {
-        3 => step_group_n::<3>(kernel, m, group),
-        4 => step_group_n::<4>(kernel, m, group),
-        6 => step_group_n::<6>(kernel, m, group),
-        8 => step_group_n::<8>(kernel, m, group),
+        3 => step_group_n::<3>(kernel, m, group, steps),
+        4 => step_group_n::<4>(kernel, m, group, steps),
+        6 => step_group_n::<6>(kernel, m, group, steps),
+        8 => step_group_n::<8>(kernel, m, group, steps),
         // Not reached (Kernel::lanes_supported); stay correct anyway.
-        _ => group.iter_mut().for_each(|st| vehicle::step(m, st)),
+        _ => group.iter_mut().for_each(|st| (0..steps).for_each(|_| vehicle::step(m, st))),
     }
 }
 
 #[inline]
-fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState]) {
-    let mut inputs: [Option<StepInputs>; LANES] = [None; LANES];
-    for (u, st) in inputs.iter_mut().zip(group.iter_mut()) {
-        *u = vehicle::begin_step(m, st);
-    }
-    let Some(first) = inputs.iter().position(Option::is_some) else { return };
-    if inputs.iter().filter(|u| u.is_some()).count() == 1 {
-        // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
-        // same operations (bit-identical, tested) at a quarter of the work.
-        if let Some(u) = &inputs[first] {
-            let st = &mut group[first];
-            let next = crate::integrate::integrate(m, &st.body, u, m.dt_s());
-            vehicle::finish_step(m, st, u, next);
-        }
-        return;
-    }
+fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
+    let dt = m.dt_s();
+    // Scratch reused over the steps (built once, not per step).
+    let mut inputs = [StepInputs::default(); LANES];
     let (mut xl, mut ul) = (BodyLanes::<R>::zero(), InputLanes::<R>::zero());
-    for l in 0..LANES {
-        let src = if inputs[l].is_some() { l } else { first };
-        if let Some(u) = &inputs[src] {
-            xl.set(l, &group[src].body);
-            ul.set(l, u);
+    for _ in 0..steps {
+        let mut active = [false; LANES];
+        for ((a, u), st) in active.iter_mut().zip(inputs.iter_mut()).zip(group.iter_mut()) {
+            *a = vehicle::begin_step_into(m, st, u);
         }
-    }
-    let next = rk4(kernel, m, &xl, &ul, m.dt_s());
-    for (l, (u, st)) in inputs.iter().zip(group.iter_mut()).enumerate() {
-        if let Some(u) = u {
-            let x = next.get(l, &st.body);
-            vehicle::finish_step(m, st, u, x);
+        let Some(first) = active.iter().position(|a| *a) else { continue };
+        if active.iter().filter(|a| **a).count() == 1 {
+            // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
+            // same operations (bit-identical, tested) at a quarter of the work.
+            let st = &mut group[first];
+            let next = crate::integrate::integrate(m, &st.body, &inputs[first], dt);
+            vehicle::finish_step(m, st, &inputs[first], next);
+            continue;
+        }
+        for l in 0..LANES {
+            let src = if active[l] { l } else { first };
+            xl.set(l, &group[src].body);
+            ul.set(l, &inputs[src]);
+        }
+        let next = rk4(kernel, m, &xl, &ul, dt);
+        for (l, st) in group.iter_mut().enumerate() {
+            if active[l] {
+                let x = next.get(l, &st.body);
+                vehicle::finish_step(m, st, &inputs[l], x);
+            }
         }
     }
 }

@@ -167,27 +167,32 @@ pub fn step(m: &VehicleModel, st: &mut VehicleState) {
 /// over the step. A frozen vehicle only advances its clock and yields `None` (then the step is done).
 #[inline]
 pub fn begin_step(m: &VehicleModel, st: &mut VehicleState) -> Option<StepInputs> {
+    let mut u = StepInputs::default();
+    begin_step_into(m, st, &mut u).then_some(u)
+}
+
+/// [`begin_step`] writing the inputs into `u` (left as it was for a frozen vehicle); returns
+/// whether the vehicle is active (false: frozen, its step is done).
+#[inline]
+pub fn begin_step_into(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) -> bool {
     if st.status != Status::Ok {
         // Frozen: the state stays, the clock runs on (every vehicle of a batch shares the time).
         st.step_index += 1;
-        return None;
+        return false;
     }
     let dt = m.dt_s();
     if st.step_index % m.steps_per_control == 0 {
         run_control(m, st);
     }
     let t = st.step_index as f64 * dt;
-    let health = rotor_health(m, t);
-    let wind = m.wind.advance(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W);
-    st.wind_v_W = wind.v_wind_W;
-    Some(StepInputs {
-        rotor_cmd_rad_s: st.rotor_cmd_rad_s,
-        servo_cmd_rad: st.servo_cmd_rad,
-        rotor_health: health,
-        wind,
-        thesis_thrust_per_rotor_n: st.thesis_thrust_per_rotor_n,
-        thesis_torque_units_B: st.thesis_torque_units_B,
-    })
+    u.rotor_health = rotor_health(m, t);
+    u.wind = m.wind.advance(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W);
+    st.wind_v_W = u.wind.v_wind_W;
+    u.rotor_cmd_rad_s = st.rotor_cmd_rad_s;
+    u.servo_cmd_rad = st.servo_cmd_rad;
+    u.thesis_thrust_per_rotor_n = st.thesis_thrust_per_rotor_n;
+    u.thesis_torque_units_B = st.thesis_torque_units_B;
+    true
 }
 
 /// Second half of [`step`]: given the integrated state `next` (from `begin_step`'s inputs `u`),
