@@ -39,6 +39,12 @@
 //! RNG; the states start from their stationary distribution (three more draws each for v and w,
 //! one for u), so there is no warm-up transient.
 //!
+//! Update rate. The engine updates the filters every `k` physics steps (`WindModel`'s
+//! `dryden_update_steps`, from `simulation.wind_update_hz`; default the control rate):
+//! [`DrydenWind::advance_held`] samples at the update step, advances the states over `k·dt` with
+//! the exact discretisation above, and holds the sample for the `k` steps. A `WindModel` built
+//! directly updates every step.
+//!
 //! Hover. As V → 0 the time scales L/V blow up. We use V = max(|v_mean − v_W|, min_airspeed_mps),
 //! with v_mean the sum of the non-turbulent components' air velocity at this step: the frozen
 //! field is carried past the vehicle by the mean wind and by the vehicle's own motion.
