@@ -56,6 +56,8 @@ pub struct Mixer {
     pinv: [[f64; 4]; MAX_ACTUATORS],
     /// B₃⁺, m × 3: pseudo-inverse of the rows F_z, τ_x, τ_y alone (stage 1).
     pinv3: [[f64; 3]; MAX_ACTUATORS],
+    /// B₃⁺·(1, 0, 0): the actuator pattern of a unit collective (computed once).
+    a_t: [f64; MAX_ACTUATORS],
     thrust_min_n: f64,
     thrust_max_n: f64,
     servo: Option<(usize, f64)>, // (rotor index, tan of the deflection limit)
@@ -116,7 +118,9 @@ impl Mixer {
                 *v = pm3[(r, c)];
             }
         }
-        Ok(Self { m, n, effectiveness: b, pinv, pinv3, thrust_min_n, thrust_max_n, servo })
+        let mut mixer = Self { m, n, effectiveness: b, pinv, pinv3, a_t: [0.0; MAX_ACTUATORS], thrust_min_n, thrust_max_n, servo };
+        mixer.a_t = mixer.column3([1.0, 0.0, 0.0]);
+        Ok(mixer)
     }
 
     #[inline]
@@ -130,7 +134,7 @@ impl Mixer {
     }
 
     /// B₃⁺·w₃ for w₃ = (F_z, τ_x, τ_y).
-    #[inline]
+    #[inline(always)]
     fn column3(&self, w: [f64; 3]) -> [f64; MAX_ACTUATORS] {
         let mut u = [0.0; MAX_ACTUATORS];
         for (j, uj) in u.iter_mut().enumerate().take(self.m) {
@@ -170,7 +174,7 @@ impl Mixer {
 
     /// Allocate a request: collective thrust along body z (N) and body torques (N·m).
     pub fn allocate(&self, thrust_n: f64, torque_B: &Vec3) -> Allocation {
-        let a_t = self.column3([1.0, 0.0, 0.0]);
+        let a_t = self.a_t;
         let u_rp = self.column3([0.0, torque_B.x, torque_B.y]);
 
         // Stage 1: attitude, then collective. Fast path: when the requested collective with the

@@ -26,6 +26,8 @@ pub struct VehicleModel {
     pub g_W: Vec3,
     /// 1/mass, 1/kg (the dynamics multiply by it rather than dividing by the mass).
     pub inv_mass_per_kg: f64,
+    /// 1/k_f, (rad/s)²/N (rotor thrust → squared speed command).
+    pub inv_thrust_coefficient: f64,
     /// Rotor thrust limits, N.
     pub thrust_min_n: f64,
     pub thrust_max_n: f64,
@@ -107,6 +109,7 @@ impl VehicleModel {
             steps_per_control,
             g_W: Vec3::new(0.0, 0.0, -g),
             inv_mass_per_kg,
+            inv_thrust_coefficient: 1.0 / r.thrust_coefficient,
             thrust_min_n,
             thrust_max_n,
             hover_speed_rad_s,

@@ -74,7 +74,7 @@ pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
             let rc = &m.cfg.rotor;
             for k in 0..m.airframe.n {
                 st.rotor_cmd_rad_s[k] =
-                    (alloc.thrust_n[k] / rc.thrust_coefficient).max(0.0).sqrt().clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
+                    (alloc.thrust_n[k] * m.inv_thrust_coefficient).max(0.0).sqrt().clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
             }
             st.servo_cmd_rad = alloc.servo_rad;
         }

@@ -239,9 +239,9 @@ pub fn control(
 
         // Measured Euler rates (for the D terms), cos θ kept away from 0.
         let cp_safe = if cp.abs() < 1e-3 { 1e-3_f64.copysign(cp) } else { cp };
-        let roll_dot = w.x + (w.y * sr + w.z * cr) * sp_ / cp_safe;
-        let pitch_dot = w.y * cr - w.z * sr;
         let yaw_dot = (w.y * sr + w.z * cr) / cp_safe;
+        let roll_dot = w.x + yaw_dot * sp_;
+        let pitch_dot = w.y * cr - w.z * sr;
 
         let prm_att = PidParams::symmetric(pc.attitude, dt, max_rate, frac, fc);
         let prm_yaw = PidParams::symmetric(pc.yaw, dt, max_rate, frac, fc);
