@@ -149,10 +149,18 @@ fn step_pair(x: &mut [f64; 2], h: f64, e: f64, om: f64, rng: &mut Pcg64Mcg) {
     x[1] = x2 + l21 * n1 + l22 * n2;
 }
 
-/// (e^{−h}, 1 − e^{−2h}), the latter accurate for small h.
+/// (e^{−h}, 1 − e^{−2h}), the latter accurate for small h. For h ≤ 1/4 (always, in practice:
+/// h = V·dt/L ~ 1e-3) from one `expm1`, m = e^{−h} − 1: e^{−h} = 1 + m and
+/// 1 − e^{−2h} = (1 − e^{−h})(1 + e^{−h}) = −m·(2 + m), without cancellation (1 + m ≥ 0.77), one libm
+/// call instead of an `exp` and an `expm1`; for larger h as `exp` and `expm1`.
 #[inline]
 fn decay(h: f64) -> (f64, f64) {
-    ((-h).exp(), -(-2.0 * h).exp_m1())
+    if h <= 0.25 {
+        let m = (-h).exp_m1();
+        (1.0 + m, -m * (2.0 + m))
+    } else {
+        ((-h).exp(), -(-2.0 * h).exp_m1())
+    }
 }
 
 /// Output of the second-order filter for unit σ.
@@ -253,6 +261,16 @@ mod tests {
         assert!((sc.L_u_m - 1000.0 * FT_M).abs() < 1e-9);
         assert!((sc.sigma_u_mps - sc.sigma_w_mps).abs() < 1e-12);
         assert!((sc.sigma_w_mps - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn decay_from_one_expm1_matches_exp_and_expm1() {
+        for &h in &[1e-9_f64, 1e-6, 2e-4, 1e-2, 0.1, 0.25, 0.3, 1.0, 5.0, 40.0] {
+            let (e, om) = decay(h);
+            let (e0, om0) = ((-h).exp(), -(-2.0 * h).exp_m1());
+            assert!((e - e0).abs() <= 2.0 * f64::EPSILON * e0, "h={h}: {e} vs {e0}");
+            assert!((om - om0).abs() <= 4.0 * f64::EPSILON * om0, "h={h}: {om} vs {om0}");
+        }
     }
 
     #[test]
