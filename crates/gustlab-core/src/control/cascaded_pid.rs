@@ -98,7 +98,7 @@ pub fn fast_hypot(x: f64, y: f64) -> f64 {
 /// Z-Y-X Euler angles (roll φ, pitch θ, yaw ψ), rad, of a unit quaternion and their sines and
 /// cosines `(sin φ, cos φ, sin θ, cos θ, sin ψ, cos ψ)`, from the rotation-matrix entries:
 /// θ = −asin R₂₀, φ = atan2(R₂₁, R₂₂), ψ = atan2(R₁₀, R₀₀); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with
-/// ρ_φ = √(R₂₁² + R₂₂²) (likewise for ψ), cos θ = √((1 − R₂₀)(1 + R₂₀)). Three libm calls instead of
+/// ρ_φ = √(R₂₁² + R₂₂²) (likewise for ψ; by one reciprocal each), cos θ = √((1 − R₂₀)(1 + R₂₀)). Three libm calls instead of
 /// the seven of `euler_angles` + three `sin_cos`; equal to them up to rounding. Near gimbal lock
 /// (ρ < 1e-6) or for non-finite input it falls back to `euler_angles` + `sin_cos`.
 #[inline]
@@ -117,7 +117,8 @@ pub fn euler_with_trig(q: &crate::math::Quat) -> ((f64, f64, f64), [f64; 6]) {
         let roll = r21.atan2(r22);
         let yaw = r10.atan2(r00);
         let cp = ((1.0 - r20) * (1.0 + r20)).sqrt();
-        ((roll, pitch, yaw), [r21 / rho_r, r22 / rho_r, -r20, cp, r10 / rho_y, r00 / rho_y])
+        let (inv_r, inv_y) = (1.0 / rho_r, 1.0 / rho_y);
+        ((roll, pitch, yaw), [r21 * inv_r, r22 * inv_r, -r20, cp, r10 * inv_y, r00 * inv_y])
     } else {
         let (roll, pitch, yaw) = q.euler_angles();
         let ((sr, cr), (sp, cp), (sy, cy)) = (roll.sin_cos(), pitch.sin_cos(), yaw.sin_cos());
@@ -186,7 +187,8 @@ fn attitude_reference(
         let (a_x, a_y) = (a_x * s, a_y * s);
         let a_f = cy * a_x + sy * a_y;
         let a_l = -sy * a_x + cy * a_y;
-        attitude_from_tilt_vector(a_f / g, a_l / g, max_tilt)
+        let inv_g = 1.0 / g;
+        attitude_from_tilt_vector(a_f * inv_g, a_l * inv_g, max_tilt)
     } else {
         let roll = clamp(manual.roll, -1.0, 1.0) * max_tilt;
         let pitch = clamp(manual.pitch, -1.0, 1.0) * max_tilt;
