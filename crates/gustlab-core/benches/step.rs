@@ -58,6 +58,12 @@ fn batch(c: &mut Criterion) {
         g.throughput(Throughput::Elements(n as u64 * steps));
         g.bench_with_input(BenchmarkId::from_parameter(n), &steps, |bench, &steps| bench.iter(|| b.step(black_box(steps))));
     }
+    // The same batch of 10 000 with the per-vehicle (scalar) kernel, for comparison with the lanes.
+    let (n, steps) = (10_000usize, 5u64);
+    let mut b = Batch::new(&cfg, n, SEED, 0, 0).expect("valid scenario");
+    b.set_kernel(gustlab_core::lanes::Kernel::Scalar);
+    g.throughput(Throughput::Elements(n as u64 * steps));
+    g.bench_with_input(BenchmarkId::new("scalar_kernel", n), &steps, |bench, &steps| bench.iter(|| b.step(black_box(steps))));
     g.finish();
 }
 
