@@ -12,7 +12,7 @@
 //! ([`crate::dynamics::derivative`] physical branch + the RK4 of [`crate::integrate::integrate`] +
 //! the quaternion renormalisation), in the same order: the same association of sums (as nalgebra
 //! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the Hamilton product term by term, the
-//! quaternion norm as `(x² + z²) + (y² + w²)`), the same divisions (not reciprocals), no fused
+//! quaternion norm as `(x² + z²) + (y² + w²)`), the same divisions and reciprocal products, no fused
 //! multiply-add (Rust never contracts `a*b + c`, and [`F4`] has no `mul_add`), and only
 //! correctly-rounded operations (+ − × ÷ √, max, abs). So a vehicle's result does not depend on
 //! which lane it occupies, on the other lanes, on the group size or on the instruction set: the
@@ -21,6 +21,12 @@
 //! path. `tests/lanes_differential.rs` checks all three against each other bit for bit over 2 s of
 //! flight, and `dynamics.rs`'s unit tests check the lane derivative against the test-only
 //! reference derivative to 1e-12.
+//!
+//! So, unlike a kernel with FMA or reordered sums, the run-time choice of AVX2 does *not* make
+//! results differ between machines with and without it (the portable path is forced in
+//! `tests/lanes_differential.rs` to keep it tested). What can differ between machines is libm
+//! (glibc selects FMA variants of `atan2`, `exp`, … at run time), used per vehicle by the
+//! controller and the wind, not here.
 //!
 //! # Padding
 //! A group that is not full (the batch size is not a multiple of 4, or a single vehicle) is padded
