@@ -24,7 +24,7 @@ use crate::model::VehicleModel;
 use crate::state::BodyState;
 use crate::wind::WindSample;
 
-/// Inputs held constant over one physics step.
+/// Inputs held constant over one physics step. `Default`: no commands, full health, no wind.
 #[derive(Clone, Copy, Debug)]
 pub struct StepInputs {
     pub rotor_cmd_rad_s: [f64; MAX_ROTORS],
@@ -34,6 +34,19 @@ pub struct StepInputs {
     pub wind: WindSample,
     pub thesis_thrust_per_rotor_n: f64,
     pub thesis_torque_units_B: Vec3,
+}
+
+impl Default for StepInputs {
+    fn default() -> Self {
+        Self {
+            rotor_cmd_rad_s: [0.0; MAX_ROTORS],
+            servo_cmd_rad: 0.0,
+            rotor_health: [1.0; MAX_ROTORS],
+            wind: WindSample::default(),
+            thesis_thrust_per_rotor_n: 0.0,
+            thesis_torque_units_B: Vec3::zeros(),
+        }
+    }
 }
 
 /// Cheeseman–Bennett ground-effect factor T_IGE/T_OGE = 1/(1 − (R/4z)²), with the rotor height
@@ -76,7 +89,7 @@ pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState 
 #[inline(always)]
 fn rigid_body_rates(m: &VehicleModel, x: &BodyState, R_WB: &Mat3, f_B: Vec3, f_W: Vec3, tau_B: Vec3) -> (Vec3, Quaternion<f64>, Vec3) {
     let af = &m.airframe;
-    let a_W = (R_WB * f_B + f_W) / af.mass_kg + m.g_W;
+    let a_W = (R_WB * f_B + f_W) * m.inv_mass_per_kg + m.g_W;
     let jw = af.inertia_B * x.w_B;
     let wdot = af.inertia_inv_B * (tau_B - x.w_B.cross(&jw));
     (a_W, quat_rate(&x.q_WB, &x.w_B), wdot)
@@ -116,7 +129,7 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
             f_B += h;
             tau_B += rs.p_B[k].cross(&h);
         }
-        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / rs.motor_time_constant_s;
+        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) * rs.inv_motor_time_constant_per_s;
     }
     for i in 0..3 {
         let vi = v_rel_B[i];
@@ -265,6 +278,11 @@ mod tests {
         tri.rotor.drag_coefficient = 2e-4;
         tri.rotor.ground_effect = true;
         cases.push(tri);
+        let mut quad_ge = quad.clone();
+        quad_ge.rotor.drag_coefficient = 2e-4;
+        quad_ge.rotor.ground_effect = true;
+        quad_ge.airframe.tilt_deg = 8.0;
+        cases.push(quad_ge);
         let mut hexa = quad.clone();
         hexa.airframe.rotors = 6;
         hexa.airframe.rotor_height_m = 0.03;
@@ -312,6 +330,12 @@ mod tests {
                     assert!(close(*p, *q, 1.0), "{:?} case {s}: {p} vs {q}", cfg.airframe.rotors);
                 }
                 assert_eq!(a.servo_rad, b.servo_rad);
+                if cfg.fidelity == Fidelity::Physical && m.rotors.servo_rotor.is_none() {
+                    // The lane kernel: the same operations as the fast path, so the same bits
+                    // (and hence within 1e-12 of the reference).
+                    let l = crate::lanes::derivative_one(&m, &x, &u);
+                    assert_eq!(l, a, "lane derivative differs from the scalar one, case {s}");
+                }
             }
         }
     }

@@ -24,6 +24,10 @@ pub struct VehicleModel {
     pub steps_per_control: u64,
     /// Gravity vector, world, m/s².
     pub g_W: Vec3,
+    /// 1/mass, 1/kg (the dynamics multiply by it rather than dividing by the mass).
+    pub inv_mass_per_kg: f64,
+    /// 1/k_f, (rad/s)²/N (rotor thrust → squared speed command).
+    pub inv_thrust_coefficient: f64,
     /// Rotor thrust limits, N.
     pub thrust_min_n: f64,
     pub thrust_max_n: f64,
@@ -44,7 +48,8 @@ impl VehicleModel {
         let thrust_min_n = r.thrust_coefficient * r.speed_min_rad_s.powi(2);
         let thrust_max_n = r.thrust_coefficient * r.speed_max_rad_s.powi(2);
         let mixer = Mixer::new(&airframe, r.thrust_coefficient, r.torque_coefficient, thrust_min_n, thrust_max_n)?;
-        let wind = WindModel::new(&cfg.wind, cfg.fidelity, cfg.thesis_model.frame_rate_hz)?;
+        let wind = WindModel::new(&cfg.wind, cfg.fidelity, cfg.thesis_model.frame_rate_hz)?
+            .with_dryden_update_steps(cfg.simulation.wind_update_steps(cfg.control.rate_hz));
         let n = airframe.n;
         let axis_z_sum: f64 = airframe.axis_B.iter().take(n).map(|a| a.z).sum();
         if axis_z_sum <= 1e-6 {
@@ -93,6 +98,7 @@ impl VehicleModel {
             thesis_thrust_max_n: cfg.thesis_model.thrust_max_n,
             thesis_torque_input_max: cfg.thesis_model.torque_input_max,
         };
+        let inv_mass_per_kg = 1.0 / airframe.mass_kg;
         Ok(Self {
             cfg: cfg.clone(),
             rotors: RotorSet::new(&airframe, &cfg.rotor),
@@ -102,6 +108,8 @@ impl VehicleModel {
             plant,
             steps_per_control,
             g_W: Vec3::new(0.0, 0.0, -g),
+            inv_mass_per_kg,
+            inv_thrust_coefficient: 1.0 / r.thrust_coefficient,
             thrust_min_n,
             thrust_max_n,
             hover_speed_rad_s,

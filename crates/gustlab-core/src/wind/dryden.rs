@@ -39,6 +39,12 @@
 //! RNG; the states start from their stationary distribution (three more draws each for v and w,
 //! one for u), so there is no warm-up transient.
 //!
+//! Update rate. The engine updates the filters every `k` physics steps (`WindModel`'s
+//! `dryden_update_steps`, from `simulation.wind_update_hz`; default the control rate):
+//! [`DrydenWind::advance_held`] samples at the update step, advances the states over `k·dt` with
+//! the exact discretisation above, and holds the sample for the `k` steps. A `WindModel` built
+//! directly updates every step.
+//!
 //! Hover. As V → 0 the time scales L/V blow up. We use V = max(|v_mean − v_W|, min_airspeed_mps),
 //! with v_mean the sum of the non-turbulent components' air velocity at this step: the frozen
 //! field is carried past the vehicle by the mean wind and by the vehicle's own motion.
@@ -104,6 +110,12 @@ pub struct DrydenState {
     pub x_v: [f64; 2],
     /// w filter states (x₁, x₂), same stationary law as v.
     pub x_w: [f64; 2],
+    /// Turbulence velocity of the last update, held between updates, world, m/s.
+    #[serde(default)]
+    pub held_v_W: Vec3,
+    /// Physics steps left before the next update (0 = update at this step).
+    #[serde(default)]
+    pub steps_to_update: u64,
 }
 
 #[inline]
@@ -137,10 +149,18 @@ fn step_pair(x: &mut [f64; 2], h: f64, e: f64, om: f64, rng: &mut Pcg64Mcg) {
     x[1] = x2 + l21 * n1 + l22 * n2;
 }
 
-/// (e^{−h}, 1 − e^{−2h}), the latter accurate for small h.
+/// (e^{−h}, 1 − e^{−2h}), the latter accurate for small h. For h ≤ 1/4 (always, in practice:
+/// h = V·dt/L ~ 1e-3) from one `expm1`, m = e^{−h} − 1: e^{−h} = 1 + m and
+/// 1 − e^{−2h} = (1 − e^{−h})(1 + e^{−h}) = −m·(2 + m), without cancellation (1 + m ≥ 0.77), one libm
+/// call instead of an `exp` and an `expm1`; for larger h as `exp` and `expm1`.
 #[inline]
 fn decay(h: f64) -> (f64, f64) {
-    ((-h).exp(), -(-2.0 * h).exp_m1())
+    if h <= 0.25 {
+        let m = (-h).exp_m1();
+        (1.0 + m, -m * (2.0 + m))
+    } else {
+        ((-h).exp(), -(-2.0 * h).exp_m1())
+    }
 }
 
 /// Output of the second-order filter for unit σ.
@@ -176,7 +196,21 @@ impl DrydenWind {
         let x_u = normal(rng);
         let x_v = stationary_pair(rng);
         let x_w = stationary_pair(rng);
-        DrydenState { x_u, x_v, x_w }
+        DrydenState { x_u, x_v, x_w, held_v_W: Vec3::zeros(), steps_to_update: 0 }
+    }
+
+    /// The turbulence for one physics step of `dt_s` with updates every `every` steps: at an
+    /// update step, [`Self::advance`] over `every · dt_s` (sample now, propagate over the whole
+    /// interval) and hold the sample; in between, the held sample. `every` = 1 is `advance`.
+    #[inline]
+    pub fn advance_held(&self, s: &mut DrydenState, rng: &mut Pcg64Mcg, dt_s: f64, every: u64, p_W: &Vec3, v_rel_W: &Vec3) -> Vec3 {
+        if s.steps_to_update == 0 {
+            s.held_v_W = self.advance(s, rng, dt_s * every as f64, p_W, v_rel_W);
+            s.steps_to_update = every.max(1) - 1;
+        } else {
+            s.steps_to_update -= 1;
+        }
+        s.held_v_W
     }
 
     /// Turbulence air velocity for this step (world frame, m/s), then propagate the states by
@@ -227,6 +261,16 @@ mod tests {
         assert!((sc.L_u_m - 1000.0 * FT_M).abs() < 1e-9);
         assert!((sc.sigma_u_mps - sc.sigma_w_mps).abs() < 1e-12);
         assert!((sc.sigma_w_mps - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn decay_from_one_expm1_matches_exp_and_expm1() {
+        for &h in &[1e-9_f64, 1e-6, 2e-4, 1e-2, 0.1, 0.25, 0.3, 1.0, 5.0, 40.0] {
+            let (e, om) = decay(h);
+            let (e0, om0) = ((-h).exp(), -(-2.0 * h).exp_m1());
+            assert!((e - e0).abs() <= 2.0 * f64::EPSILON * e0, "h={h}: {e} vs {e0}");
+            assert!((om - om0).abs() <= 4.0 * f64::EPSILON * om0, "h={h}: {om} vs {om0}");
+        }
     }
 
     #[test]
