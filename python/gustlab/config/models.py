@@ -67,6 +67,14 @@ class SimSections(Section):
                 f"a rate dividing 1/simulation.dt_s = {1.0 / dt:g} Hz evenly, e.g. {dividing_rates(dt)}",
                 f"does not divide the physics rate 1/simulation.dt_s = {1.0 / dt:g} Hz evenly",
             ))
+        w = self.simulation.wind_update_hz
+        if w != 0.0 and (w < 1.0 or not rate_divides(w, dt)):
+            problems.append((
+                "simulation.wind_update_hz", w,
+                f"0 (= control.rate_hz) or a rate ≥ 1 Hz dividing 1/simulation.dt_s = {1.0 / dt:g} Hz evenly, "
+                f"e.g. {dividing_rates(dt)}",
+                "does not divide the physics rate",
+            ))
         z0 = self.initial.position_m[2]
         if self.ground.enabled and z0 < 0.0:
             problems.append(("initial.position_m[2]", z0, "z ≥ 0 (above the ground) while ground.enabled",

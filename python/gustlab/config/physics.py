@@ -112,6 +112,9 @@ class SimulationConfig(Section):
                                    '"semi_implicit" (symplectic Euler)', "–")
     gravity_mps2: Float = field(9.81, "Gravitational acceleration, acting along −z world", "m/s²",
                                 ge=0.0, le=100.0)
+    wind_update_hz: Float = field(0.0, "Update rate of the Dryden turbulence filters (exact discretisation over "
+                                  "each interval, held in between); 0 = the control rate control.rate_hz, "
+                                  "otherwise it must divide the physics rate 1/dt_s", "Hz", ge=0.0, le=100_000.0)
 
 
 def rate_divides(rate_hz: float, dt_s: float) -> bool:
