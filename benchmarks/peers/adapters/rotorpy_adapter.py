@@ -79,13 +79,17 @@ def bench_single(seconds: float, dt_s: float = DT_S) -> dict[str, Any]:
             "hover_error_m": err, "ok": bool(np.all(np.isfinite(state["x"])))}
 
 
-def bench_batched(n: int, seconds: float, dt_s: float = DT_S, integrator: str = "rk4") -> dict[str, Any]:
+def bench_batched(n: int, seconds: float, dt_s: float = DT_S, integrator: str = "rk4", idx_kind: str = "torch",
+                  threads: int = 0) -> dict[str, Any]:
+    """``threads``: torch intra-op threads (0 = torch's default, all cores)."""
     import torch
     from rotorpy.controllers.quadrotor_control import BatchedSE3Control
     from rotorpy.trajectories.hover_traj import BatchedHoverTraj
     from rotorpy.vehicles.multirotor import BatchedMultirotor, BatchedMultirotorParams
     from rotorpy.wind.default_winds import BatchedNoWind
 
+    if threads:
+        torch.set_num_threads(threads)
     t0 = time.perf_counter()
     dev = torch.device("cpu")
     p = params()
@@ -100,7 +104,9 @@ def bench_batched(n: int, seconds: float, dt_s: float = DT_S, integrator: str = 
     ctrl = BatchedSE3Control(bp, n, dev)
     traj = BatchedHoverTraj(n, x0=x0)
     wind = BatchedNoWind(n)  # simulate_batch needs an explicit batched no-wind profile
-    idxs = np.arange(n)
+    # running-drone indices: a torch tensor (a numpy index array makes every params[idxs] gather
+    # go through torch's slow sequence-indexing path)
+    idxs = torch.arange(n) if idx_kind == "torch" else np.arange(n)
     startup = time.perf_counter() - t0
     steps = int(round(seconds / dt_s))
     tt = np.zeros(n)

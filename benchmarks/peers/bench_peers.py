@@ -1,0 +1,274 @@
+"""gustlab against peer simulators: single-vehicle hover and batches, interleaved, medians.
+
+    bash benchmarks/peers/run.sh            (sets up the environments, then runs this)
+    benchmarks/peers/.venv/bin/python benchmarks/peers/bench_peers.py [--reps 5] [--quick]
+
+Every timed run is its own process (``worker.py``), in the peer's environment: `.venv` for
+gustlab, RotorPy and PyFlyt, `.venv-cf` for crazyflow. Within a comparison group the runs are
+interleaved A B C A B C … for ``--reps`` repetitions, and medians are reported. Raw results go to
+benchmarks/peers/.raw/ (gitignored); the table to benchmarks/results/peers.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import time
+from datetime import date, datetime
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+OUT = ROOT / "benchmarks" / "results" / "peers.md"
+RAW = HERE / ".raw"
+PY = {"main": str(HERE / ".venv" / "bin" / "python"), "cf": str(HERE / ".venv-cf" / "bin" / "python")}
+VENV = {"gustlab": "main", "rotorpy": "main", "rotorpy-batched": "main", "pyflyt": "main", "crazyflow": "cf"}
+
+BATCH_N = (1, 100, 1000, 10000)
+
+
+def gl(key: str, n: int, budget: float, dt: float, integrator: str, controller: str, label: str, rate: float | None = None):
+    """gustlab config; ``budget`` = vehicle-steps per timed run."""
+    steps = max(int(budget / n), 50)
+    kw = {"n": n, "seconds": round(steps * dt, 9), "dt_s": dt, "integrator": integrator, "controller": controller}
+    if rate is not None:
+        kw["rate_hz"] = rate
+    return {"key": key, "sim": "gustlab", "kw": kw, "label": label}
+
+
+def single_groups(quick: bool) -> list[dict]:
+    b = 2e5 if quick else 2e6
+    return [
+        {"name": "RotorPy, one vehicle (dt 10 ms)", "runs": [
+            {"key": "rotorpy-1", "sim": "rotorpy", "kw": {"seconds": 2.0 if quick else 5.0},
+             "label": "Multirotor + SE3Control, per-step Python loop"},
+            gl("gl-rk4-1ms", 1, b, 0.001, "rk4", "pid", "1 kHz RK4, pid @ 500 Hz, one step(n) call"),
+            gl("gl-si-10ms", 1, b / 4, 0.01, "semi_implicit", "pid", "semi_implicit at RotorPy's dt, pid @ 100 Hz"),
+        ]},
+        {"name": "PyFlyt, one vehicle (dt 1/240 s)", "runs": [
+            {"key": "pyflyt-1", "sim": "pyflyt", "kw": {"n": 1, "seconds": 3.0 if quick else 10.0},
+             "label": "Aviary quadx, mode 7 position hold @ 120 Hz"},
+            gl("gl-rk4-1ms", 1, b, 0.001, "rk4", "pid", "1 kHz RK4, pid @ 500 Hz"),
+            gl("gl-si-240", 1, b / 2, 1 / 240, "semi_implicit", "pid", "semi_implicit at PyFlyt's dt, pid @ 240 Hz", 240.0),
+        ]},
+        {"name": "crazyflow, one vehicle (dt 2 ms)", "runs": [
+            {"key": "cf-att-1", "sim": "crazyflow", "kw": {"n": 1, "seconds": 20.0 if not quick else 4.0, "mode": "attitude"},
+             "label": "attitude control (default), fused step(n)"},
+            {"key": "cf-rv-1", "sim": "crazyflow", "kw": {"n": 1, "seconds": 40.0 if not quick else 4.0, "mode": "rotor_vel"},
+             "label": "uncontrolled (rotor_vel held), fused step(n)"},
+            {"key": "cf-att-1-loop", "sim": "crazyflow", "kw": {"n": 1, "seconds": 2.0, "mode": "attitude", "fused": False},
+             "label": "attitude control, step(1) per call"},
+            gl("gl-rk4-1ms", 1, b, 0.001, "rk4", "pid", "1 kHz RK4, pid @ 500 Hz"),
+            gl("gl-si-2ms-pid", 1, b, 0.002, "semi_implicit", "pid", "semi_implicit at crazyflow's dt, pid @ 500 Hz"),
+            gl("gl-si-2ms-ol", 1, b, 0.002, "semi_implicit", "open-loop", "semi_implicit at crazyflow's dt, open loop (rotors held)"),
+        ]},
+    ]
+
+
+def batch_groups(quick: bool) -> list[dict]:
+    ns = (1, 100, 1000) if quick else BATCH_N
+    groups = []
+    for n in ns:
+        b = (2e5 if quick else 3e6) if n > 1 else (2e5 if quick else 2e6)
+        rp_steps = {1: 100, 100: 100, 1000: 50, 10000: 30}[n]
+        cf_steps = max(int((2e5 if quick else 4e6) / n), 100)
+        runs = [
+            {"key": f"rpb-{n}", "sim": "rotorpy-batched", "kw": {"n": n, "seconds": round(rp_steps * 0.01, 6) if not quick else 0.2},
+             "label": "BatchedMultirotor rk4 + BatchedSE3Control (torch CPU, default threads = 2)"},
+            {"key": f"rpb1t-{n}", "sim": "rotorpy-batched",
+             "kw": {"n": n, "threads": 1, "seconds": round(rp_steps * 0.01, 6) if not quick else 0.2},
+             "label": "same, torch.set_num_threads(1)"},
+            {"key": f"cf-att-{n}", "sim": "crazyflow", "kw": {"n": n, "seconds": cf_steps * 0.002, "mode": "attitude"},
+             "label": "n_worlds = N, attitude control, fused step(n)"},
+            {"key": f"cf-rv-{n}", "sim": "crazyflow", "kw": {"n": n, "seconds": cf_steps * 0.002, "mode": "rotor_vel"},
+             "label": "n_worlds = N, uncontrolled (rotor_vel), fused step(n)"},
+            gl(f"gl-rk4-1ms-{n}", n, b, 0.001, "rk4", "pid", "1 kHz RK4, pid @ 500 Hz"),
+            gl(f"gl-si-10ms-{n}", n, b, 0.01, "semi_implicit", "pid", "semi_implicit at RotorPy's dt, pid @ 100 Hz"),
+            gl(f"gl-si-2ms-pid-{n}", n, b, 0.002, "semi_implicit", "pid", "semi_implicit at crazyflow's dt, pid @ 500 Hz"),
+            gl(f"gl-si-2ms-ol-{n}", n, b, 0.002, "semi_implicit", "open-loop", "semi_implicit at crazyflow's dt, open loop"),
+        ]
+        if n == 100:
+            runs.insert(3, {"key": "pyflyt-100", "sim": "pyflyt", "kw": {"n": 100, "seconds": 1.0 if quick else 2.0},
+                            "label": "100 quadx in one Aviary (no batching), mode 7"})
+        groups.append({"name": f"batch N = {n}", "runs": runs})
+    return groups
+
+
+def run_one(run: dict) -> dict:
+    py = PY[VENV[run["sim"]]]
+    load0 = os.getloadavg()
+    t0 = time.perf_counter()
+    p = subprocess.run([py, str(HERE / "worker.py"), run["sim"], json.dumps(run["kw"])],
+                       capture_output=True, text=True, timeout=1800)
+    proc_s = time.perf_counter() - t0
+    load1 = os.getloadavg()
+    if p.returncode != 0:
+        tail = (p.stderr or p.stdout).strip().splitlines()[-1:] or ["?"]
+        return {"error": tail[0][:300], "load_before": load0, "load_after": load1}
+    res = json.loads(p.stdout.strip().splitlines()[-1])
+    res.update({"load_before": load0, "load_after": load1, "process_s": proc_s})
+    return res
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--reps", type=int, default=5)
+    ap.add_argument("--quick", action="store_true", help="short runs, 1 rep, N ≤ 1000: for debugging the harness")
+    ap.add_argument("--only", default="", help="comma-separated group name substrings")
+    ap.add_argument("--out", default=str(OUT))
+    args = ap.parse_args()
+    reps = 1 if args.quick else args.reps
+    groups = single_groups(args.quick) + batch_groups(args.quick)
+    if args.only:
+        groups = [g for g in groups if any(s in g["name"] for s in args.only.split(","))]
+    RAW.mkdir(exist_ok=True)
+    started = datetime.now().isoformat(timespec="seconds")
+    results: list[dict] = []
+    for g in groups:
+        g["load_start"] = os.getloadavg()
+        for r in range(reps):
+            for run in g["runs"]:  # interleaved: A B C … then again
+                res = run_one(run)
+                res.update({"group": g["name"], "key": run["key"], "rep": r, "label": run["label"]})
+                results.append(res)
+                vs = (res["n"] * res["steps"] / res["wall_s"]) if "error" not in res else float("nan")
+                print(f"[{g['name']}] rep {r} {run['key']}: "
+                      + (f"{vs:.4g} vehicle-steps/s, load {res['load_before'][0]:.2f}" if "error" not in res else res["error"]),
+                      flush=True)
+        g["load_end"] = os.getloadavg()
+    (RAW / f"peers-{started}.json").write_text(json.dumps({"groups": [{k: v for k, v in g.items() if k != "runs"} for g in groups],
+                                                           "results": results}, indent=1))
+    write_table(groups, results, reps, started, Path(args.out), args.quick)
+    return 0
+
+
+# -- table --------------------------------------------------------------------------------------
+def med(xs):
+    xs = [x for x in xs if x == x]
+    return statistics.median(xs) if xs else float("nan")
+
+
+def fmt(x: float) -> str:
+    if x != x:
+        return "—"
+    if x >= 1e4:
+        m, e = f"{x:.2e}".split("e")
+        return f"{m}×10^{int(e)}"
+    return f"{x:.3g}"
+
+
+def summarise(results: list[dict], group: str, key: str) -> dict | None:
+    rs = [r for r in results if r["group"] == group and r["key"] == key]
+    ok = [r for r in rs if "error" not in r]
+    if not ok:
+        return {"error": rs[0]["error"] if rs else "not run"}
+    s0 = ok[0]
+    return {
+        **{k: s0[k] for k in ("sim", "version", "n", "dt_s", "integrator", "controller", "label")},
+        "vsps": med([r["n"] * r["steps"] / r["wall_s"] for r in ok]),
+        "sps": med([r["steps"] / r["wall_s"] for r in ok]),
+        "rtf": med([r["sim_time_s"] / r["wall_s"] for r in ok]),
+        "startup": med([r["startup_s"] for r in ok]),
+        "compile": med([r["compile_s"] for r in ok]),
+        "spread": (min(r["n"] * r["steps"] / r["wall_s"] for r in ok), max(r["n"] * r["steps"] / r["wall_s"] for r in ok)),
+        "load": (min(r["load_before"][0] for r in ok), max(r["load_before"][0] for r in ok)),
+        "reps": len(ok),
+        "hover_error_m": max(r["hover_error_m"] for r in ok),
+        "all_ok": all(r["ok"] for r in ok),
+    }
+
+
+# which gustlab row is the like-for-like partner of each peer row
+PARTNER = {
+    "rotorpy-1": "gl-si-10ms", "pyflyt-1": "gl-si-240", "cf-att-1": "gl-si-2ms-pid", "cf-rv-1": "gl-si-2ms-ol",
+    "cf-att-1-loop": "gl-si-2ms-pid",
+}
+
+
+def partner(key: str) -> tuple[str, str]:
+    """(RK4 1 kHz partner, like-for-like partner) keys for a peer row."""
+    if key in PARTNER:
+        return "gl-rk4-1ms", PARTNER[key]
+    n = key.rsplit("-", 1)[-1]
+    if key.startswith("rpb"):
+        return f"gl-rk4-1ms-{n}", f"gl-si-10ms-{n}"
+    if key.startswith("cf-att-"):
+        return f"gl-rk4-1ms-{n}", f"gl-si-2ms-pid-{n}"
+    if key.startswith("cf-rv-"):
+        return f"gl-rk4-1ms-{n}", f"gl-si-2ms-ol-{n}"
+    if key.startswith("pyflyt-"):
+        return f"gl-rk4-1ms-{n}", f"gl-si-2ms-pid-{n}"  # no 1/240 batch row; nearest
+    return "", ""
+
+
+def write_table(groups, results, reps, started, out: Path, quick: bool) -> None:
+    try:
+        gpd = (HERE / ".install-gym-pybullet-drones.log").read_text().strip().splitlines()
+        gpd_err = next((l for l in gpd if l.startswith("ERROR")), gpd[-1] if gpd else "not tried")
+    except FileNotFoundError:
+        gpd_err = "not tried (run setup_envs.sh)"
+    cpu = "?"
+    try:
+        cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
+    except Exception:
+        pass
+    L = [
+        "# gustlab vs peer simulators",
+        "",
+        f"Generated by `bash benchmarks/peers/run.sh` (`bench_peers.py{' --quick' if quick else ''}`), started {started}; "
+        f"{cpu}, {os.cpu_count()} cores, Linux, Python {platform.python_version()}. "
+        f"Medians of {reps} interleaved repetitions (A B C … A B C …), each run a fresh process; "
+        "steps/s = physics steps per wall-clock second of the timed loop only (start-up and JIT compile "
+        "excluded, reported separately); vehicle-steps/s = N × steps/s; RTF = simulated s / wall s. "
+        "Load = 1-min load average (`os.getloadavg`, what `uptime` prints) just before the runs of that row "
+        "(min–max over repetitions); another CPU benchmark shared the machine for part of the session, "
+        "so a load above ~2 on these 2 cores means the numbers are pessimistic.",
+        "",
+        "Work: hover at 1 m, no wind, starting at the set-point with rotors at hover speed, each "
+        "simulator's own default controller and time step. gustlab: `crazyflie` preset (27 g), wind off, "
+        "ground off; its timed call is one `Simulator.step(steps)` (all cores). Peers: RotorPy's Crazyflie "
+        "(`SE3Control`, RK45 via scipy each step; batched: torch `BatchedMultirotor` rk4 + `BatchedSE3Control`), "
+        "PyFlyt `quadx` (mode 7, motor noise ratio 0), crazyflow `cf21B_500` (first-principles dynamics, Euler).",
+        "",
+        "| group | simulator | version | mode | N | dt (s) | integrator | controller | steps/s | vehicle-steps/s | RTF | start-up s | compile s | load | gustlab RK4 1 ms / peer | gustlab like-for-like / peer |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for g in groups:
+        for run in g["runs"]:
+            s = summarise(results, g["name"], run["key"])
+            if s is None:
+                continue
+            if "error" in s:
+                L.append(f"| {g['name']} | {run['sim']} | | {run['label']} | | | | | failed: {s['error']} | | | | | | | |")
+                continue
+            r1 = r2 = ""
+            if s["sim"] != "gustlab":
+                k1, k2 = partner(run["key"])
+                g1, g2 = summarise(results, g["name"], k1), summarise(results, g["name"], k2)
+                if g1 and "error" not in g1:
+                    r1 = f"{g1['vsps'] / s['vsps']:.3g}×"
+                if g2 and "error" not in g2:
+                    r2 = f"{g2['vsps'] / s['vsps']:.3g}× (vs {g2['integrator']}, {g2['dt_s']:.4g} s, {g2['controller']})"
+            hov = "" if s["all_ok"] else f" ⚠ hover error {s['hover_error_m']:.2g} m"
+            L.append(
+                f"| {g['name']} | {s['sim']} | {s['version']} | {s['label']}{hov} | {s['n']} | {s['dt_s']:.4g} | {s['integrator']} | "
+                f"{s['controller']} | {fmt(s['sps'])} | {fmt(s['vsps'])} | {fmt(s['rtf'])} | {s['startup']:.3g} | {s['compile']:.3g} | "
+                f"{s['load'][0]:.2f}–{s['load'][1]:.2f} | {r1} | {r2} |")
+    L += [
+        f"| — | gym-pybullet-drones | — | not installed: `pip install gym-pybullet-drones` → {gpd_err} | | | | | | | | | | | | |",
+        "",
+        "Load average per group (start → end): "
+        + "; ".join(f"{g['name']}: {g['load_start'][0]:.2f} → {g.get('load_end', g['load_start'])[0]:.2f}" for g in groups)
+        + ".",
+    ]
+    out.write_text("\n".join(L) + "\n")
+    print(out.read_text())
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
