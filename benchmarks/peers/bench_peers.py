@@ -32,12 +32,15 @@ VENV = {"gustlab": "main", "rotorpy": "main", "rotorpy-batched": "main", "pyflyt
 BATCH_N = (1, 100, 1000, 10000)
 
 
-def gl(key: str, n: int, budget: float, dt: float, integrator: str, controller: str, label: str, rate: float | None = None):
+def gl(key: str, n: int, budget: float, dt: float, integrator: str, controller: str, label: str, rate: float | None = None,
+       threads: int = 0):
     """gustlab config; ``budget`` = vehicle-steps per timed run."""
     steps = max(int(budget / n), 50)
     kw = {"n": n, "seconds": round(steps * dt, 9), "dt_s": dt, "integrator": integrator, "controller": controller}
     if rate is not None:
         kw["rate_hz"] = rate
+    if threads:
+        kw["threads"] = threads
     return {"key": key, "sim": "gustlab", "kw": kw, "label": label}
 
 
@@ -92,6 +95,10 @@ def batch_groups(quick: bool) -> list[dict]:
             gl(f"gl-si-2ms-pid-{n}", n, b, 0.002, "semi_implicit", "pid", "semi_implicit at crazyflow's dt, pid @ 500 Hz"),
             gl(f"gl-si-2ms-ol-{n}", n, b, 0.002, "semi_implicit", "open-loop", "semi_implicit at crazyflow's dt, open loop"),
         ]
+        if n == 10000:  # what limits gustlab here: cost per vehicle-step on one core, and the scaling to 2
+            runs += [gl("gl-rk4-1ms-10000-t1", n, b / 2, 0.001, "rk4", "pid", "1 kHz RK4, pid @ 500 Hz, threads = 1", threads=1),
+                     gl("gl-si-2ms-ol-10000-t1", n, b / 2, 0.002, "semi_implicit", "open-loop",
+                        "semi_implicit at crazyflow's dt, open loop, threads = 1", threads=1)]
         if n == 100:
             runs.insert(3, {"key": "pyflyt-100", "sim": "pyflyt", "kw": {"n": 100, "seconds": 1.0 if quick else 2.0},
                             "label": "100 quadx in one Aviary (no batching), mode 7"})
@@ -180,6 +187,7 @@ def summarise(results: list[dict], group: str, key: str) -> dict | None:
         "reps": len(ok),
         "hover_error_m": max(r["hover_error_m"] for r in ok),
         "all_ok": all(r["ok"] for r in ok),
+        "threads": s0.get("threads", 0),
     }
 
 
@@ -257,7 +265,7 @@ def write_table(groups, results, reps, started, out: Path, quick: bool) -> None:
             hov = "" if s["all_ok"] else f" ⚠ hover error {s['hover_error_m']:.2g} m"
             L.append(
                 f"| {g['name']} | {s['sim']} | {s['version']} | {s['label']}{hov} | {s['n']} | {s['dt_s']:.4g} | {s['integrator']} | "
-                f"{s['controller']} | {fmt(s['sps'])} | {fmt(s['vsps'])} | {fmt(s['rtf'])} | {s['startup']:.3g} | {s['compile']:.3g} | "
+                f"{s['controller']}{' (1 thread)' if s.get('threads') == 1 else ''} | {fmt(s['sps'])} | {fmt(s['vsps'])} | {fmt(s['rtf'])} | {s['startup']:.3g} | {s['compile']:.3g} | "
                 f"{s['load'][0]:.2f}–{s['load'][1]:.2f} | {r1} | {r2} |")
     L += [
         f"| — | gym-pybullet-drones | — | not installed: `pip install gym-pybullet-drones` → {gpd_err} | | | | | | | | | | | | |",
@@ -266,8 +274,58 @@ def write_table(groups, results, reps, started, out: Path, quick: bool) -> None:
         + "; ".join(f"{g['name']}: {g['load_start'][0]:.2f} → {g.get('load_end', g['load_start'])[0]:.2f}" for g in groups)
         + ".",
     ]
+    L += ["", *targets(results)]
     out.write_text("\n".join(L) + "\n")
     print(out.read_text())
+
+
+def targets(results: list[dict]) -> list[str]:
+    """The issue's targets, judged on the medians above (both gustlab rows)."""
+    def v(group, key):
+        x = summarise(results, group, key)
+        return None if x is None or "error" in x else x["vsps"]
+
+    G1 = {"RotorPy": "RotorPy, one vehicle (dt 10 ms)", "PyFlyt": "PyFlyt, one vehicle (dt 1/240 s)",
+          "crazyflow": "crazyflow, one vehicle (dt 2 ms)"}
+    rows = []
+
+    def row(name, need, gl_rk4, gl_lfl, peer, peer_desc):
+        if peer is None or (gl_rk4 is None and gl_lfl is None):
+            rows.append(f"| {name} | ≥ {need:g}× | not measured | | |")
+            return
+        r1 = gl_rk4 / peer if gl_rk4 else float("nan")
+        r2 = gl_lfl / peer if gl_lfl else float("nan")
+        met = "met" if max(r1, r2) >= need else "not met"
+        both = " (both rows)" if min(r1, r2) >= need else (" (like-for-like row only)" if r2 >= need > r1 else "")
+        rows.append(f"| {name} | ≥ {need:g}× | {r1:.3g}× | {r2:.3g}× | **{met}**{both if met == 'met' else ''}; peer row: {peer_desc} |")
+
+    g = G1["RotorPy"]
+    row("one vehicle vs RotorPy", 100, v(g, "gl-rk4-1ms"), v(g, "gl-si-10ms"), v(g, "rotorpy-1"), "Multirotor + SE3Control")
+    g = G1["PyFlyt"]
+    row("one vehicle vs PyFlyt", 100, v(g, "gl-rk4-1ms"), v(g, "gl-si-240"), v(g, "pyflyt-1"), "Aviary quadx mode 7")
+    g = G1["crazyflow"]
+    cands = [(v(g, k), k) for k in ("cf-att-1", "cf-rv-1")]
+    cands = [c for c in cands if c[0] is not None]
+    if cands:
+        best, k = max(cands)
+        row("one vehicle vs crazyflow's fastest CPU mode", 2.5, v(g, "gl-rk4-1ms"), v(g, PARTNER[k]), best,
+            f"{k} (fused step(n)), vs gustlab {PARTNER[k]}")
+    g = "batch N = 10000"
+    cands = [(v(g, k), k) for k in ("cf-att-10000", "cf-rv-10000")]
+    cands = [c for c in cands if c[0] is not None]
+    if cands:
+        best, k = max(cands)
+        _, lfl = partner(k)
+        row("10,000 vehicles vs crazyflow (fastest mode)", 5, v(g, "gl-rk4-1ms-10000"), v(g, lfl), best, f"{k}, vs gustlab {lfl}")
+    cands = [(v(g, k), k) for k in ("rpb-10000", "rpb1t-10000")]
+    cands = [c for c in cands if c[0] is not None]
+    if cands:
+        best, k = max(cands)
+        row("10,000 vehicles vs RotorPy batched (faster thread setting)", 50, v(g, "gl-rk4-1ms-10000"),
+            v(g, "gl-si-10ms-10000"), best, k)
+    return ["## Targets (ratios of the medians above)", "",
+            "| target | needed | gustlab RK4 1 ms, pid / peer | gustlab like-for-like / peer | verdict |",
+            "|---|---|---|---|---|", *rows]
 
 
 if __name__ == "__main__":

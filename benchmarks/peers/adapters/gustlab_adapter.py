@@ -82,11 +82,12 @@ def describe(s: gustlab.Scenario) -> dict[str, Any]:
     }
 
 
-def bench(n: int, seconds: float, **kw: Any) -> dict[str, Any]:
-    """Build N hovering vehicles, step them ``seconds`` of simulated time in one engine call."""
+def bench(n: int, seconds: float, threads: int = 0, **kw: Any) -> dict[str, Any]:
+    """Build N hovering vehicles, step them ``seconds`` of simulated time in one engine call
+    (``threads`` = 0: all cores)."""
     t0 = time.perf_counter()
     s = hover_scenario(**kw)
-    sim = gustlab.Simulator(s, n=n)
+    sim = gustlab.Simulator(s, n=n, threads=threads)
     sim.step(1)  # first call: nothing to compile, but keep start-up and run apart like the peers
     startup = time.perf_counter() - t0
     steps = sim.steps_for(seconds)
@@ -98,5 +99,5 @@ def bench(n: int, seconds: float, **kw: Any) -> dict[str, Any]:
     return {
         "sim": "gustlab", "version": version(), "n": n, "steps": steps, "wall_s": wall,
         "startup_s": startup, "compile_s": 0.0, "sim_time_s": steps * s.simulation.dt_s,
-        "hover_error_m": err, "ok": bool(np.all(st["status"] == 0)), **describe(s),
+        "hover_error_m": err, "ok": bool(np.all(st["status"] == 0)), "threads": threads, **describe(s),
     }
