@@ -274,9 +274,51 @@ def write_table(groups, results, reps, started, out: Path, quick: bool) -> None:
         + "; ".join(f"{g['name']}: {g['load_start'][0]:.2f} → {g.get('load_end', g['load_start'])[0]:.2f}" for g in groups)
         + ".",
     ]
-    L += ["", *targets(results)]
+    L += ["", *targets(results), "", *limits(results)]
     out.write_text("\n".join(L) + "\n")
     print(out.read_text())
+
+
+def limits(results: list[dict]) -> list[str]:
+    """What bounds gustlab at N = 10,000, from the 1-thread rows."""
+    g = "batch N = 10000"
+
+    def v(key):
+        x = summarise(results, g, key)
+        return None if x is None or "error" in x else x["vsps"]
+
+    rk1, rk2, si1, si2 = v("gl-rk4-1ms-10000-t1"), v("gl-rk4-1ms-10000"), v("gl-si-2ms-ol-10000-t1"), v("gl-si-2ms-ol-10000")
+    cfr, cfa, rpb = v("cf-rv-10000"), v("cf-att-10000"), max(filter(None, [v("rpb-10000"), v("rpb1t-10000")]), default=None)
+    if not all([rk1, rk2, si1, si2, cfr]):
+        return []
+    cores = os.cpu_count() or 1
+    best_cf = max(filter(None, [cfr, cfa]))
+    out = [
+        "## What limits gustlab at 10,000 vehicles",
+        "",
+        f"gustlab's batch throughput is its cost per vehicle-step on one core times the cores. Measured here: "
+        f"RK4 at 1 ms with `pid` at 500 Hz costs {1e9 / rk1:.0f} ns per vehicle-step on one thread and "
+        f"{cores * 1e9 / rk2:.0f} core-ns with {cores} threads (scaling ×{rk2 / rk1:.2f}); semi_implicit open loop at "
+        f"2 ms costs {1e9 / si1:.0f} ns on one thread, ×{si2 / si1:.2f} with {cores}. "
+        f"crazyflow's fastest mode at N = 10,000 spends {cores * 1e9 / best_cf:.0f} core-ns per vehicle-step; "
+        f"5× that would need gustlab at ≤ {cores * 1e9 / best_cf / 5:.0f} core-ns.",
+        "",
+        "- gustlab integrates each vehicle in float64 with its whole state (rotor lag, per-vehicle "
+        "controller, wind/status checks). Its RK4 lane kernel runs 4 vehicles per AVX2 instruction (4 × f64); "
+        "the semi_implicit integrator and the controllers run one vehicle at a time (the lane kernel covers RK4 "
+        "only), so the cheapest-integrator rows do not get the SIMD path.",
+        "- crazyflow compiles one XLA program over the whole batch in float32; on this CPU (AVX-512) that is up "
+        "to 16 vehicles per instruction, and its uncontrolled rollout has no controller at all. Per vehicle it "
+        "does less work in narrower numbers; gustlab's advantage at N = 1 (no dispatch, no JIT, no device "
+        "round-trips) disappears once the batch amortises XLA's per-call overhead.",
+        "- Two cores: a second, unrelated CPU benchmark shared the machine for part of the session, which "
+        "hits multi-threaded rows (gustlab's, torch's, XLA's) harder than single-threaded ones.",
+    ]
+    if rpb:
+        out.append(f"- Against RotorPy batched ({rpb:.3g} vehicle-steps/s), 50× needs {50 * rpb:.3g}; gustlab's "
+                   f"like-for-like row (semi_implicit at 10 ms with `pid` at 100 Hz) runs its controller every "
+                   f"physics step on the scalar path, so its per-step cost is mostly the controller.")
+    return out
 
 
 def targets(results: list[dict]) -> list[str]:
