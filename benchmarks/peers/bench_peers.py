@@ -111,7 +111,7 @@ def run_one(run: dict) -> dict:
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     p = subprocess.run([py, str(HERE / "worker.py"), run["sim"], json.dumps(run["kw"])],
-                       capture_output=True, text=True, timeout=1800)
+                       capture_output=True, text=True, timeout=1800, cwd=RAW)  # MuJoCo drops a log in the cwd
     proc_s = time.perf_counter() - t0
     load1 = os.getloadavg()
     if p.returncode != 0:
