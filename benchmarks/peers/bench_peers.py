@@ -128,11 +128,20 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="short runs, 1 rep, N ≤ 1000: for debugging the harness")
     ap.add_argument("--only", default="", help="comma-separated group name substrings")
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument("--table-from", default="", help="rewrite the table from a saved .raw/*.json without running")
     args = ap.parse_args()
     reps = 1 if args.quick else args.reps
     groups = single_groups(args.quick) + batch_groups(args.quick)
     if args.only:
         groups = [g for g in groups if any(s in g["name"] for s in args.only.split(","))]
+    if args.table_from:
+        saved = json.loads(Path(args.table_from).read_text())
+        names = {g["name"]: g for g in saved["groups"]}
+        groups = [dict(g, **names[g["name"]]) for g in single_groups(False) + batch_groups(False) if g["name"] in names]
+        reps = 1 + max(r["rep"] for r in saved["results"])
+        started = Path(args.table_from).stem.removeprefix("peers-")
+        write_table(groups, saved["results"], reps, started, Path(args.out), False)
+        return 0
     RAW.mkdir(exist_ok=True)
     started = datetime.now().isoformat(timespec="seconds")
     results: list[dict] = []
@@ -198,9 +207,9 @@ PARTNER = {
 }
 
 
-def partner(key: str) -> tuple[str, str]:
+def partner(key: str, group: str = "") -> tuple[str, str]:
     """(RK4 1 kHz partner, like-for-like partner) keys for a peer row."""
-    if key in PARTNER:
+    if key in PARTNER and not group.startswith("batch"):
         return "gl-rk4-1ms", PARTNER[key]
     n = key.rsplit("-", 1)[-1]
     if key.startswith("rpb"):
@@ -256,7 +265,7 @@ def write_table(groups, results, reps, started, out: Path, quick: bool) -> None:
                 continue
             r1 = r2 = ""
             if s["sim"] != "gustlab":
-                k1, k2 = partner(run["key"])
+                k1, k2 = partner(run["key"], g["name"])
                 g1, g2 = summarise(results, g["name"], k1), summarise(results, g["name"], k2)
                 if g1 and "error" not in g1:
                     r1 = f"{g1['vsps'] / s['vsps']:.3g}×"
@@ -357,7 +366,7 @@ def targets(results: list[dict]) -> list[str]:
     cands = [c for c in cands if c[0] is not None]
     if cands:
         best, k = max(cands)
-        _, lfl = partner(k)
+        _, lfl = partner(k, g)
         row("10,000 vehicles vs crazyflow (fastest mode)", 5, v(g, "gl-rk4-1ms-10000"), v(g, lfl), best, f"{k}, vs gustlab {lfl}")
     cands = [(v(g, k), k) for k in ("rpb-10000", "rpb1t-10000")]
     cands = [c for c in cands if c[0] is not None]
