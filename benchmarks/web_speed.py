@@ -50,7 +50,7 @@ async def stream_and_latency(base: str, seconds: float = 5.0, probes: int = 20):
         return rate, rtf, lat
 
 
-def page_fps(base: str, seconds: float = 5.0) -> float:
+def page_fps(base: str, seconds: float = 5.0) -> tuple[float, list[float]]:
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:
@@ -63,14 +63,17 @@ def page_fps(base: str, seconds: float = 5.0) -> float:
         frames = page.evaluate("""(ms) => new Promise(res => { let n = 0; const t0 = performance.now();
             const f = () => { n++; if (performance.now() - t0 < ms) requestAnimationFrame(f); else res(n); };
             requestAnimationFrame(f); })""", seconds * 1000)
+        # The page sends its stick state (with a sequence number) at least every 250 ms and
+        # records, per message, the time until the first streamed state that carries it.
+        latencies = page.evaluate("() => window.gustlab.latencyMs.slice()")
         browser.close()
-        return frames / seconds
+        return frames / seconds, latencies
 
 
 def main() -> None:
     with running_server() as base:
         rate, rtf, lat = asyncio.run(stream_and_latency(base))
-        fps = page_fps(base)
+        fps, page_lat = page_fps(base)
     lines = [
         "# Interactive simulator figures (`python benchmarks/web_speed.py`)", "",
         f"- date: {dt.datetime.now(dt.timezone.utc).isoformat(timespec='seconds')}; machine: 2 cores; loopback; "
@@ -78,7 +81,9 @@ def main() -> None:
         f"- state stream: {rate:.1f} Hz over 5 s; real-time factor {rtf:.3f}",
         f"- input latency (manual message → first state carrying it), server side: median "
         f"{statistics.median(lat) * 1000:.1f} ms, max {max(lat) * 1000:.1f} ms over {len(lat)} probes",
-        f"- page frame rate (requestAnimationFrame over 5 s): {fps:.1f} fps", "",
+        f"- page frame rate (requestAnimationFrame over 5 s): {fps:.1f} fps",
+        f"- input latency in the page (stick message sent → first state carrying it received): median "
+        f"{statistics.median(page_lat):.1f} ms, max {max(page_lat):.1f} ms over {len(page_lat)} messages", "",
     ]
     out = ROOT / "benchmarks" / "results" / "web.md"
     out.write_text("\n".join(lines), encoding="utf-8")

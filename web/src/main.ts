@@ -133,7 +133,7 @@ function updateHud(s: State, fps: number): void {
     `δ_att ${s.delta_att_rad_s.toFixed(3)} rad/s · δ_alt ${s.delta_alt_m.toFixed(3)} m · δ_pos ${s.delta_pos_m.toFixed(3)} m`;
 }
 
-let last = performance.now(), frames = 0, fpsT = last;
+let last = performance.now(), frames = 0, fpsT = last, hudT = 0;
 function frame(now: number): void {
   const dt = Math.min(0.1, (now - last) / 1000);
   last = now;
@@ -142,7 +142,8 @@ function frame(now: number): void {
   sendInputs(dt);
   if (app.state) {
     view.update(app.state, setpoint, dt);
-    updateHud(app.state, app.fps);
+    // The HUD is text: 10 Hz is plenty and keeps DOM layout out of most frames.
+    if (now - hudT > 100) { hudT = now; updateHud(app.state, app.fps); }
   }
   view.render();
   requestAnimationFrame(frame);

@@ -27,7 +27,8 @@ export class View {
   private propAngle = 0;
 
   constructor(host: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    // No MSAA: with software WebGL (headless, VMs) it costs more than the whole scene.
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, powerPreference: "high-performance" });
     this.renderer.setPixelRatio(1);
     host.appendChild(this.renderer.domElement);
     this.scene.background = new THREE.Color(0xdfe8f0);
