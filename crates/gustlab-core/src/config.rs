@@ -268,6 +268,22 @@ pub enum WindComponentConfig {
     },
 }
 
+impl WindComponentConfig {
+    /// The thesis wind with its Table 1 settings (direction 45° in the thesis convention,
+    /// intensity 1.2, both fluctuations 1), 5 m/s of air speed per unit of intensity in the
+    /// physical fidelity, and the given noise rate (gustlab's presets use 0.1 per second).
+    pub fn thesis_table1(noise_rate_per_s: f64) -> Self {
+        WindComponentConfig::Thesis {
+            direction_deg: 45.0,
+            intensity: 1.2,
+            direction_fluctuation: 1.0,
+            intensity_fluctuation: 1.0,
+            speed_per_intensity_mps: 5.0,
+            noise_rate_per_s,
+        }
+    }
+}
+
 /// Per-loop gains of a PID element.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

@@ -23,14 +23,7 @@ use gustlab_core::telemetry::{self, Layout};
 /// Table 1 of the thesis: direction 45°, intensity 1.2, fluctuations 1 (physical fidelity maps
 /// one unit of intensity to 5 m/s of air speed).
 pub fn table1_wind() -> WindComponentConfig {
-    WindComponentConfig::Thesis {
-        direction_deg: 45.0,
-        intensity: 1.2,
-        direction_fluctuation: 1.0,
-        intensity_fluctuation: 1.0,
-        speed_per_intensity_mps: 5.0,
-        noise_rate_per_s: 0.1,
-    }
+    WindComponentConfig::thesis_table1(0.1)
 }
 
 /// Recorded full-layout telemetry of one or more vehicles: `data` is (N, samples, width).

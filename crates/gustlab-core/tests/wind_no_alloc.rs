@@ -34,14 +34,7 @@ static A: Counting = Counting;
 #[test]
 fn wind_advance_does_not_allocate_with_every_component() {
     let cfg = [
-        WindComponentConfig::Thesis {
-            direction_deg: 45.0,
-            intensity: 1.2,
-            direction_fluctuation: 1.0,
-            intensity_fluctuation: 1.0,
-            speed_per_intensity_mps: 5.0,
-            noise_rate_per_s: 1.0,
-        },
+        WindComponentConfig::thesis_table1(1.0),
         WindComponentConfig::Constant { velocity_mps: [1.0, 0.0, 0.0] },
         WindComponentConfig::Gust { amplitude_mps: 3.0, direction_deg: 10.0, start_s: 0.5, rise_time_s: 0.5, hold: false },
         WindComponentConfig::Dryden { wind_speed_20ft_mps: 8.0, direction_deg: 0.0, altitude_m: -1.0, min_airspeed_mps: 0.5 },

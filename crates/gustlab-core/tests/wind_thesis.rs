@@ -8,14 +8,7 @@ const FRAME_HZ: f64 = 50.0;
 
 /// Table 1 of the thesis (direction 45°, intensity 1.2, fluctuations 1).
 fn table1(noise_rate_per_s: f64) -> WindComponentConfig {
-    WindComponentConfig::Thesis {
-        direction_deg: 45.0,
-        intensity: 1.2,
-        direction_fluctuation: 1.0,
-        intensity_fluctuation: 1.0,
-        speed_per_intensity_mps: 5.0,
-        noise_rate_per_s,
-    }
+    WindComponentConfig::thesis_table1(noise_rate_per_s)
 }
 
 fn model(fidelity: Fidelity) -> WindModel {

@@ -21,14 +21,7 @@ fn dryden() -> WindComponentConfig {
 }
 
 fn thesis() -> WindComponentConfig {
-    WindComponentConfig::Thesis {
-        direction_deg: 45.0,
-        intensity: 1.2,
-        direction_fluctuation: 1.0,
-        intensity_fluctuation: 1.0,
-        speed_per_intensity_mps: 5.0,
-        noise_rate_per_s: 0.1,
-    }
+    WindComponentConfig::thesis_table1(0.1)
 }
 
 /// The scenario with a chosen integrator, wind and controller.
