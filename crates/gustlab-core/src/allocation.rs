@@ -27,6 +27,7 @@ use nalgebra::DMatrix;
 use crate::airframe::{Airframe, MAX_ROTORS};
 use crate::error::ConfigError;
 use crate::math::Vec3;
+use crate::real::{Mask, Real};
 
 /// Rotors plus one possible servo (lateral) actuator.
 pub const MAX_ACTUATORS: usize = MAX_ROTORS + 1;
@@ -118,7 +119,8 @@ impl Mixer {
                 *v = pm3[(r, c)];
             }
         }
-        let mut mixer = Self { m, n, effectiveness: b, pinv, pinv3, a_t: [0.0; MAX_ACTUATORS], thrust_min_n, thrust_max_n, servo };
+        let mut mixer =
+            Self { m, n, effectiveness: b, pinv, pinv3, a_t: [0.0; MAX_ACTUATORS], thrust_min_n, thrust_max_n, servo };
         mixer.a_t = mixer.column3([1.0, 0.0, 0.0]);
         Ok(mixer)
     }
@@ -172,8 +174,58 @@ impl Mixer {
         (lo, hi)
     }
 
+    /// Rotor thrusts (N) of a request whose collective with the whole roll/pitch torque fits every
+    /// rotor (stage 1 unsaturated; the yaw stage as in [`Mixer::allocate`]) and the yaw fraction,
+    /// per lane; the mask says where that holds (elsewhere the values are meaningless). Airframes without a servo
+    /// only (`None` otherwise). The same operations as `allocate`, which uses it: the lane kernel
+    /// gets the same bits.
+    #[inline(always)]
+    pub fn allocate_unsaturated<R: Real>(&self, thrust_n: R, torque_B: [R; 3]) -> Option<(R::Mask, [R; MAX_ROTORS], R)> {
+        if self.servo.is_some() {
+            return None;
+        }
+        let s = R::splat;
+        let zero = s(0.0);
+        let n = self.n;
+        let mut u = [zero; MAX_ROTORS];
+        let mut fits = R::Mask::splat(true);
+        for j in 0..n {
+            // B₃⁺·(0, τ_x, τ_y), then the collective along a_T (s_rp = 1).
+            let p = &self.pinv3[j];
+            let u_rp = s(p[0]) * zero + s(p[1]) * torque_B[0] + s(p[2]) * torque_B[1];
+            let v = thrust_n * s(self.a_t[j]) + u_rp;
+            fits = fits & v.ge(s(self.thrust_min_n)) & v.le(s(self.thrust_max_n));
+            u[j] = thrust_n * s(self.a_t[j]) + s(1.0) * u_rp;
+        }
+        // Stage 2: the largest fraction of the missing yaw torque that fits.
+        let mut yaw_1 = s(-0.0);
+        for j in 0..n {
+            yaw_1 = yaw_1 + s(self.effectiveness[3][j]) * u[j];
+        }
+        let d_yaw = torque_B[2] - yaw_1;
+        let mut u_y = [zero; MAX_ROTORS];
+        let mut s_y = s(1.0);
+        for j in 0..n {
+            let p = &self.pinv[j];
+            let d = s(p[0]) * zero + s(p[1]) * zero + s(p[2]) * zero + s(p[3]) * d_yaw;
+            u_y[j] = d;
+            // The bound the yaw moves this rotor toward (by the sign of d): one division.
+            let bound = R::select(d.gt(zero), s(self.thrust_max_n), s(self.thrust_min_n));
+            let room = ((bound - u[j]) / d).max(zero);
+            s_y = R::select(d.gt(s(1e-15)) | d.lt(s(-1e-15)), s_y.min(room), s_y);
+        }
+        let mut thrust = [zero; MAX_ROTORS];
+        for j in 0..n {
+            thrust[j] = (u[j] + s_y * u_y[j]).zip_map(zero, |x, _| x.clamp(self.thrust_min_n, self.thrust_max_n));
+        }
+        Some((fits, thrust, s_y))
+    }
+
     /// Allocate a request: collective thrust along body z (N) and body torques (N·m).
     pub fn allocate(&self, thrust_n: f64, torque_B: &Vec3) -> Allocation {
+        if let Some((true, thrust_n, yaw_scale)) = self.allocate_unsaturated(thrust_n, [torque_B.x, torque_B.y, torque_B.z]) {
+            return Allocation { thrust_n, servo_rad: 0.0, attitude_scale: 1.0, yaw_scale };
+        }
         let a_t = self.a_t;
         let u_rp = self.column3([0.0, torque_B.x, torque_B.y]);
 

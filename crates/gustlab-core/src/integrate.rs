@@ -4,8 +4,10 @@
 //! stages use it as is, and the rotation is always taken from its normalised value).
 //! Semi-implicit Euler: velocities (linear, angular, rotor) first from the derivative at the start
 //! of the step, then positions and attitude with the new velocities (symplectic for the rigid
-//! body, one derivative evaluation per step).
+//! body, one derivative evaluation per step); the attitude by [`crate::attitude_step`], shared with
+//! the lane kernel.
 
+use crate::attitude_step::{quat_mul, rotation_of_scaled_axis};
 use crate::config::Integrator;
 use crate::dynamics::{derivative, StepInputs};
 use crate::math::Quaternion;
@@ -37,8 +39,10 @@ pub fn integrate(m: &VehicleModel, x: &BodyState, u: &StepInputs, h: f64) -> Bod
             y.servo_rad += d.servo_rad * h;
             y.p_W += y.v_W * h;
             // Attitude with the new body rates: exact rotation by w·h about the body axis.
-            let dq = nalgebra::UnitQuaternion::from_scaled_axis(y.w_B * h);
-            y.q_WB = x.q_WB * dq.into_inner();
+            let wh = y.w_B * h;
+            let dq = rotation_of_scaled_axis([wh.x, wh.y, wh.z]);
+            let q = quat_mul([x.q_WB.w, x.q_WB.i, x.q_WB.j, x.q_WB.k], dq);
+            y.q_WB = Quaternion::new(q[0], q[1], q[2], q[3]);
             y
         }
     };

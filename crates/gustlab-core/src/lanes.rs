@@ -1,4 +1,5 @@
-//! RK4 of the rigid body + rotors for [`LANES`] vehicles at once (structure of arrays).
+//! The integrator step (RK4 or semi-implicit) of the rigid body + rotors for [`LANES`] vehicles at
+//! once (structure of arrays).
 //!
 //! # What and why
 //! The per-vehicle derivative ([`crate::dynamics::derivative`]) is a few hundred flops of
@@ -9,7 +10,7 @@
 //!
 //! # Bit-identical to the per-vehicle kernel
 //! The lane kernel performs, for every lane, *exactly* the IEEE operations of the scalar path
-//! ([`crate::dynamics::derivative`] physical branch + the RK4 of [`crate::integrate::integrate`] +
+//! ([`crate::dynamics::derivative`] physical branch + the RK4 or semi-implicit step of [`crate::integrate::integrate`] +
 //! the quaternion renormalisation), in the same order: the same association of sums (as nalgebra
 //! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the Hamilton product term by term, the
 //! quaternion norm as `(x² + z²) + (y² + w²)`), the same divisions and reciprocal products, no fused
@@ -35,7 +36,7 @@
 //! they cannot affect the others (even if they produced NaN).
 //!
 //! # Coverage
-//! The lane path covers physical fidelity with RK4, with or without rotor drag and ground effect,
+//! The lane path covers physical fidelity with RK4 or semi-implicit Euler, with or without rotor drag and ground effect,
 //! without a yaw servo (the servo's per-vehicle deflected axis would need per-lane geometry), for
 //! 3, 4, 6 or 8 rotors (one instance per rotor count, so the rotor loops unroll). Every
 //! other configuration uses the per-vehicle path; the choice ([`Kernel`]) is made once per model,
@@ -47,10 +48,8 @@ use crate::model::VehicleModel;
 use crate::state::{BodyState, VehicleState};
 use crate::vehicle;
 
-use std::ops::{Add, Div, Mul, Neg, Sub};
-
-/// Vehicles per lane group.
-pub const LANES: usize = 4;
+use crate::real::{avx2_available, Real};
+pub use crate::real::{F4, LANES};
 
 /// How a batch integrates its vehicles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -66,10 +65,7 @@ pub enum Kernel {
 impl Kernel {
     /// Whether the lane path can integrate this model.
     pub fn lanes_supported(m: &VehicleModel) -> bool {
-        m.cfg.fidelity == Fidelity::Physical
-            && m.integrator() == Integrator::Rk4
-            && m.rotors.servo_rotor.is_none()
-            && LANE_ROTOR_COUNTS.contains(&m.rotors.n)
+        m.cfg.fidelity == Fidelity::Physical && m.rotors.servo_rotor.is_none() && LANE_ROTOR_COUNTS.contains(&m.rotors.n)
     }
 
     /// The fastest kernel for this model on this CPU.
@@ -91,68 +87,6 @@ impl Kernel {
             Kernel::LanesAvx2 if !avx2_available() => Kernel::LanesPortable,
             k => k,
         }
-    }
-}
-
-fn avx2_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
-/// One f64 per lane.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-#[repr(C, align(32))]
-pub struct F4(pub [f64; LANES]);
-
-macro_rules! lanewise {
-    ($tr:ident, $f:ident, $op:tt) => {
-        impl $tr for F4 {
-            type Output = F4;
-            #[inline(always)]
-            fn $f(self, o: F4) -> F4 {
-                let (a, b) = (self.0, o.0);
-                F4([a[0] $op b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]])
-            }
-        }
-    };
-}
-lanewise!(Add, add, +);
-lanewise!(Sub, sub, -);
-lanewise!(Mul, mul, *);
-lanewise!(Div, div, /);
-
-impl Neg for F4 {
-    type Output = F4;
-    #[inline(always)]
-    fn neg(self) -> F4 {
-        F4(self.0.map(|x| -x))
-    }
-}
-
-impl F4 {
-    #[inline(always)]
-    pub fn splat(x: f64) -> F4 {
-        F4([x; LANES])
-    }
-    /// `f64::max` lane-wise (NaN → the other operand, as the scalar code).
-    #[inline(always)]
-    fn max(self, o: F4) -> F4 {
-        let (a, b) = (self.0, o.0);
-        F4([a[0].max(b[0]), a[1].max(b[1]), a[2].max(b[2]), a[3].max(b[3])])
-    }
-    #[inline(always)]
-    fn abs(self) -> F4 {
-        F4(self.0.map(f64::abs))
-    }
-    #[inline(always)]
-    fn sqrt(self) -> F4 {
-        F4(self.0.map(f64::sqrt))
     }
 }
 
@@ -318,11 +252,8 @@ fn derivative<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes
     let (xx, xy, xz) = (qx * xs, qx * ys, qx * zs);
     let (yy, yz, zz) = (qy * ys, qy * zs, qz * zs);
     let one = s(1.0);
-    let r: [V3; 3] = [
-        [one - (yy + zz), xy - wz, xz + wy],
-        [xy + wz, one - (xx + zz), yz - wx],
-        [xz - wy, yz + wx, one - (xx + yy)],
-    ];
+    let r: [V3; 3] =
+        [[one - (yy + zz), xy - wz, xz + wy], [xy + wz, one - (xx + zz), yz - wx], [xz - wy, yz + wx, one - (xx + yy)]];
     let dv = [x.v_W[0] - u.v_wind_W[0], x.v_W[1] - u.v_wind_W[1], x.v_W[2] - u.v_wind_W[2]];
     let v_rel_B = mat_tr_vec(&r, &dv);
 
@@ -411,6 +342,33 @@ fn rk4_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R
     sum = sum.add_scaled(&k3, s(2.0));
     sum = sum.add_scaled(&k4, s(1.0));
     let mut next = x.add_scaled(&sum, s(h / 6.0));
+    normalise_quaternion(&mut next);
+    next
+}
+
+/// One semi-implicit Euler step of `h` s and the quaternion renormalisation, as
+/// `integrate::integrate`: velocities, body rates and rotor speeds from the derivative at the
+/// start, then position and attitude ([`crate::attitude_step`]) with the new velocities.
+#[inline(always)]
+fn semi_implicit_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+    let hs = F4::splat(h);
+    let d = derivative(m, x, u);
+    let v_W: V3 = std::array::from_fn(|i| x.v_W[i] + d.v_W[i] * hs);
+    let w_B: V3 = std::array::from_fn(|i| x.w_B[i] + d.w_B[i] * hs);
+    let rotor_w = std::array::from_fn(|k| x.rotor_w[k] + d.rotor_w[k] * hs);
+    let servo_rad = x.servo_rad + d.servo_rad * hs;
+    let p_W: V3 = std::array::from_fn(|i| x.p_W[i] + v_W[i] * hs);
+    let dq = crate::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
+    let q_WB = crate::attitude_step::quat_mul(x.q_WB, dq);
+    let mut next = BodyLanes { p_W, v_W, q_WB, w_B, rotor_w, servo_rad };
+    normalise_quaternion(&mut next);
+    next
+}
+
+/// The renormalisation of `integrate::integrate`: q / |q| where |q| is positive and finite.
+#[inline(always)]
+fn normalise_quaternion<const R: usize>(next: &mut BodyLanes<R>) {
+    let s = F4::splat;
     // nalgebra's norm of the coordinates [x, y, z, w]: 0 + ((x² + z²) + (y² + w²)) (its unrolled
     // 4-vector dot product).
     let [w, qx, qy, qz] = next.q_WB;
@@ -423,41 +381,49 @@ fn rk4_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R
             }
         }
     }
-    next
+}
+
+/// The integrator step of `integrate::integrate` for this model's integrator.
+#[inline(always)]
+fn step_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+    match m.integrator() {
+        Integrator::Rk4 => rk4_impl(m, x, u, h),
+        Integrator::SemiImplicit => semi_implicit_impl(m, x, u, h),
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn rk4_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    rk4_impl(m, x, u, h)
+unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+    step_impl(m, x, u, h)
 }
 
 #[inline(never)]
-fn rk4_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    rk4_impl(m, x, u, h)
+fn step_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+    step_impl(m, x, u, h)
 }
 
-/// One RK4 step of a lane group of R-rotor vehicles (R = the model's rotor count) with `kernel`
-/// (a lane kernel; `Scalar` is treated as portable). `LanesAvx2` is checked against the CPU here,
-/// so it is never unsound.
-pub fn rk4<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+/// One integrator step (the model's: RK4 or semi-implicit) of a lane group of R-rotor vehicles
+/// (R = the model's rotor count) with `kernel` (a lane kernel; `Scalar` is treated as portable).
+/// `LanesAvx2` is checked against the CPU here, so it is never unsound.
+pub fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
     debug_assert_eq!(m.rotors.n, R);
     #[cfg(target_arch = "x86_64")]
     {
         if kernel == Kernel::LanesAvx2 && avx2_available() {
             // SAFETY: the CPU supports AVX2 (checked just above).
-            return unsafe { rk4_avx2(m, x, u, h) };
+            return unsafe { step_avx2(m, x, u, h) };
         }
     }
     let _ = kernel;
-    rk4_portable(m, x, u, h)
+    step_portable(m, x, u, h)
 }
 
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
 pub const LANE_ROTOR_COUNTS: [usize; 4] = [3, 4, 6, 8];
 
 /// `steps` physics steps of a lane group (1..=[`LANES`] vehicles); each step: per vehicle
-/// [`vehicle::begin_step`] (control, wind), then one lane-wise RK4 step, then per vehicle
+/// [`vehicle::begin_step`] (control, wind), then one lane-wise integrator step, then per vehicle
 /// [`vehicle::finish_step`]. Frozen vehicles and the lanes beyond the group are inert copies of the
 /// group's first active vehicle; their results are discarded. A group with a single active vehicle
 /// takes the scalar kernel instead (the same operations, so the same bits). Never allocates.
@@ -479,12 +445,32 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     // Scratch reused over the steps (built once, not per step).
     let mut inputs = [StepInputs::default(); LANES];
     let (mut xl, mut ul) = (BodyLanes::<R>::zero(), InputLanes::<R>::zero());
+    let lane_control = crate::lane_control::supported(m);
     for _ in 0..steps {
-        let mut active = [false; LANES];
-        for ((a, u), st) in active.iter_mut().zip(inputs.iter_mut()).zip(group.iter_mut()) {
-            *a = vehicle::begin_step_into(m, st, u);
+        // The controller for the vehicles due (at least two; one takes the per-vehicle path).
+        let mut controlled = [false; LANES];
+        if lane_control {
+            for (c, st) in controlled.iter_mut().zip(group.iter()) {
+                *c = vehicle::controller_due(m, st);
+            }
+            if controlled.iter().filter(|c| **c).count() >= 2 {
+                crate::lane_control::control_group(kernel, m, group, controlled);
+            } else {
+                controlled = [false; LANES];
+            }
         }
-        let Some(first) = active.iter().position(|a| *a) else { continue };
+        let mut active = [false; LANES];
+        for (((a, u), st), c) in active.iter_mut().zip(inputs.iter_mut()).zip(group.iter_mut()).zip(controlled) {
+            *a = if c {
+                vehicle::begin_step_controlled(m, st, u);
+                true
+            } else {
+                vehicle::begin_step_into(m, st, u)
+            };
+        }
+        let Some(first) = active.iter().position(|a| *a) else {
+            continue;
+        };
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
             // same operations (bit-identical, tested) at a quarter of the work.
@@ -498,7 +484,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             xl.set(l, &group[src].body);
             ul.set(l, &inputs[src]);
         }
-        let next = rk4(kernel, m, &xl, &ul, dt);
+        let next = integrate(kernel, m, &xl, &ul, dt);
         for (l, st) in group.iter_mut().enumerate() {
             if active[l] {
                 let x = next.get(l, &st.body);

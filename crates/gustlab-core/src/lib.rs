@@ -10,23 +10,27 @@
 #![allow(non_snake_case)] // frame suffixes (`p_W`, `w_B`, `R_WB`) are part of the names on purpose
 
 pub mod config;
+pub mod control;
 pub mod error;
 pub mod math;
 pub mod rng;
 pub mod validate;
 pub mod wind;
-pub mod control;
 
 pub use config::SimConfig;
 pub use error::ConfigError;
 pub mod airframe;
 pub mod allocation;
+pub mod attitude_step;
 pub mod batch;
 pub mod dynamics;
 pub mod integrate;
+pub mod lane_control;
 pub mod lanes;
 pub mod model;
+pub mod real;
 pub mod rotor_set;
 pub mod state;
 pub mod telemetry;
+pub mod trig;
 pub mod vehicle;

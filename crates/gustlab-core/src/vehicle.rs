@@ -71,12 +71,7 @@ pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
             let thrust = if thrust.is_finite() { thrust } else { 0.0 };
             let torque = if torque.iter().all(|x| x.is_finite()) { torque } else { Vec3::zeros() };
             let alloc = m.mixer.allocate(thrust, &torque);
-            let rc = &m.cfg.rotor;
-            for k in 0..m.airframe.n {
-                st.rotor_cmd_rad_s[k] =
-                    (alloc.thrust_n[k] * m.inv_thrust_coefficient).max(0.0).sqrt().clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
-            }
-            st.servo_cmd_rad = alloc.servo_rad;
+            set_rotor_thrusts(m, st, &alloc.thrust_n, alloc.servo_rad);
         }
         Fidelity::Thesis => {
             let (f_t, tau_u) = match cmd {
@@ -88,6 +83,17 @@ pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
             st.thesis_torque_units_B = tau_u.map(|x| if x.is_finite() { x.clamp(-lim, lim) } else { 0.0 });
         }
     }
+}
+
+/// Hold the rotor speed commands that give thrusts `thrust_n` (N, per rotor) and the servo command.
+#[inline]
+pub fn set_rotor_thrusts(m: &VehicleModel, st: &mut VehicleState, thrust_n: &[f64; MAX_ROTORS], servo_rad: f64) {
+    let rc = &m.cfg.rotor;
+    for k in 0..m.airframe.n {
+        st.rotor_cmd_rad_s[k] =
+            (thrust_n[k] * m.inv_thrust_coefficient).max(0.0).sqrt().clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
+    }
+    st.servo_cmd_rad = servo_rad;
 }
 
 /// What a controller observes of the vehicle now.
@@ -124,14 +130,8 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
         OpenLoop::None => {
             if m.controller() != ControllerKind::OpenLoop {
                 let obs = observe(m, st);
-                let cmd = control::control(
-                    &m.cfg.control,
-                    &m.plant,
-                    &mut st.controller,
-                    &obs,
-                    &st.inputs.setpoint,
-                    &st.inputs.manual,
-                );
+                let cmd =
+                    control::control(&m.cfg.control, &m.plant, &mut st.controller, &obs, &st.inputs.setpoint, &st.inputs.manual);
                 apply_command(m, st, cmd);
             }
         }
@@ -180,10 +180,32 @@ pub fn begin_step_into(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInpu
         st.step_index += 1;
         return false;
     }
-    let dt = m.dt_s();
     if st.step_index % m.steps_per_control == 0 {
         run_control(m, st);
     }
+    hold_inputs(m, st, u);
+    true
+}
+
+/// Whether the configured controller of this vehicle runs at this step (it is flying, it is a
+/// control step, and no open-loop user command replaces the controller).
+#[inline]
+pub fn controller_due(m: &VehicleModel, st: &VehicleState) -> bool {
+    st.status == Status::Ok && st.step_index % m.steps_per_control == 0 && matches!(st.inputs.open_loop, OpenLoop::None)
+}
+
+/// [`begin_step_into`] of a vehicle whose controller for this step has already run (the lane
+/// controller, for vehicles [`controller_due`]).
+#[inline]
+pub fn begin_step_controlled(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
+    debug_assert!(controller_due(m, st));
+    hold_inputs(m, st, u);
+}
+
+/// Motor failures and wind, and the commands in force: the inputs held over this step.
+#[inline]
+fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
+    let dt = m.dt_s();
     let t = st.step_index as f64 * dt;
     u.rotor_health = rotor_health(m, t);
     u.wind = m.wind.advance(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W);
@@ -192,7 +214,6 @@ pub fn begin_step_into(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInpu
     u.servo_cmd_rad = st.servo_cmd_rad;
     u.thesis_thrust_per_rotor_n = st.thesis_thrust_per_rotor_n;
     u.thesis_torque_units_B = st.thesis_torque_units_B;
-    true
 }
 
 /// Second half of [`step`]: given the integrated state `next` (from `begin_step`'s inputs `u`),
@@ -283,9 +304,5 @@ pub fn rotor_thrusts_n(m: &VehicleModel, st: &VehicleState) -> [f64; MAX_ROTORS]
 pub fn measures(st: &VehicleState) -> [f64; 3] {
     let b = &st.body;
     let sp = &st.inputs.setpoint.p_W;
-    [
-        b.w_B.x.abs() + b.w_B.y.abs(),
-        (b.p_W.z - sp.z).abs(),
-        (b.p_W.x - sp.x).abs() + (b.p_W.y - sp.y).abs(),
-    ]
+    [b.w_B.x.abs() + b.w_B.y.abs(), (b.p_W.z - sp.z).abs(), (b.p_W.x - sp.x).abs() + (b.p_W.y - sp.y).abs()]
 }

@@ -1,14 +1,16 @@
 //! Differential test of the lane kernel (`lanes.rs`): the batch stepped in lane groups (AVX2 when
 //! the CPU has it, and the portable build forced) equals the scalar per-vehicle path bit for bit
 //! over 2 s of flight, for batch sizes that are and are not a multiple of the lane width, with
-//! frozen vehicles among the lanes. The lane kernel performs the same IEEE operations as the
-//! scalar one in the same order, so the tolerance is zero.
+//! frozen vehicles, open-loop vehicles, saturating requests and per-vehicle set-points and sticks
+//! among the lanes. The lane kernels (rigid body and rotors, `pid` controller and mixer) perform
+//! the same IEEE operations as the scalar ones in the same order, so the tolerance is zero.
 
 mod common;
 
 use common::table1_wind;
 use gustlab_core::batch::Batch;
 use gustlab_core::config::{SimConfig, WindComponentConfig};
+use gustlab_core::control::{ManualInput, Setpoint};
 use gustlab_core::lanes::{Kernel, LANES};
 use gustlab_core::math::Vec3;
 use gustlab_core::state::{OpenLoop, Status};
@@ -31,7 +33,9 @@ fn config() -> SimConfig {
 
 /// 2 s recorded every 10 ms with `kernel`; vehicle 2 is given an absurd spin (it diverges on its
 /// first step and freezes) and vehicle 3 has its rotors switched off (it falls, and crashes if it
-/// reaches the ground), to put frozen vehicles in lane groups.
+/// reaches the ground), to put frozen and open-loop vehicles in lane groups. Every vehicle gets
+/// its own set-point and sticks; vehicle 5 starts rolled 60° with full sticks (its recovery
+/// saturates the mixer's first stage: the lanes hand it to the per-vehicle allocation).
 fn run(cfg: &SimConfig, n: usize, kernel: Kernel, threads: usize) -> (Vec<u64>, Vec<Status>) {
     let mut b = Batch::new(cfg, n, SEED, 0, threads).unwrap();
     b.set_kernel(kernel);
@@ -39,6 +43,18 @@ fn run(cfg: &SimConfig, n: usize, kernel: Kernel, threads: usize) -> (Vec<u64>, 
     if n > 3 {
         b.states_mut()[2].body.w_B = Vec3::new(3e4, 0.0, 0.0);
         b.set_open_loop(3, OpenLoop::RotorSpeeds { rad_s: [0.0; 12], servo_rad: 0.0 });
+    }
+    for i in 0..n {
+        let k = i as f64;
+        b.set_setpoint(i, Setpoint { p_W: Vec3::new(1.0 - 0.3 * k, -2.0 + 0.2 * k, 11.0 + 0.1 * k), yaw_rad: 0.2 * k - 1.0 });
+        b.set_manual(
+            i,
+            ManualInput { thrust: 0.5 + 0.01 * k, roll: 0.1 * (k - 4.0), pitch: 0.07 * k - 0.3, yaw_rate: 0.05 * k - 0.2 },
+        );
+    }
+    if n > 5 {
+        b.states_mut()[5].body.q_WB = gustlab_core::math::quat_from_rpy(60f64.to_radians(), 0.0, 0.0).into_inner();
+        b.set_manual(5, ManualInput { thrust: 1.0, roll: 1.0, pitch: -1.0, yaw_rate: 1.0 });
     }
     let dt = b.model().dt_s();
     let per = (0.01 / dt).round() as u64;
@@ -53,7 +69,17 @@ fn lane_kernels_equal_the_scalar_path_bit_for_bit() {
     with_effects.rotor.ground_effect = true;
     with_effects.airframe.rotors = 6;
     with_effects.initial.position_m = [0.0, 0.0, 0.4];
-    for cfg in [config(), with_effects] {
+    // The sticks fly roll and pitch (position hold off), then the rates (attitude hold off).
+    let mut sticks = config();
+    sticks.control.keep_position = false;
+    sticks.airframe.rotors = 8;
+    let mut rate_mode = config();
+    rate_mode.control.keep_attitude = false;
+    rate_mode.control.keep_altitude = false;
+    let mut semi_implicit = config();
+    semi_implicit.simulation.integrator = gustlab_core::config::Integrator::SemiImplicit;
+    semi_implicit.simulation.dt_s = 0.002;
+    for cfg in [config(), with_effects, sticks, rate_mode, semi_implicit] {
         let m = gustlab_core::model::VehicleModel::new(&cfg).unwrap();
         assert!(Kernel::lanes_supported(&m));
         // 1, 2·LANES + 3 (not a multiple of the lane width) and 4·LANES vehicles.

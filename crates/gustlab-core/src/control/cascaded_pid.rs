@@ -40,10 +40,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::pid_element::{clamp, finite_or, Derivative, PidParams, PidState};
+use super::pid_element::{DerivativeOf, PidMem, PidParams, PidState};
 use super::{Command, ControlPlant, ManualInput, Observation, Setpoint};
 use crate::config::ControlConfig;
-use crate::math::Vec3;
+use crate::math::{Quat, Quaternion, Vec3};
+use crate::real::{Mask, Real, F4, LANES};
+use crate::trig::{asin_with_cos_of, atan2_of, atan_of};
 
 use std::f64::consts::PI;
 
@@ -83,117 +85,318 @@ pub fn wrap_pi(a: f64) -> f64 {
     }
 }
 
+/// [`wrap_pi`] per lane.
+#[inline(always)]
+fn wrap_pi_of<R: Real>(a: R) -> R {
+    let fast = a.abs().lt(R::splat(3.0));
+    if fast.all() {
+        return a;
+    }
+    wrap_pi_lanes(a)
+}
+
+#[cold]
+#[inline(never)]
+fn wrap_pi_lanes<R: Real>(a: R) -> R {
+    a.map(wrap_pi)
+}
+
 /// √(x² + y²) by one sqrt (within 1 ulp of `hypot`, several times cheaper); falls back to
 /// `hypot` where the squares would overflow or underflow.
 #[inline]
 pub fn fast_hypot(x: f64, y: f64) -> f64 {
+    fast_hypot_of(x, y)
+}
+
+#[inline(always)]
+fn fast_hypot_of<R: Real>(x: R, y: R) -> R {
     let s = x * x + y * y;
-    if s.is_finite() && s > 1e-290 {
-        s.sqrt()
-    } else {
-        x.hypot(y)
+    let ok = s.is_finite() & s.gt(R::splat(1e-290));
+    let mut r = s.sqrt();
+    if !ok.all() {
+        hypot_fallback(ok, x, y, &mut r);
+    }
+    r
+}
+
+/// The lanes of [`fast_hypot_of`] not `ok`: libm's `hypot`.
+#[cold]
+#[inline(never)]
+fn hypot_fallback<R: Real>(ok: R::Mask, x: R, y: R, r: &mut R) {
+    for l in 0..R::LANES {
+        if !ok.lane(l) {
+            r.set_lane(l, x.lane(l).hypot(y.lane(l)));
+        }
     }
 }
 
 /// Z-Y-X Euler angles (roll φ, pitch θ, yaw ψ), rad, of a unit quaternion and their sines and
 /// cosines `(sin φ, cos φ, sin θ, cos θ, sin ψ, cos ψ)`, from the rotation-matrix entries:
-/// θ = −asin R₂₀, φ = atan2(R₂₁, R₂₂), ψ = atan2(R₁₀, R₀₀); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with
-/// ρ_φ = √(R₂₁² + R₂₂²) (likewise for ψ; by one reciprocal each), cos θ = √((1 − R₂₀)(1 + R₂₀)). Three libm calls instead of
-/// the seven of `euler_angles` + three `sin_cos`; equal to them up to rounding. Near gimbal lock
-/// (ρ < 1e-6) or for non-finite input it falls back to `euler_angles` + `sin_cos`.
+/// θ = −asin R₂₀ = −atan2(R₂₀, cos θ), φ = atan2(R₂₁, R₂₂), ψ = atan2(R₁₀, R₀₀) (the arctangents of
+/// [`crate::trig`], not libm); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with ρ_φ = √(R₂₁² + R₂₂²) (likewise
+/// for ψ; by one reciprocal each), cos θ = √((1 − R₂₀)(1 + R₂₀)). Equal to `euler_angles` + three
+/// `sin_cos` up to rounding. Near gimbal lock (ρ < 1e-6) or for non-finite input it falls back to
+/// `euler_angles` + `sin_cos`.
 #[inline]
-pub fn euler_with_trig(q: &crate::math::Quat) -> ((f64, f64, f64), [f64; 6]) {
-    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+pub fn euler_with_trig(q: &Quat) -> ((f64, f64, f64), [f64; 6]) {
+    let ([r, p, y], t) = euler_with_trig_of([q.w, q.i, q.j, q.k]);
+    ((r, p, y), t)
+}
+
+/// [`euler_with_trig`] of the unit quaternion (w, x, y, z), per lane.
+#[inline(always)]
+fn euler_with_trig_of<R: Real>(q: [R; 4]) -> ([R; 3], [R; 6]) {
+    let s = R::splat;
+    let [w, x, y, z] = q;
     // The entries of R(q) for a unit q (as nalgebra's to_rotation_matrix).
     let r00 = w * w + x * x - y * y - z * z;
-    let r10 = 2.0 * (x * y + w * z);
-    let r20 = 2.0 * (x * z - w * y);
-    let r21 = 2.0 * (y * z + w * x);
+    let r10 = s(2.0) * (x * y + w * z);
+    let r20 = s(2.0) * (x * z - w * y);
+    let r21 = s(2.0) * (y * z + w * x);
     let r22 = w * w - x * x - y * y + z * z;
-    let rho_r = fast_hypot(r21, r22);
-    let rho_y = fast_hypot(r10, r00);
-    if rho_r > 1e-6 && rho_y > 1e-6 && r20.abs() < 1.0 && rho_r.is_finite() && rho_y.is_finite() {
-        let pitch = -r20.asin();
-        let roll = r21.atan2(r22);
-        let yaw = r10.atan2(r00);
-        let cp = ((1.0 - r20) * (1.0 + r20)).sqrt();
-        let (inv_r, inv_y) = (1.0 / rho_r, 1.0 / rho_y);
-        ((roll, pitch, yaw), [r21 * inv_r, r22 * inv_r, -r20, cp, r10 * inv_y, r00 * inv_y])
-    } else {
-        let (roll, pitch, yaw) = q.euler_angles();
-        let ((sr, cr), (sp, cp), (sy, cy)) = (roll.sin_cos(), pitch.sin_cos(), yaw.sin_cos());
-        ((roll, pitch, yaw), [sr, cr, sp, cp, sy, cy])
+    let rho_r = fast_hypot_of(r21, r22);
+    let rho_y = fast_hypot_of(r10, r00);
+    let ok = rho_r.gt(s(1e-6)) & rho_y.gt(s(1e-6)) & r20.abs().lt(s(1.0)) & rho_r.is_finite() & rho_y.is_finite();
+    let cp = ((s(1.0) - r20) * (s(1.0) + r20)).sqrt();
+    let pitch = -asin_with_cos_of(r20, cp);
+    let roll = atan2_of(r21, r22);
+    let yaw = atan2_of(r10, r00);
+    let (inv_r, inv_y) = (s(1.0) / rho_r, s(1.0) / rho_y);
+    let mut angles = [roll, pitch, yaw];
+    let mut trig = [r21 * inv_r, r22 * inv_r, -r20, cp, r10 * inv_y, r00 * inv_y];
+    if !ok.all() {
+        euler_fallback(ok, q, &mut angles, &mut trig);
+    }
+    (angles, trig)
+}
+
+/// The lanes of [`euler_with_trig_of`] not `ok`: nalgebra's `euler_angles` and libm's `sin_cos`.
+#[cold]
+#[inline(never)]
+fn euler_fallback<R: Real>(ok: R::Mask, q: [R; 4], angles: &mut [R; 3], trig: &mut [R; 6]) {
+    let [w, x, y, z] = q;
+    for l in 0..R::LANES {
+        if !ok.lane(l) {
+            let ql = Quat::new_unchecked(Quaternion::new(w.lane(l), x.lane(l), y.lane(l), z.lane(l)));
+            let (r, p, y) = ql.euler_angles();
+            let ((sr, cr), (sp, cp), (sy, cy)) = (r.sin_cos(), p.sin_cos(), y.sin_cos());
+            for (a, v) in angles.iter_mut().zip([r, p, y]) {
+                a.set_lane(l, v);
+            }
+            for (t, v) in trig.iter_mut().zip([sr, cr, sp, cp, sy, cy]) {
+                t.set_lane(l, v);
+            }
+        }
     }
 }
 
 /// (roll, pitch), rad, of the level-yaw attitude whose thrust axis is parallel to
 /// (t_f, t_l, 1) in the yaw frame, with the tilt limited to `max_tilt_rad`.
 pub fn attitude_from_tilt_vector(t_f: f64, t_l: f64, max_tilt_rad: f64) -> (f64, f64) {
-    let t_f = finite_or(t_f, 0.0);
-    let t_l = finite_or(t_l, 0.0);
-    let lim = max_tilt_rad.clamp(0.0, 1.5).tan();
-    let n = fast_hypot(t_f, t_l);
-    let s = if n > lim && n.is_finite() { lim / n } else if n.is_finite() { 1.0 } else { 0.0 };
-    let x = t_f * s;
-    let pitch = x.atan();
+    attitude_from_tilt_vector_of(t_f, t_l, max_tilt_rad.clamp(0.0, 1.5).tan())
+}
+
+/// [`attitude_from_tilt_vector`] per lane, with `tan_max_tilt` = tan(clamp(max_tilt, 0, 1.5)).
+#[inline(always)]
+fn attitude_from_tilt_vector_of<R: Real>(t_f: R, t_l: R, tan_max_tilt: f64) -> (R, R) {
+    let s = R::splat;
+    let t_f = t_f.finite_or(0.0);
+    let t_l = t_l.finite_or(0.0);
+    let lim = s(tan_max_tilt);
+    let n = fast_hypot_of(t_f, t_l);
+    let finite = n.is_finite();
+    let scale = R::select(n.gt(lim) & finite, lim / n, R::select(finite, s(1.0), s(0.0)));
+    let x = t_f * scale;
+    let pitch = atan_of(x);
     // cos(atan x) = 1/√(1 + x²) (x finite here): one sqrt instead of a cos.
-    let roll = -(t_l * s / (1.0 + x * x).sqrt()).atan();
+    let roll = -atan_of(t_l * scale / (s(1.0) + x * x).sqrt());
     (roll, pitch)
 }
 
 /// Approach-speed leash: limit the error vector (e_a, e_b) to the norm kd·v_max/kp, at which the
 /// loop's steady approach speed (a = 0 ⇒ v = kp·e/kd) is v_max; while it is active the
-/// integrator holds (`ki` set to 0 for this update; the integral, kept in output units, stays).
-/// No leash when kp or kd is 0.
-fn leash_xy(e_a: f64, e_b: f64, prm: &mut PidParams, v_max: f64) -> (f64, f64) {
+/// integrator holds (the returned `ki` is 0 for this update; the integral, kept in output units,
+/// stays). No leash when kp or kd is 0. Returns (e_a, e_b, ki).
+#[inline(always)]
+fn leash_xy<R: Real>(e_a: R, e_b: R, prm: &PidParams, v_max: f64) -> (R, R, R) {
     let g = prm.gains;
+    let s = R::splat;
     if !(g.kp > 0.0 && g.kd > 0.0) {
-        return (e_a, e_b);
+        return (e_a, e_b, s(g.ki));
     }
-    let e_max = g.kd * v_max / g.kp;
-    let n = if e_b == 0.0 { e_a.abs() } else { fast_hypot(e_a, e_b) };
-    if n > e_max && n.is_finite() {
-        prm.gains.ki = 0.0;
-        let s = e_max / n;
-        (e_a * s, e_b * s)
-    } else {
-        (e_a, e_b)
+    let e_max = s(g.kd * v_max / g.kp);
+    let b_zero = e_b.le(s(0.0)) & e_b.ge(s(0.0));
+    let n = R::select(b_zero, e_a.abs(), fast_hypot_of(e_a, e_b));
+    let active = n.gt(e_max) & n.is_finite();
+    let k = e_max / n;
+    (R::select(active, e_a * k, e_a), R::select(active, e_b * k, e_b), R::select(active, s(0.0), s(g.ki)))
+}
+
+/// [`leash_xy`] of a scalar error (|e| as its norm).
+#[inline(always)]
+fn leash_1d<R: Real>(e: R, prm: &PidParams, v_max: f64) -> (R, R) {
+    let g = prm.gains;
+    let s = R::splat;
+    if !(g.kp > 0.0 && g.kd > 0.0) {
+        return (e, s(g.ki));
+    }
+    let e_max = s(g.kd * v_max / g.kp);
+    let n = e.abs();
+    let active = n.gt(e_max) & n.is_finite();
+    (R::select(active, e * (e_max / n), e), R::select(active, s(0.0), s(g.ki)))
+}
+
+/// [`CascadedPidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
+#[derive(Clone, Copy, Debug)]
+pub struct CascadedMem<R: Real> {
+    pub position_x: PidMem<R>,
+    pub position_y: PidMem<R>,
+    pub altitude: PidMem<R>,
+    pub roll: PidMem<R>,
+    pub pitch: PidMem<R>,
+    pub yaw: PidMem<R>,
+    pub rate_x: PidMem<R>,
+    pub rate_y: PidMem<R>,
+    pub rate_z: PidMem<R>,
+    pub yaw_stick_rad: R,
+}
+
+impl From<CascadedPidState> for CascadedMem<f64> {
+    #[inline(always)]
+    fn from(s: CascadedPidState) -> Self {
+        Self {
+            position_x: s.position_x.into(),
+            position_y: s.position_y.into(),
+            altitude: s.altitude.into(),
+            roll: s.roll.into(),
+            pitch: s.pitch.into(),
+            yaw: s.yaw.into(),
+            rate_x: s.rate_x.into(),
+            rate_y: s.rate_y.into(),
+            rate_z: s.rate_z.into(),
+            yaw_stick_rad: s.yaw_stick_rad,
+        }
+    }
+}
+
+impl From<CascadedMem<f64>> for CascadedPidState {
+    #[inline(always)]
+    fn from(m: CascadedMem<f64>) -> Self {
+        Self {
+            position_x: m.position_x.into(),
+            position_y: m.position_y.into(),
+            altitude: m.altitude.into(),
+            roll: m.roll.into(),
+            pitch: m.pitch.into(),
+            yaw: m.yaw.into(),
+            rate_x: m.rate_x.into(),
+            rate_y: m.rate_y.into(),
+            rate_z: m.rate_z.into(),
+            yaw_stick_rad: m.yaw_stick_rad,
+        }
+    }
+}
+
+impl CascadedMem<F4> {
+    /// Lane group of the controller states `s[0..4]`.
+    #[inline(always)]
+    pub fn gather(s: [&CascadedPidState; LANES]) -> Self {
+        Self {
+            position_x: PidMem::gather(s.map(|x| &x.position_x)),
+            position_y: PidMem::gather(s.map(|x| &x.position_y)),
+            altitude: PidMem::gather(s.map(|x| &x.altitude)),
+            roll: PidMem::gather(s.map(|x| &x.roll)),
+            pitch: PidMem::gather(s.map(|x| &x.pitch)),
+            yaw: PidMem::gather(s.map(|x| &x.yaw)),
+            rate_x: PidMem::gather(s.map(|x| &x.rate_x)),
+            rate_y: PidMem::gather(s.map(|x| &x.rate_y)),
+            rate_z: PidMem::gather(s.map(|x| &x.rate_z)),
+            yaw_stick_rad: F4(s.map(|x| x.yaw_stick_rad)),
+        }
+    }
+
+    /// Controller state of lane `l`.
+    #[inline(always)]
+    pub fn lane(&self, l: usize) -> CascadedPidState {
+        CascadedPidState {
+            position_x: self.position_x.lane(l),
+            position_y: self.position_y.lane(l),
+            altitude: self.altitude.lane(l),
+            roll: self.roll.lane(l),
+            pitch: self.pitch.lane(l),
+            yaw: self.yaw.lane(l),
+            rate_x: self.rate_x.lane(l),
+            rate_y: self.rate_y.lane(l),
+            rate_z: self.rate_z.lane(l),
+            yaw_stick_rad: self.yaw_stick_rad.0[l],
+        }
+    }
+}
+
+/// What the controller reads of one vehicle or a lane group: [`Observation`], [`Setpoint`] and
+/// [`ManualInput`] with values of type `R`; `q_WB` = (w, x, y, z), unit.
+#[derive(Clone, Copy, Debug)]
+pub struct InputsOf<R> {
+    pub p_W: [R; 3],
+    pub v_W: [R; 3],
+    pub q_WB: [R; 4],
+    pub w_B: [R; 3],
+    pub setpoint_p_W: [R; 3],
+    pub setpoint_yaw_rad: R,
+    /// thrust, roll, pitch, yaw_rate sticks.
+    pub manual: [R; 4],
+}
+
+impl InputsOf<f64> {
+    #[inline(always)]
+    fn of(obs: &Observation, sp: &Setpoint, manual: &ManualInput) -> Self {
+        let q = obs.q_WB;
+        Self {
+            p_W: obs.p_W.into(),
+            v_W: obs.v_W.into(),
+            q_WB: [q.w, q.i, q.j, q.k],
+            w_B: obs.w_B.into(),
+            setpoint_p_W: sp.p_W.into(),
+            setpoint_yaw_rad: sp.yaw_rad,
+            manual: [manual.thrust, manual.roll, manual.pitch, manual.yaw_rate],
+        }
     }
 }
 
 /// Roll and pitch references, rad, from the position loop or the sticks.
-#[allow(clippy::too_many_arguments)]
-fn attitude_reference(
+#[inline(always)]
+fn attitude_reference<R: Real>(
     cfg: &ControlConfig,
     plant: &ControlPlant,
-    st: &mut CascadedPidState,
-    obs: &Observation,
-    sp: &Setpoint,
-    manual: &ManualInput,
-    (sy, cy): (f64, f64),
+    st: &mut CascadedMem<R>,
+    x: &InputsOf<R>,
+    (sy, cy): (R, R),
     alpha: f64,
-) -> (f64, f64) {
+) -> (R, R) {
     let pc = &cfg.pid;
+    let s = R::splat;
     let max_tilt = cfg.max_tilt_deg.to_radians();
+    let tan_max_tilt = max_tilt.clamp(0.0, 1.5).tan();
     let g = plant.gravity_mps2.max(0.1);
     if cfg.keep_position && cfg.keep_attitude {
         let a_lim = pc.max_horizontal_accel_mps2;
-        let mut prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
-        let e = leash_xy(sp.p_W.x - obs.p_W.x, sp.p_W.y - obs.p_W.y, &mut prm, pc.max_horizontal_speed_mps);
-        let a_x = st.position_x.update_with_alpha(&prm, alpha, e.0, Derivative::Rate(obs.v_W.x));
-        let a_y = st.position_y.update_with_alpha(&prm, alpha, e.1, Derivative::Rate(obs.v_W.y));
-        let n = fast_hypot(a_x, a_y);
-        let s = if n > a_lim && n > 0.0 { a_lim / n } else { 1.0 };
-        let (a_x, a_y) = (a_x * s, a_y * s);
+        let prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
+        let (e_x, e_y, ki) =
+            leash_xy(x.setpoint_p_W[0] - x.p_W[0], x.setpoint_p_W[1] - x.p_W[1], &prm, pc.max_horizontal_speed_mps);
+        let a_x = st.position_x.update(&prm, ki, alpha, e_x, DerivativeOf::Rate(x.v_W[0])).out;
+        let a_y = st.position_y.update(&prm, ki, alpha, e_y, DerivativeOf::Rate(x.v_W[1])).out;
+        let n = fast_hypot_of(a_x, a_y);
+        let k = R::select(n.gt(s(a_lim)) & n.gt(s(0.0)), s(a_lim) / n, s(1.0));
+        let (a_x, a_y) = (a_x * k, a_y * k);
         let a_f = cy * a_x + sy * a_y;
         let a_l = -sy * a_x + cy * a_y;
-        let inv_g = 1.0 / g;
-        attitude_from_tilt_vector(a_f * inv_g, a_l * inv_g, max_tilt)
+        let inv_g = s(1.0 / g);
+        attitude_from_tilt_vector_of(a_f * inv_g, a_l * inv_g, tan_max_tilt)
     } else {
-        let roll = clamp(manual.roll, -1.0, 1.0) * max_tilt;
-        let pitch = clamp(manual.pitch, -1.0, 1.0) * max_tilt;
+        let roll = x.manual[1].clamp_to(-1.0, 1.0) * s(max_tilt);
+        let pitch = x.manual[2].clamp_to(-1.0, 1.0) * s(max_tilt);
         // Tilt vector of that attitude: t_f = tan θ, t_l = −tan φ / cos θ; then limit it.
-        attitude_from_tilt_vector(pitch.tan(), -roll.tan() / pitch.cos(), max_tilt)
+        attitude_from_tilt_vector_of(pitch.map(f64::tan), -roll.map(f64::tan) / pitch.map(f64::cos), tan_max_tilt)
     }
 }
 
@@ -206,7 +409,18 @@ pub fn control(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
+    let mut mem = CascadedMem::<f64>::from(*st);
+    let (thrust_n, [tx, ty, tz]) = control_of(cfg, plant, &mut mem, &InputsOf::of(obs, sp, manual));
+    *st = mem.into();
+    Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
+}
+
+/// One control period of one vehicle or a lane group: (collective thrust, N; body torque, N·m),
+/// finite.
+#[inline(always)]
+pub fn control_of<R: Real>(cfg: &ControlConfig, plant: &ControlPlant, st: &mut CascadedMem<R>, x: &InputsOf<R>) -> (R, [R; 3]) {
     let pc = &cfg.pid;
+    let s = R::splat;
     let dt = plant.dt_s;
     let frac = pc.integral_limit_fraction;
     let fc = pc.derivative_cutoff_hz;
@@ -216,64 +430,72 @@ pub fn control(
     let max_rate = pc.max_rate_rad_s.max(0.0);
     let max_yaw_rate = cfg.max_yaw_rate_deg_s.to_radians();
 
-    let ((roll, pitch, yaw), [sr, cr, sp_, cp, sy, cy]) = euler_with_trig(&obs.q_WB);
-    let w = obs.w_B;
+    let ([roll, pitch, yaw], [sr, cr, sp_, cp, sy, cy]) = euler_with_trig_of(x.q_WB);
+    let w = x.w_B;
     // Every loop shares dt and the derivative cut-off: one filter coefficient (one exp) per period.
     let alpha = PidParams::symmetric(pc.rate, dt, 1.0, frac, fc).alpha();
 
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
         let hi = (t_max / m - g).max(0.0);
-        let mut prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
-        let e = leash_xy(sp.p_W.z - obs.p_W.z, 0.0, &mut prm, pc.max_vertical_speed_mps).0;
-        let a_z = st.altitude.update_with_alpha(&prm, alpha, e, Derivative::Rate(obs.v_W.z));
-        let c = (cr * cp).max(0.5);
-        clamp(m * (g + a_z) / c, 0.0, t_max)
+        let prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
+        let (e, ki) = leash_1d(x.setpoint_p_W[2] - x.p_W[2], &prm, pc.max_vertical_speed_mps);
+        let a_z = st.altitude.update(&prm, ki, alpha, e, DerivativeOf::Rate(x.v_W[2])).out;
+        let c = (cr * cp).max(s(0.5));
+        (s(m) * (s(g) + a_z) / c).clamp_to(0.0, t_max)
     } else {
-        clamp(manual.thrust, 0.0, 1.0) * t_max
+        x.manual[0].clamp_to(0.0, 1.0) * s(t_max)
     };
 
     // Attitude → body-rate commands.
     let w_cmd = if cfg.keep_attitude {
-        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, obs, sp, manual, (sy, cy), alpha);
-        st.yaw_stick_rad = wrap_pi(st.yaw_stick_rad + clamp(manual.yaw_rate, -1.0, 1.0) * max_yaw_rate * dt);
-        let yaw_sp = wrap_pi(sp.yaw_rad + st.yaw_stick_rad);
+        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, x, (sy, cy), alpha);
+        st.yaw_stick_rad = wrap_pi_of(st.yaw_stick_rad + x.manual[3].clamp_to(-1.0, 1.0) * s(max_yaw_rate) * s(dt));
+        let yaw_sp = wrap_pi_of(x.setpoint_yaw_rad + st.yaw_stick_rad);
 
         // Measured Euler rates (for the D terms), cos θ kept away from 0.
-        let cp_safe = if cp.abs() < 1e-3 { 1e-3_f64.copysign(cp) } else { cp };
-        let yaw_dot = (w.y * sr + w.z * cr) / cp_safe;
-        let roll_dot = w.x + yaw_dot * sp_;
-        let pitch_dot = w.y * cr - w.z * sr;
+        let cp_safe = R::select(cp.abs().lt(s(1e-3)), cp.map(|c| 1e-3_f64.copysign(c)), cp);
+        let yaw_dot = (w[1] * sr + w[2] * cr) / cp_safe;
+        let roll_dot = w[0] + yaw_dot * sp_;
+        let pitch_dot = w[1] * cr - w[2] * sr;
 
         let prm_att = PidParams::symmetric(pc.attitude, dt, max_rate, frac, fc);
         let prm_yaw = PidParams::symmetric(pc.yaw, dt, max_rate, frac, fc);
-        let rd = st.roll.update_with_alpha(&prm_att, alpha, wrap_pi(roll_ref - roll), Derivative::Rate(roll_dot));
-        let pd = st.pitch.update_with_alpha(&prm_att, alpha, wrap_pi(pitch_ref - pitch), Derivative::Rate(pitch_dot));
-        let yd = st.yaw.update_with_alpha(&prm_yaw, alpha, wrap_pi(yaw_sp - yaw), Derivative::Rate(yaw_dot));
-        Vec3::new(rd - sp_ * yd, cr * pd + sr * cp * yd, -sr * pd + cr * cp * yd)
+        let (ki_att, ki_yaw) = (s(pc.attitude.ki), s(pc.yaw.ki));
+        let rd = st.roll.update(&prm_att, ki_att, alpha, wrap_pi_of(roll_ref - roll), DerivativeOf::Rate(roll_dot)).out;
+        let pd = st.pitch.update(&prm_att, ki_att, alpha, wrap_pi_of(pitch_ref - pitch), DerivativeOf::Rate(pitch_dot)).out;
+        let yd = st.yaw.update(&prm_yaw, ki_yaw, alpha, wrap_pi_of(yaw_sp - yaw), DerivativeOf::Rate(yaw_dot)).out;
+        [rd - sp_ * yd, cr * pd + sr * cp * yd, -sr * pd + cr * cp * yd]
     } else {
-        Vec3::new(
-            clamp(manual.roll, -1.0, 1.0) * max_rate,
-            clamp(manual.pitch, -1.0, 1.0) * max_rate,
-            clamp(manual.yaw_rate, -1.0, 1.0) * max_yaw_rate,
-        )
+        [
+            x.manual[1].clamp_to(-1.0, 1.0) * s(max_rate),
+            x.manual[2].clamp_to(-1.0, 1.0) * s(max_rate),
+            x.manual[3].clamp_to(-1.0, 1.0) * s(max_yaw_rate),
+        ]
     };
-    let w_cmd = w_cmd.map(|x| clamp(x, -max_rate, max_rate));
+    let w_cmd = w_cmd.map(|v| v.clamp_to(-max_rate, max_rate));
 
     // Rate loop → angular acceleration → torque.
     let a_lim = pc.max_angular_accel_rad_s2;
     let prm_rate = PidParams::symmetric(pc.rate, dt, a_lim, frac, fc);
     let prm_yaw_rate = PidParams::symmetric(pc.yaw_rate, dt, a_lim, frac, fc);
-    let alpha = Vec3::new(
-        st.rate_x.update_with_alpha(&prm_rate, alpha, w_cmd.x - w.x, Derivative::Difference(w.x)),
-        st.rate_y.update_with_alpha(&prm_rate, alpha, w_cmd.y - w.y, Derivative::Difference(w.y)),
-        st.rate_z.update_with_alpha(&prm_yaw_rate, alpha, w_cmd.z - w.z, Derivative::Difference(w.z)),
-    );
+    let (ki_rate, ki_yaw_rate) = (s(pc.rate.ki), s(pc.yaw_rate.ki));
+    let acc = [
+        st.rate_x.update(&prm_rate, ki_rate, alpha, w_cmd[0] - w[0], DerivativeOf::Difference(w[0])).out,
+        st.rate_y.update(&prm_rate, ki_rate, alpha, w_cmd[1] - w[1], DerivativeOf::Difference(w[1])).out,
+        st.rate_z.update(&prm_yaw_rate, ki_yaw_rate, alpha, w_cmd[2] - w[2], DerivativeOf::Difference(w[2])).out,
+    ];
     let j = plant.inertia_diag_kg_m2;
-    let jw = j.component_mul(&w);
-    let torque_B = (j.component_mul(&alpha) + w.cross(&jw)).map(|t| finite_or(t, 0.0));
-
-    Command::Wrench { thrust_n: finite_or(thrust_n, 0.0), torque_B }
+    let j = [s(j.x), s(j.y), s(j.z)];
+    let jw = [j[0] * w[0], j[1] * w[1], j[2] * w[2]];
+    // J·α + ω × (J·ω), the cross product as nalgebra's.
+    let wxjw = [w[1] * jw[2] - w[2] * jw[1], w[2] * jw[0] - w[0] * jw[2], w[0] * jw[1] - w[1] * jw[0]];
+    let torque_B = [
+        (j[0] * acc[0] + wxjw[0]).finite_or(0.0),
+        (j[1] * acc[1] + wxjw[1]).finite_or(0.0),
+        (j[2] * acc[2] + wxjw[2]).finite_or(0.0),
+    ];
+    (thrust_n.finite_or(0.0), torque_B)
 }
 
 #[cfg(test)]

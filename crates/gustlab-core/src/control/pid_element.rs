@@ -22,6 +22,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::PidGains;
+use crate::real::{Mask, Real, F4, LANES, M4};
 
 /// Clamp that never panics: `lo > hi` yields `hi`, NaN yields `lo` (then `hi` if `lo` is NaN).
 #[inline]
@@ -138,39 +139,136 @@ impl PidState {
 
     #[inline]
     fn update_terms_with_alpha(&mut self, prm: &PidParams, alpha: f64, error: f64, derivative: Derivative) -> PidTerms {
+        let mut mem = PidMem::<f64>::from(*self);
+        let d = match derivative {
+            Derivative::Rate(r) => DerivativeOf::Rate(r),
+            Derivative::Difference(y) => DerivativeOf::Difference(y),
+        };
+        let t = mem.update(prm, prm.gains.ki, alpha, error, d);
+        *self = mem.into();
+        PidTerms { p: t.p, i: t.i, d: t.d, out: t.out }
+    }
+}
+
+/// [`PidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
+#[derive(Clone, Copy, Debug)]
+pub struct PidMem<R: Real> {
+    pub integral: R,
+    pub rate_filtered: R,
+    pub prev_measurement: R,
+    pub has_prev: R::Mask,
+}
+
+impl From<PidState> for PidMem<f64> {
+    #[inline(always)]
+    fn from(s: PidState) -> Self {
+        Self { integral: s.integral, rate_filtered: s.rate_filtered, prev_measurement: s.prev_measurement, has_prev: s.has_prev }
+    }
+}
+
+impl From<PidMem<f64>> for PidState {
+    #[inline(always)]
+    fn from(m: PidMem<f64>) -> Self {
+        Self { integral: m.integral, rate_filtered: m.rate_filtered, prev_measurement: m.prev_measurement, has_prev: m.has_prev }
+    }
+}
+
+impl PidMem<F4> {
+    /// Lane group of the elements `s[0..4]`.
+    #[inline(always)]
+    pub fn gather(s: [&PidState; LANES]) -> Self {
+        Self {
+            integral: F4(s.map(|x| x.integral)),
+            rate_filtered: F4(s.map(|x| x.rate_filtered)),
+            prev_measurement: F4(s.map(|x| x.prev_measurement)),
+            has_prev: M4::from_bools(s.map(|x| x.has_prev)),
+        }
+    }
+
+    /// Element of lane `l`.
+    #[inline(always)]
+    pub fn lane(&self, l: usize) -> PidState {
+        PidState {
+            integral: self.integral.0[l],
+            rate_filtered: self.rate_filtered.0[l],
+            prev_measurement: self.prev_measurement.0[l],
+            has_prev: self.has_prev.lane(l),
+        }
+    }
+}
+
+/// [`Derivative`] with values of type `R`.
+#[derive(Clone, Copy, Debug)]
+pub enum DerivativeOf<R> {
+    Difference(R),
+    Rate(R),
+}
+
+/// [`PidTerms`] with values of type `R`.
+#[derive(Clone, Copy, Debug)]
+pub struct TermsOf<R> {
+    pub p: R,
+    pub i: R,
+    pub d: R,
+    pub out: R,
+}
+
+impl<R: Real> PidMem<R> {
+    /// One update (the equations of the module doc), every lane at once; `ki` per lane (the
+    /// callers' leash sets it to 0 where it holds the integrator), the rest of `prm.gains` and the
+    /// limits shared. `prm.gains.ki` is not used.
+    #[inline(always)]
+    pub fn update(&mut self, prm: &PidParams, ki: R, alpha: f64, error: R, derivative: DerivativeOf<R>) -> TermsOf<R> {
         let g = &prm.gains;
+        let s = R::splat;
         let dt_ok = prm.dt_s > 0.0 && prm.dt_s.is_finite();
         let dt = if dt_ok { prm.dt_s } else { 0.0 };
 
         // Measurement rate.
         let raw_rate = match derivative {
-            Derivative::Rate(r) => r,
-            Derivative::Difference(y) => {
-                let r = if self.has_prev && dt_ok { (y - self.prev_measurement) / dt } else { 0.0 };
+            DerivativeOf::Rate(r) => r,
+            DerivativeOf::Difference(y) => {
+                let r = if dt_ok { R::select(self.has_prev, (y - self.prev_measurement) / s(dt), s(0.0)) } else { s(0.0) };
                 self.prev_measurement = y;
-                self.has_prev = true;
+                self.has_prev = R::Mask::splat(true);
                 r
             }
         };
-        self.rate_filtered += alpha * (raw_rate - self.rate_filtered);
+        self.rate_filtered = self.rate_filtered + s(alpha) * (raw_rate - self.rate_filtered);
 
-        let p = g.kp * error;
-        let d = -g.kd * self.rate_filtered;
+        let p = s(g.kp) * error;
+        let d = s(-g.kd) * self.rate_filtered;
         let i_old = self.integral;
-        let i_new = clamp(i_old + g.ki * error * dt, prm.i_min, prm.i_max);
+        let i_new = (i_old + ki * error * s(dt)).clamp_to(prm.i_min, prm.i_max);
         let u = p + i_new + d;
-        let winding = (u > prm.out_max && i_new > i_old) || (u < prm.out_min && i_new < i_old);
-        if !winding {
-            self.integral = i_new;
-        }
-        let out = clamp(p + self.integral + d, prm.out_min, prm.out_max);
+        let winding = (u.gt(s(prm.out_max)) & i_new.gt(i_old)) | (u.lt(s(prm.out_min)) & i_new.lt(i_old));
+        self.integral = R::select(winding, i_old, i_new);
+        let out = (p + self.integral + d).clamp_to(prm.out_min, prm.out_max);
+        let mut terms = TermsOf { p, i: self.integral, d, out };
 
-        if !(out.is_finite() && self.integral.is_finite() && self.rate_filtered.is_finite() && self.prev_measurement.is_finite()) {
-            *self = PidState::default();
-            let out = clamp(finite_or(p, 0.0), prm.out_min, prm.out_max);
-            return PidTerms { p, i: 0.0, d: 0.0, out: finite_or(out, 0.0) };
+        let ok = out.is_finite() & self.integral.is_finite() & self.rate_filtered.is_finite() & self.prev_measurement.is_finite();
+        if !ok.all() {
+            self.reset_lanes(ok, prm, &mut terms);
         }
-        PidTerms { p, i: self.integral, d, out }
+        terms
+    }
+
+    /// Only from non-finite or astronomically large input: reset the lanes not `ok`.
+    #[cold]
+    #[inline(never)]
+    fn reset_lanes(&mut self, ok: R::Mask, prm: &PidParams, terms: &mut TermsOf<R>) {
+        for l in 0..R::LANES {
+            if !ok.lane(l) {
+                let o = clamp(finite_or(terms.p.lane(l), 0.0), prm.out_min, prm.out_max);
+                terms.out.set_lane(l, finite_or(o, 0.0));
+                self.integral.set_lane(l, 0.0);
+                self.rate_filtered.set_lane(l, 0.0);
+                self.prev_measurement.set_lane(l, 0.0);
+                terms.i.set_lane(l, 0.0);
+                terms.d.set_lane(l, 0.0);
+            }
+        }
+        self.has_prev = self.has_prev & ok;
     }
 }
 

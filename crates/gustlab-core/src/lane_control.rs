@@ -1,0 +1,140 @@
+//! The cascaded `pid` controller and the mixer for a lane group of 4 vehicles at once.
+//!
+//! The controller ([`crate::control::cascaded_pid::control_of`]) and the mixer's unsaturated path
+//! ([`crate::allocation::Mixer::allocate_unsaturated`]) are written once over [`Real`]; the
+//! per-vehicle path instantiates them with `f64`, this module with [`F4`]. Both perform the same
+//! operations per lane (see [`crate::real`]), so a vehicle's commands are bit-identical whichever
+//! path computed them (`tests/lanes_differential.rs`).
+//!
+//! Lanes whose request saturates the mixer's first stage take the per-vehicle allocation (with
+//! the lane's thrust and torque, which are the per-vehicle controller's bits). Lanes of the group
+//! that are not due (frozen, open loop, or padding) carry copies of a due vehicle and are
+//! discarded. Covered: controller `pid`, physical fidelity, no yaw servo (the mixer's unsaturated
+//! path has no servo actuator).
+
+use crate::airframe::MAX_ROTORS;
+use crate::allocation::Mixer;
+use crate::config::{ControlConfig, ControllerKind, Fidelity};
+use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
+use crate::control::{Command, ControlPlant};
+use crate::lanes::Kernel;
+use crate::math::Vec3;
+use crate::model::VehicleModel;
+use crate::real::{avx2_available, Mask, Real, F4, LANES, M4};
+use crate::state::VehicleState;
+use crate::vehicle;
+
+/// Whether the lane controller can run this model's controller.
+pub fn supported(m: &VehicleModel) -> bool {
+    m.controller() == ControllerKind::Pid && m.cfg.fidelity == Fidelity::Physical && m.airframe.servo.is_none()
+}
+
+/// What one lane-group control period yields.
+struct Output {
+    thrust_n: F4,
+    torque_B: [F4; 3],
+    /// Where the mixer's first stage is unsaturated (`rotor_thrust_n` valid).
+    fits: M4,
+    rotor_thrust_n: [F4; MAX_ROTORS],
+}
+
+#[inline(always)]
+fn period(cfg: &ControlConfig, plant: &ControlPlant, mixer: &Mixer, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
+    let (thrust_n, torque_B) = control_of(cfg, plant, mem, x);
+    let (fits, rotor_thrust_n, _) = mixer.allocate_unsaturated(thrust_n, torque_B).unwrap_or((
+        M4::splat(false),
+        [F4::splat(0.0); MAX_ROTORS],
+        F4::splat(0.0),
+    ));
+    Output { thrust_n, torque_B, fits, rotor_thrust_n }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn period_avx2(
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    mixer: &Mixer,
+    mem: &mut CascadedMem<F4>,
+    x: &InputsOf<F4>,
+) -> Output {
+    period(cfg, plant, mixer, mem, x)
+}
+
+#[inline(never)]
+fn period_portable(
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    mixer: &Mixer,
+    mem: &mut CascadedMem<F4>,
+    x: &InputsOf<F4>,
+) -> Output {
+    period(cfg, plant, mixer, mem, x)
+}
+
+/// Run the controller and the mixer for the vehicles of `group` marked `due` (each
+/// [`vehicle::controller_due`]; at least one), as the per-vehicle path would, and hold their
+/// rotor commands. `kernel` picks the AVX2 or the portable build.
+pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], due: [bool; LANES]) {
+    let Some(first) = due.iter().position(|d| *d) else {
+        return;
+    };
+    let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() && due[l] { l } else { first });
+    let st: [&VehicleState; LANES] = src.map(|i| &group[i]);
+    let z = F4::splat(0.0);
+    let mut x = InputsOf {
+        p_W: [z; 3],
+        v_W: [z; 3],
+        q_WB: [z; 4],
+        w_B: [z; 3],
+        setpoint_p_W: [z; 3],
+        setpoint_yaw_rad: z,
+        manual: [z; 4],
+    };
+    for (l, s) in st.iter().enumerate() {
+        let b = &s.body;
+        // The observation's attitude is the normalised quaternion, as `vehicle::observe`.
+        let q = b.attitude();
+        for i in 0..3 {
+            x.p_W[i].0[l] = b.p_W[i];
+            x.v_W[i].0[l] = b.v_W[i];
+            x.w_B[i].0[l] = b.w_B[i];
+            x.setpoint_p_W[i].0[l] = s.inputs.setpoint.p_W[i];
+        }
+        for (c, v) in x.q_WB.iter_mut().zip([q.w, q.i, q.j, q.k]) {
+            c.0[l] = v;
+        }
+        x.setpoint_yaw_rad.0[l] = s.inputs.setpoint.yaw_rad;
+        let mi = &s.inputs.manual;
+        for (c, v) in x.manual.iter_mut().zip([mi.thrust, mi.roll, mi.pitch, mi.yaw_rate]) {
+            c.0[l] = v;
+        }
+    }
+    let mut mem = CascadedMem::gather(st.map(|s| &s.controller.pid));
+    let (cfg, plant, mixer) = (&m.cfg.control, &m.plant, &m.mixer);
+    #[cfg(target_arch = "x86_64")]
+    let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
+        // SAFETY: the CPU supports AVX2 (checked just above).
+        unsafe { period_avx2(cfg, plant, mixer, &mut mem, &x) }
+    } else {
+        period_portable(cfg, plant, mixer, &mut mem, &x)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let out = {
+        let _ = kernel;
+        period_portable(cfg, plant, mixer, &mut mem, &x)
+    };
+
+    for (l, st) in group.iter_mut().enumerate() {
+        if !due[l] {
+            continue;
+        }
+        st.controller.pid = mem.lane(l);
+        if out.fits.lane(l) {
+            vehicle::set_rotor_thrusts(m, st, &out.rotor_thrust_n.map(|t| t.lane(l)), 0.0);
+        } else {
+            let [tx, ty, tz] = out.torque_B.map(|t| t.lane(l));
+            vehicle::apply_command(m, st, Command::Wrench { thrust_n: out.thrust_n.lane(l), torque_B: Vec3::new(tx, ty, tz) });
+        }
+    }
+}
