@@ -188,7 +188,7 @@ def _print_summary(summary: dict, wall_s: float) -> None:
 
 
 def _cmd_fly(args: argparse.Namespace) -> int:
-    from .output import write_json, write_table
+    from .output import with_scenario_metadata, write_json, write_table
     from .sim import Simulator
 
     sc = _scenario(args)
@@ -202,7 +202,7 @@ def _cmd_fly(args: argparse.Namespace) -> int:
     summary["wall_time_s"] = wall
     if args.out:
         out = Path(args.out)
-        table = result.telemetry_table()
+        table = with_scenario_metadata(result.telemetry_table(), sc.to_toml())  # a replay draws this airframe
         write_table(out / "telemetry.parquet", table, "parquet")
         if args.csv:
             write_table(out / "telemetry.csv", table, "csv")

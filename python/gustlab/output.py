@@ -10,6 +10,10 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any, Iterator
 
+SCENARIO_METADATA_KEY = b"gustlab.scenario"
+"""Parquet schema metadata key holding the scenario as TOML (``gustlab fly`` telemetry and the web
+page's recordings carry it, so a replay can draw the recorded airframe)."""
+
 
 @contextmanager
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
@@ -49,3 +53,10 @@ def write_table(path: str | os.PathLike[str], table: "pyarrow.Table", fmt: str =
         else:
             raise ValueError(f"fmt: got {fmt!r}; allowed 'parquet' or 'csv'")
     return Path(path)
+
+
+def with_scenario_metadata(table: "pyarrow.Table", scenario_toml: str) -> "pyarrow.Table":  # noqa: F821
+    """``table`` with the scenario TOML under :data:`SCENARIO_METADATA_KEY` in its schema metadata."""
+    meta = dict(table.schema.metadata or {})
+    meta[SCENARIO_METADATA_KEY] = scenario_toml.encode("utf-8")
+    return table.replace_schema_metadata(meta)
