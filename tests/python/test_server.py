@@ -14,7 +14,7 @@ from websockets.exceptions import InvalidStatus
 from server_util import running_server
 
 SETTINGS = {"rotors": 4, "tilt_deg": 0.0, "arm_length_m": 0.15, "center_mass_kg": 0.2, "arm_mass_kg": 0.125,
-            "payload_kg": 0.0, "fidelity": "thesis", "wind": {"kind": "none", "direction_deg": 0.0, "strength": 0.0}}
+            "payload_kg": 0.0, "fidelity": "thesis", "wind": []}
 
 
 @pytest.fixture(scope="module")

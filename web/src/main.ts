@@ -5,7 +5,7 @@ import { Connection } from "./connection";
 import { readAxes } from "./input";
 import { controlPanel, pidPanel, settingsPanel, statsPanel } from "./panels";
 import { Plots } from "./plots";
-import type { ControlState, Hello, State } from "./protocol";
+import type { ControlState, Hello, ReplayStatus, State } from "./protocol";
 import { type CameraMode, View, eulerDeg } from "./scene";
 
 const view = new View(document.getElementById("view")!);
@@ -19,6 +19,7 @@ const app = {
   hello: null as Hello | null,
   state: null as State | null,
   control: null as ControlState | null,
+  replay: null as ReplayStatus | null,
   fps: 0,
   latencyMs: [] as number[],
   errors: [] as string[],
@@ -30,7 +31,7 @@ const setCamera = (m: CameraMode) => { view.cameraMode = m; (document.getElement
 const showControl = controlPanel(conn, setCamera);
 const showSettings = settingsPanel(conn);
 const showPid = pidPanel(conn);
-const stats = statsPanel(conn);
+const stats = statsPanel(conn, () => app.hello?.session ?? null, (f, m) => showError(f, m));
 const plots = new Plots(stats.plots);
 
 let errorTimer = 0;
@@ -51,8 +52,8 @@ conn.on((m) => {
   switch (m.type) {
     case "hello":
       app.hello = m;
-      view.build(m.model);
-      showSettings(m.settings);
+      if (!app.replay?.active) view.build(m.model);
+      showSettings(m.settings, m.wind_types);
       setControl(m.control);
       plots.clear();
       break;
@@ -65,14 +66,30 @@ conn.on((m) => {
         if (m.input_seq >= s) { app.latencyMs.push(performance.now() - t); pending.delete(s); }
       }
       plots.push(m);
+      stats.replay.tick(m);
       break;
     }
     case "control": setControl(m.control); break;
     case "error": showError(m.field, m.message); break;
     case "recording": stats.recording(m); break;
+    case "replay_status": showReplay(m); break;
     case "pong": break;
   }
 });
+
+// A replay draws the file's vehicle (or the current one); leaving it redraws the live vehicle.
+function showReplay(r: ReplayStatus): void {
+  const prev = app.replay;
+  app.replay = r;
+  const key = (s: ReplayStatus | null) => (s?.active ? `${s.source}|${s.rows}|${s.run_index}|${s.t_start_s}` : "");
+  if (key(r) !== key(prev)) {
+    if (r.active && r.model) view.build(r.model);
+    else if (app.hello) view.build(app.hello.model);
+    view.clearTrail();
+    plots.clear();
+  }
+  stats.replay.show(r);
+}
 
 function setControl(c: ControlState): void {
   app.control = c;
@@ -83,7 +100,11 @@ function setControl(c: ControlState): void {
 
 window.addEventListener("keydown", (e) => {
   if ((e.target as HTMLElement)?.tagName === "INPUT") return;
-  if (e.key === " ") { conn.send({ type: "sim", action: app.state?.paused ? "resume" : "pause" }); e.preventDefault(); }
+  if (e.key === " ") {
+    if (app.replay?.active) conn.send({ type: "replay", action: app.state?.paused ? "play" : "pause" });
+    else conn.send({ type: "sim", action: app.state?.paused ? "resume" : "pause" });
+    e.preventDefault();
+  }
   if (e.key === "Backspace") conn.send({ type: "sim", action: "reset" });
   if (e.key.toLowerCase() === "c") setCamera(CAMERAS[(CAMERAS.indexOf(view.cameraMode) + 1) % CAMERAS.length]);
 });
@@ -92,7 +113,7 @@ window.addEventListener("keydown", (e) => {
 let lastSent = 0, lastSticks = "", lastSetpointSent = 0;
 function sendInputs(dt: number): void {
   const c = app.control;
-  if (!c || !conn.open) return;
+  if (!c || !conn.open || app.replay?.active) return; // the live simulation waits during a replay
   const a = readAxes();
   const now = performance.now();
   if (c.keep_position && (a.fwd || a.left || (c.keep_altitude && a.up))) {
@@ -123,6 +144,7 @@ function updateHud(s: State, fps: number): void {
   const wdir = (Math.atan2(s.wind_v_W[1], s.wind_v_W[0]) * 180) / Math.PI;
   const lat = app.latencyMs.length ? app.latencyMs[app.latencyMs.length - 1].toFixed(0) + " ms" : "–";
   hud.innerHTML =
+    (s.replay ? `<b id="hud-replay">REPLAY</b> ${app.replay?.source ?? ""}<br>` : "") +
     `<b>t</b> ${s.t_s.toFixed(2)} s ${s.paused ? "<b>PAUSED</b>" : ""} ×${s.time_scale} · ${s.status}<br>` +
     `<b>altitude</b> <span id="hud-alt">${s.p_W[2].toFixed(2)}</span> m · <b>speed</b> ${Math.hypot(...s.v_W).toFixed(2)} m/s<br>` +
     `<b>attitude</b> roll ${r.toFixed(1)}° pitch ${p.toFixed(1)}° yaw ${y.toFixed(1)}°<br>` +

@@ -2,8 +2,10 @@
 import type { Connection } from "./connection";
 import { el, num, row } from "./dom";
 import { KEYS } from "./input";
-import type { ControlState, Gains, RecordingStatus, Settings } from "./protocol";
+import type { ControlState, Gains, RecordingStatus, Settings, WindType } from "./protocol";
+import { ReplayPanel } from "./replay";
 import type { CameraMode } from "./scene";
+import { WindEditor } from "./wind";
 
 const body = (id: string) => document.querySelector(`#${id} .body`) as HTMLElement;
 
@@ -43,7 +45,7 @@ export function controlPanel(conn: Connection, onCamera: (m: CameraMode) => void
   };
 }
 
-export function settingsPanel(conn: Connection): (s: Settings) => void {
+export function settingsPanel(conn: Connection): (s: Settings, windTypes: WindType[]) => void {
   const b = body("panel-settings");
   const f = {
     rotors: num("set-rotors", 4, "1", 3, 12), tilt_deg: num("set-tilt", 0, "any", -60, 60),
@@ -51,43 +53,45 @@ export function settingsPanel(conn: Connection): (s: Settings) => void {
     payload_kg: num("set-payload", 0),
   };
   const fid = el("select", { id: "set-fidelity" }, el("option", { value: "thesis" }, "thesis"), el("option", { value: "physical" }, "physical"));
-  const wk = el("select", { id: "set-wind" });
-  for (const v of ["none", "thesis", "constant", "dryden"]) wk.append(el("option", { value: v }, v));
-  const wd = num("set-wind-dir", 0), ws = num("set-wind-strength", 0, "any", 0, 50);
   b.append(row("rotors", f.rotors), row("tilt deg", f.tilt_deg), row("arm length m", f.arm_length_m),
     row("centre mass kg", f.center_mass_kg), row("arm mass kg", f.arm_mass_kg), row("payload kg", f.payload_kg),
-    row("fidelity", fid), row("wind", wk), row("wind direction deg", wd), row("wind strength", ws),
-    el("p", { class: "note" }, "strength: thesis intensity, or m/s (constant; Dryden at 20 ft)"));
+    row("fidelity", fid));
+  const wind = new WindEditor(b);
   const apply = el("button", { id: "apply" }, "Apply (rebuild vehicle)");
   apply.addEventListener("click", () => conn.send({ type: "apply", settings: {
     rotors: Math.round(+f.rotors.value), tilt_deg: +f.tilt_deg.value, arm_length_m: +f.arm_length_m.value,
     center_mass_kg: +f.center_mass_kg.value, arm_mass_kg: +f.arm_mass_kg.value, payload_kg: +f.payload_kg.value,
-    fidelity: fid.value as Settings["fidelity"],
-    wind: { kind: wk.value as "none", direction_deg: +wd.value, strength: +ws.value } } }));
+    fidelity: fid.value as Settings["fidelity"], wind: wind.value() } }));
   b.append(apply);
-  return (s) => {
+  return (s, windTypes) => {
     for (const k of Object.keys(f) as (keyof typeof f)[]) f[k].value = String(s[k]);
     fid.value = s.fidelity;
-    wk.value = s.wind.kind ?? "none";
-    wd.value = String(s.wind.direction_deg ?? 0);
-    ws.value = String(s.wind.strength ?? 0);
+    wind.set(s.wind, windTypes);
   };
 }
 
 export function pidPanel(conn: Connection): (c: ControlState) => void {
   const b = body("panel-pid");
+  const pick = el("select", { id: "pid-controller" },
+    el("option", { value: "thesis-pid" }, "thesis-pid (Algorithm 2, frame-based)"),
+    el("option", { value: "pid" }, "pid (cascaded, dt-aware)"));
+  pick.addEventListener("change", () => conn.send({ type: "controller", controller: pick.value as "pid" }));
+  const gains = el("div", { id: "pid-gains" });
+  b.append(row("controller", pick), gains);
   let builtFor = "";
   const inputs = new Map<string, [HTMLInputElement, HTMLInputElement]>();
   return (c) => {
+    pick.value = c.controller;
     const ctl = c.controller === "pid" ? "pid" : "thesis_pid";
     const loops = c[ctl];
     const key = ctl + Object.keys(loops).join();
     if (key !== builtFor) {
       builtFor = key;
-      b.replaceChildren(el("p", { class: "note" }, `controller: ${c.controller} (gains applied live)`));
+      gains.replaceChildren(el("p", { class: "note", id: "pid-shown" },
+        c.controller === "open-loop" ? "open-loop: no controller flies; thesis-pid gains shown" : `${c.controller} gains (applied live)`));
       inputs.clear();
       for (const [loop, g] of Object.entries(loops)) {
-        b.append(el("h4", {}, loop));
+        gains.append(el("h4", {}, loop));
         for (const k of ["kp", "ki", "kd"] as const) {
           const v = g[k];
           const max = Math.max(1, 4 * v);
@@ -97,7 +101,7 @@ export function pidPanel(conn: Connection): (c: ControlState) => void {
           const send = (x: number) => conn.send({ type: "gains", controller: ctl, loop: loop as "position", [k]: x });
           slider.addEventListener("input", () => { box.value = slider.value; send(+slider.value); });
           box.addEventListener("change", () => { slider.value = box.value; send(+box.value); });
-          b.append(row(k, slider, box));
+          gains.append(row(k, slider, box));
           inputs.set(`${loop}.${k}`, [slider, box]);
         }
       }
@@ -115,7 +119,8 @@ export function pidPanel(conn: Connection): (c: ControlState) => void {
   };
 }
 
-export function statsPanel(conn: Connection): { live: HTMLElement; plots: HTMLElement; recording: (r: RecordingStatus) => void } {
+export function statsPanel(conn: Connection, session: () => string | null, onError: (field: string, message: string) => void):
+  { live: HTMLElement; plots: HTMLElement; recording: (r: RecordingStatus) => void; replay: ReplayPanel } {
   const b = body("panel-stats");
   const live = el("div", { id: "live" });
   const start = el("button", { id: "rec-start" }, "Record");
@@ -126,9 +131,11 @@ export function statsPanel(conn: Connection): { live: HTMLElement; plots: HTMLEl
   const pq = el("a", { id: "dl-parquet", download: "gustlab-recording.parquet" }, "Parquet");
   const status = el("span", { id: "rec-status" }, "not recording");
   const plots = el("div", { id: "plots" });
-  b.append(live, el("div", { class: "buttons" }, start, stop, status), el("div", {}, "download: ", csv, " · ", pq), plots);
+  b.append(live, el("div", { class: "buttons" }, start, stop, status), el("div", {}, "download: ", csv, " · ", pq));
+  const replay = new ReplayPanel(b, conn, session, onError);
+  b.append(plots);
   return {
-    live, plots,
+    live, plots, replay,
     recording: (r) => {
       status.textContent = r.active ? "recording…" : `${r.rows} rows recorded`;
       csv.href = r.csv_url;

@@ -5,12 +5,21 @@ export const PROTOCOL_VERSION = 1;
 export const MAX_MESSAGE_BYTES = 65536;
 export const MAX_MESSAGES_PER_S = 200;
 
-/** One wind component (or none). ``strength``: thesis intensity for ``thesis``, speed in m/s
- * for ``constant``, speed at 20 ft in m/s for ``dryden``. */
-export interface WindSettings {
-  kind?: "none" | "thesis" | "constant" | "dryden";
-  direction_deg?: number;
-  strength?: number;
+/** One parameter of a wind component type (what the Settings panel offers to edit). */
+export interface WindField {
+  name: string;
+  kind: "number" | "vec3" | "bool";
+  unit: string;
+  doc: string;
+}
+
+/** A wind component type of the config schema (docs/wind.md), with a starting value for Add. */
+export interface WindType {
+  type: string;
+  doc: string;
+  fields: WindField[];
+  /** A complete component of this type (Add starts from it) */
+  example: Record<string, boolean | number | string | number[]>;
 }
 
 /** The Settings panel: what Apply rebuilds the vehicle from. Ranges are checked by the
@@ -23,7 +32,8 @@ export interface Settings {
   arm_mass_kg: number;
   payload_kg: number;
   fidelity: "physical" | "thesis";
-  wind: WindSettings;
+  /** The scenario's wind components in order, each a table of the config schema with its type */
+  wind: (Record<string, boolean | number | string | number[]>)[];
 }
 
 /** The vehicle as built by the engine (what the page draws). */
@@ -103,6 +113,12 @@ export interface SetGains {
   kd?: number | null;
 }
 
+/** Switch the controller (its gains are in ControlState.pid / .thesis_pid); memory is kept. */
+export interface SetController {
+  type: "controller";
+  controller: "pid" | "thesis-pid";
+}
+
 /** Run control: pause, resume, reset to the initial state, or one control period while paused. */
 export interface SimCommand {
   type: "sim";
@@ -127,6 +143,26 @@ export interface RecordCommand {
   action: "start" | "stop";
 }
 
+/** Play, pause or leave the loaded replay (leaving returns to the live simulation, still paused
+ * if it was). A replay is loaded by POST /replay/<session>?name=<file name>[&run_index=<k>]. */
+export interface ReplayControl {
+  type: "replay";
+  action: "play" | "pause" | "stop";
+}
+
+/** Jump the replay to a time (clamped to the file's range). */
+export interface ReplaySeek {
+  type: "replay_seek";
+  /** Replay time [s] */
+  t_s: number;
+}
+
+/** Replay seconds per wall-clock second. */
+export interface ReplaySpeed {
+  type: "replay_speed";
+  value: number;
+}
+
 /** Round-trip probe; answered with Pong carrying the same id. */
 export interface Ping {
   type: "ping";
@@ -145,6 +181,7 @@ export interface Hello {
   settings: Settings;
   control: ControlState;
   channels: string[];
+  wind_types: WindType[];
 }
 
 /** One streamed sample (about 60 per second). */
@@ -172,6 +209,8 @@ export interface State {
   /** seq of the last Manual input applied before this sample */
   input_seq: number;
   recording: boolean;
+  /** true: this sample comes from the loaded replay, not the live simulation */
+  replay: boolean;
 }
 
 /** The control section after a modes/gains/set-point change (what the server now uses). */
@@ -197,6 +236,29 @@ export interface RecordingStatus {
   parquet_url: string;
 }
 
+/** The replay after a load or a play/pause/seek/speed/stop (also the POST /replay answer). */
+export interface ReplayStatus {
+  type: "replay_status";
+  active: boolean;
+  playing: boolean;
+  t_s: number;
+  t_start_s: number;
+  t_end_s: number;
+  speed: number;
+  /** File name of the replay */
+  source: string;
+  rows: number;
+  /** Run replayed from a multi-run `gustlab fly` file */
+  run_index: number | null;
+  runs: number[];
+  /** Where the drawn vehicle comes from (the file's scenario or the current one) */
+  airframe: string;
+  /** The vehicle to draw while the replay is active */
+  model: ModelInfo | null;
+  /** Optional columns absent from the file (drawn as zero) */
+  missing: string[];
+}
+
 /**  */
 export interface Pong {
   type: "pong";
@@ -204,5 +266,5 @@ export interface Pong {
   t_s: number;
 }
 
-export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SimCommand | SetTimeScale | ApplySettings | RecordCommand | Ping;
-export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | Pong;
+export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplaySeek | ReplaySpeed | Ping;
+export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | Pong;

@@ -1,10 +1,13 @@
-"""The ASGI app: the built web page as static files, one WebSocket (``/ws``) per session and the
-recording downloads. The server only drives :class:`gustlab.Simulator` (see session.py).
+"""The ASGI app: the built web page as static files, one WebSocket (``/ws``) per session, the
+recording downloads and the replay upload. The server only drives :class:`gustlab.Simulator` (see
+session.py).
 
 Safety: the WebSocket accepts only same-origin pages (``http://127.0.0.1:<port>``,
 ``http://localhost:<port>`` or the bound host) or clients that send no Origin (not a browser);
 a text frame above :data:`MAX_MESSAGE_BYTES` or more than :data:`MAX_MESSAGES_PER_S` messages a
-second gets an Error, and no bad message ever ends the session.
+second gets an Error, and no bad message ever ends the session. A replay upload (``POST /replay/<session>``)
+passes the same Origin check, is cut off above :data:`~.replay.MAX_REPLAY_BYTES` and answers every
+bad file with an Error naming the column.
 """
 
 from __future__ import annotations
@@ -26,6 +29,8 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from ..config import Scenario
 from ..errors import ConfigError, GustlabError
 from . import protocol as P
+from .playback import prepare_playback
+from .replay import FORMATS, MAX_REPLAY_BYTES, ReplayFileError
 from .session import STREAM_HZ, Session
 
 STATIC_DIR = Path(__file__).with_name("static")
@@ -110,6 +115,8 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
             next_t = time.perf_counter()
             while True:
                 await send(session.tick(time.perf_counter()))
+                for msg in session.take_outbox():
+                    await send(msg)
                 next_t += period
                 delay = next_t - time.perf_counter()
                 if delay < -0.25:  # far behind (stalled): skip ahead rather than burst
@@ -166,11 +173,52 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
         return Response(body, media_type=media,
                         headers={"Content-Disposition": f'attachment; filename="gustlab-recording.{fmt}"'})
 
+    async def replay_upload(request) -> Response:
+        """Body = the file's bytes; query: name (the file name, shown in the page), run_index (optional)."""
+        def error(field: str, message: str, status: int = 400) -> Response:
+            return JSONResponse(P.Error(field=field, message=message).model_dump(), status_code=status)
+
+        port = request.scope.get("server", (None, None))[1]
+        if not origin_allowed(request.headers.get("origin"), port, host):
+            return error("origin", "cross-origin uploads are not accepted", 403)
+        session = sessions.get(request.path_params["sid"])
+        if session is None:
+            return error("session", "no such session (reload the page)", 404)
+        name = request.query_params.get("name", "upload")[:200]
+        run_raw = request.query_params.get("run_index")
+        run_index = None
+        if run_raw not in (None, ""):
+            try:
+                run_index = int(run_raw)
+            except ValueError:
+                return error("run_index", f"run_index = {run_raw[:40]!r}: allowed an integer ≥ 0")
+        declared = request.headers.get("content-length")
+        if declared is not None and declared.isdigit() and int(declared) > MAX_REPLAY_BYTES:
+            return error("file", f"{name}: {declared} bytes exceeds the limit of {MAX_REPLAY_BYTES} bytes", 413)
+        chunks, size = [], 0
+        async for chunk in request.stream():
+            size += len(chunk)
+            if size > MAX_REPLAY_BYTES:
+                return error("file", f"{name}: more than {MAX_REPLAY_BYTES} bytes; allowed up to that size", 413)
+            chunks.append(chunk)
+        try:
+            playback = await asyncio.to_thread(prepare_playback, b"".join(chunks), name, run_index,
+                                               session.hello().model)
+        except ReplayFileError as err:
+            return error(err.field, str(err))
+        except Exception as err:  # noqa: BLE001 — a file no reader anticipated must not end the session
+            return error("file", f"{name}: could not be read ({type(err).__name__}: {str(err)[:200]}); "
+                         f"allowed: {FORMATS}")
+        if sessions.get(session.id) is not session:
+            return error("session", "the session ended during the upload", 404)
+        return JSONResponse(session.start_replay(playback).model_dump())
+
     async def missing_bundle(request) -> Response:
         return HTMLResponse("<h1>gustlab</h1><p>The web bundle is not built (cd web && npm ci && npm run build).</p>",
                             status_code=503)
 
-    routes = [WebSocketRoute("/ws", ws_endpoint), Route("/recording/{sid}.{fmt}", recording)]
+    routes = [WebSocketRoute("/ws", ws_endpoint), Route("/recording/{sid}.{fmt}", recording),
+              Route("/replay/{sid}", replay_upload, methods=["POST"])]
     if (static_dir / "index.html").exists():
         routes.append(Mount("/", StaticFiles(directory=static_dir, html=True)))
     else:

@@ -71,6 +71,13 @@ class SetGains(_Msg):
     kd: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
 
 
+class SetController(_Msg):
+    """Switch the controller (its gains are in ControlState.pid / .thesis_pid); memory is kept."""
+
+    type: Literal["controller"]
+    controller: Literal["pid", "thesis-pid"]
+
+
 class SimCommand(_Msg):
     """Run control: pause, resume, reset to the initial state, or one control period while paused."""
 
@@ -85,16 +92,28 @@ class SetTimeScale(_Msg):
     value: float = Field(ge=0.1, le=10.0, allow_inf_nan=False)
 
 
-WindKind = Literal["none", "thesis", "constant", "dryden"]
+WindValue = Union[bool, Finite, str, list[Finite]]
+"""A wind component field's value: a number, a vector (``velocity_mps``), a flag (``hold``) or the
+``type`` tag."""
+MAX_WIND_COMPONENTS = 8
 
 
-class WindSettings(_Msg):
-    """One wind component (or none). ``strength``: thesis intensity for ``thesis``, speed in m/s
-    for ``constant``, speed at 20 ft in m/s for ``dryden``."""
+class WindField(_Msg):
+    """One parameter of a wind component type (what the Settings panel offers to edit)."""
 
-    kind: WindKind = "none"
-    direction_deg: Finite = 0.0
-    strength: float = Field(0.0, ge=0.0, le=50.0, allow_inf_nan=False)
+    name: str
+    kind: Literal["number", "vec3", "bool"]
+    unit: str
+    doc: str
+
+
+class WindType(_Msg):
+    """A wind component type of the config schema (docs/wind.md), with a starting value for Add."""
+
+    type: str
+    doc: str
+    fields: list[WindField]
+    example: dict[str, WindValue] = Field(description="A complete component of this type (Add starts from it)")
 
 
 class Settings(_Msg):
@@ -108,7 +127,9 @@ class Settings(_Msg):
     arm_mass_kg: Finite
     payload_kg: Finite
     fidelity: Literal["physical", "thesis"]
-    wind: WindSettings
+    wind: list[dict[str, WindValue]] = Field(
+        max_length=MAX_WIND_COMPONENTS,
+        description="The scenario's wind components in order, each a table of the config schema with its type")
 
 
 class ApplySettings(_Msg):
@@ -125,6 +146,28 @@ class RecordCommand(_Msg):
     action: Literal["start", "stop"]
 
 
+class ReplayControl(_Msg):
+    """Play, pause or leave the loaded replay (leaving returns to the live simulation, still paused
+    if it was). A replay is loaded by POST /replay/<session>?name=<file name>[&run_index=<k>]."""
+
+    type: Literal["replay"]
+    action: Literal["play", "pause", "stop"]
+
+
+class ReplaySeek(_Msg):
+    """Jump the replay to a time (clamped to the file's range)."""
+
+    type: Literal["replay_seek"]
+    t_s: Finite = Field(description="Replay time [s]")
+
+
+class ReplaySpeed(_Msg):
+    """Replay seconds per wall-clock second."""
+
+    type: Literal["replay_speed"]
+    value: float = Field(ge=0.1, le=10.0, allow_inf_nan=False)
+
+
 class Ping(_Msg):
     """Round-trip probe; answered with Pong carrying the same id."""
 
@@ -133,7 +176,8 @@ class Ping(_Msg):
 
 
 ClientMessage = Annotated[
-    Union[SetSetpoint, SetManual, SetModes, SetGains, SimCommand, SetTimeScale, ApplySettings, RecordCommand, Ping],
+    Union[SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand, SetTimeScale, ApplySettings,
+          RecordCommand, ReplayControl, ReplaySeek, ReplaySpeed, Ping],
     Field(discriminator="type"),
 ]
 CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
@@ -185,6 +229,7 @@ class Hello(_Msg):
     settings: Settings
     control: ControlState
     channels: list[str]
+    wind_types: list[WindType]
 
 
 class State(_Msg):
@@ -207,6 +252,7 @@ class State(_Msg):
     time_scale: float
     input_seq: int = Field(description="seq of the last Manual input applied before this sample")
     recording: bool
+    replay: bool = Field(description="true: this sample comes from the loaded replay, not the live simulation")
 
 
 class ControlUpdate(_Msg):
@@ -232,6 +278,25 @@ class RecordingStatus(_Msg):
     parquet_url: str
 
 
+class ReplayStatus(_Msg):
+    """The replay after a load or a play/pause/seek/speed/stop (also the POST /replay answer)."""
+
+    type: Literal["replay_status"] = "replay_status"
+    active: bool
+    playing: bool
+    t_s: float
+    t_start_s: float
+    t_end_s: float
+    speed: float
+    source: str = Field(description="File name of the replay")
+    rows: int
+    run_index: int | None = Field(description="Run replayed from a multi-run `gustlab fly` file")
+    runs: list[int]
+    airframe: str = Field(description="Where the drawn vehicle comes from (the file's scenario or the current one)")
+    model: ModelInfo | None = Field(description="The vehicle to draw while the replay is active")
+    missing: list[str] = Field(description="Optional columns absent from the file (drawn as zero)")
+
+
 class Pong(_Msg):
     type: Literal["pong"] = "pong"
     id: int
@@ -239,12 +304,13 @@ class Pong(_Msg):
 
 
 ServerMessage = Annotated[
-    Union[Hello, State, ControlUpdate, Error, RecordingStatus, Pong], Field(discriminator="type")
+    Union[Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, Pong], Field(discriminator="type")
 ]
 
-CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SimCommand, SetTimeScale,
-                                              ApplySettings, RecordCommand, Ping)
-SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, Pong)
-SHARED_MODELS: tuple[type[BaseModel], ...] = (WindSettings, Settings, ModelInfo, Gains, ControlState)
+CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand,
+                                              SetTimeScale, ApplySettings, RecordCommand, ReplayControl, ReplaySeek,
+                                              ReplaySpeed, Ping)
+SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, Pong)
+SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, Settings, ModelInfo, Gains, ControlState)
 
 CLIENT_TAGS: frozenset[str] = frozenset(m.model_fields["type"].annotation.__args__[0] for m in CLIENT_MODELS)

@@ -8,7 +8,6 @@ vehicle does is computed by the engine.
 from __future__ import annotations
 
 import io
-import math
 import secrets
 import time
 from pathlib import Path
@@ -20,6 +19,8 @@ from ..config import Scenario
 from ..errors import ConfigError, GustlabError
 from ..sim import STATUS_NAMES, Simulator
 from . import protocol as P
+from .playback import Playback, inactive_status
+from .settings import apply_settings, model_of, settings_of, wind_types
 
 STREAM_HZ = 60.0
 """State messages per wall-clock second."""
@@ -27,50 +28,6 @@ MAX_CATCH_UP_S = 0.1
 """Longest wall-clock gap simulated in one tick (a stalled loop does not cause a burst), s."""
 MAX_RECORD_ROWS = 60 * 3600
 """A recording stops growing after an hour of samples at the stream rate."""
-
-_THESIS_WIND_DEFAULTS = {"direction_fluctuation": 1.0, "intensity_fluctuation": 1.0,
-                         "speed_per_intensity_mps": 5.0, "noise_rate_per_s": 0.1}
-
-
-def settings_of(sc: Scenario) -> P.Settings:
-    """The Settings panel's view of a scenario (first wind component only)."""
-    a = sc.airframe
-    wind = P.WindSettings()
-    if sc.wind:
-        w = sc.wind[0]
-        if w.type == "thesis":
-            wind = P.WindSettings(kind="thesis", direction_deg=w.direction_deg, strength=w.intensity)
-        elif w.type == "constant":
-            vx, vy, _ = w.velocity_mps
-            wind = P.WindSettings(kind="constant", direction_deg=math.degrees(math.atan2(vy, vx)),
-                                  strength=min(50.0, math.hypot(vx, vy)))
-        elif w.type == "dryden":
-            wind = P.WindSettings(kind="dryden", direction_deg=w.direction_deg, strength=w.wind_speed_20ft_mps)
-    return P.Settings(rotors=a.rotors, tilt_deg=a.tilt_deg, arm_length_m=a.arm_length_m,
-                      center_mass_kg=a.center_mass_kg, arm_mass_kg=a.arm_mass_kg, payload_kg=a.payload_kg,
-                      fidelity=sc.fidelity, wind=wind)
-
-
-def apply_settings(sc: Scenario, s: P.Settings) -> Scenario:
-    """A new scenario with the Settings laid over ``sc`` (validated; raises ConfigError)."""
-    w = s.wind
-    if w.kind == "none":
-        wind: list[dict[str, Any]] = []
-    elif w.kind == "thesis":
-        old = next((c.to_dict() for c in sc.wind if c.type == "thesis"), {})
-        wind = [{**_THESIS_WIND_DEFAULTS, **old, "type": "thesis", "direction_deg": w.direction_deg,
-                 "intensity": w.strength}]
-    elif w.kind == "constant":
-        d = math.radians(w.direction_deg)
-        wind = [{"type": "constant", "velocity_mps": [w.strength * math.cos(d), w.strength * math.sin(d), 0.0]}]
-    else:
-        wind = [{"type": "dryden", "wind_speed_20ft_mps": w.strength, "direction_deg": w.direction_deg,
-                 "altitude_m": -1.0, "min_airspeed_mps": 1.0}]
-    air = {"rotors": s.rotors, "tilt_deg": s.tilt_deg, "arm_length_m": s.arm_length_m,
-           "center_mass_kg": s.center_mass_kg, "arm_mass_kg": s.arm_mass_kg, "payload_kg": s.payload_kg}
-    if s.rotors == 3:  # a tricopter needs its yaw servo (the config says so if it is off)
-        air["yaw_servo"] = {"enabled": True}
-    return sc.with_updates({"airframe": air, "fidelity": s.fidelity, "wind": wind})
 
 
 def control_state(sc: Scenario) -> P.ControlState:
@@ -81,17 +38,6 @@ def control_state(sc: Scenario) -> P.ControlState:
                           setpoint_position_m=tuple(c["setpoint_position_m"]),
                           setpoint_yaw_deg=c["setpoint_yaw_deg"], pid=loops(c["pid"]),
                           thesis_pid=loops(c["thesis_pid"]))
-
-
-def model_of(sim: Simulator) -> P.ModelInfo:
-    m = sim.model_info
-    return P.ModelInfo(mass_kg=float(m["mass_kg"]), rotors=sim.n_rotors,
-                       rotor_position_B_m=[tuple(map(float, r)) for r in m["rotor_position_B_m"]],
-                       rotor_axis_B=[tuple(map(float, r)) for r in m["rotor_axis_B"]],
-                       rotor_spin=[float(x) for x in m["rotor_spin"]],
-                       hover_thrust_per_rotor_n=float(m["hover_thrust_per_rotor_n"]),
-                       rotor_thrust_max_n=float(m["rotor_thrust_max_n"]),
-                       body_size_m=tuple(sim.scenario.airframe.body_size_m))
 
 
 class Session:
@@ -109,6 +55,9 @@ class Session:
         self._build(scenario)
         self.recording = False
         self.rows: list[np.ndarray] = []
+        self.replay: Playback | None = None
+        self.outbox: list[Any] = []
+        """Messages for the page that arose outside a WebSocket message (a replay upload)."""
 
     # -- building ------------------------------------------------------------------------------
     def _build(self, scenario: Scenario) -> None:
@@ -141,7 +90,7 @@ class Session:
     def hello(self) -> P.Hello:
         return P.Hello(session=self.id, scenario_name=self.sim.scenario.meta.name, dt_s=self.sim.dt_s,
                        stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(self.sim.scenario),
-                       control=control_state(self.sim.scenario), channels=self.channels)
+                       control=control_state(self.sim.scenario), channels=self.channels, wind_types=wind_types())
 
     def persist(self) -> None:
         """Write the current scenario (settings, gains, modes) as TOML in the CLI schema."""
@@ -159,6 +108,10 @@ class Session:
     def tick(self, wall_s: float) -> P.State:
         """Advance the simulation by the wall time since the last tick × time scale."""
         last, self._wall = self._wall, wall_s
+        if self.replay is not None:  # the live simulation waits while a replay is loaded
+            if last is not None:
+                self.replay.advance(min(wall_s - last, MAX_CATCH_UP_S))
+            return self.state_message()
         if last is not None and not self.paused:
             self._debt_s += min(wall_s - last, MAX_CATCH_UP_S) * self.time_scale
             steps = int(self._debt_s / self.sim.dt_s + 1e-9)
@@ -173,6 +126,8 @@ class Session:
             self.rows.append(self._sample.copy())
 
     def state_message(self) -> P.State:
+        if self.replay is not None:
+            return self.replay.state(input_seq=self.input_seq, recording=self.recording)
         r, c = self._sample, self._col
         v = lambda *names: tuple(float(r[c[n]]) for n in names)  # noqa: E731
         return P.State(
@@ -183,7 +138,8 @@ class Session:
             wind_v_W=v("wind_x_mps", "wind_y_mps", "wind_z_mps"),
             delta_att_rad_s=float(r[c["delta_att_rad_s"]]), delta_alt_m=float(r[c["delta_alt_m"]]),
             delta_pos_m=float(r[c["delta_pos_m"]]), status=STATUS_NAMES.get(int(r[c["status"]]), "diverged"),
-            paused=self.paused, time_scale=self.time_scale, input_seq=self.input_seq, recording=self.recording)
+            paused=self.paused, time_scale=self.time_scale, input_seq=self.input_seq, recording=self.recording,
+            replay=False)
 
     # -- messages ------------------------------------------------------------------------------
     def handle(self, msg: Any) -> list[Any]:
@@ -213,6 +169,12 @@ class Session:
             self.sim.set_control({msg.controller: {msg.loop: gains}})
             self.persist()
             return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+        if isinstance(msg, P.SetController):
+            self.sim.set_control({"controller": msg.controller})
+            self.persist()
+            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+        if isinstance(msg, (P.ReplayControl, P.ReplaySeek, P.ReplaySpeed)):
+            return self._handle_replay(msg)
         if isinstance(msg, P.SimCommand):
             if msg.action == "pause":
                 self.paused = True
@@ -234,6 +196,9 @@ class Session:
             self.sim.set_setpoint(new.control.setpoint_position_m, new.control.setpoint_yaw_deg)
             self.rows = []
             self.persist()
+            if self.replay is not None:  # the page now shows the new live vehicle
+                self.replay = None
+                return [inactive_status(), self.hello()]
             return [self.hello()]
         if isinstance(msg, P.RecordCommand):
             if msg.action == "start":
@@ -244,6 +209,37 @@ class Session:
         if isinstance(msg, P.Ping):
             return [P.Pong(id=msg.id, t_s=self.sim.time_s)]
         raise GustlabError(f"unhandled message {type(msg).__name__}")  # pragma: no cover
+
+    # -- replay --------------------------------------------------------------------------------
+    def start_replay(self, playback: Playback) -> P.ReplayStatus:
+        """Show ``playback`` instead of the live simulation, which is paused (Resume continues it
+        after the replay is stopped)."""
+        self.replay = playback
+        self.paused = True
+        status = playback.status()
+        self.outbox.append(status)
+        return status
+
+    def _handle_replay(self, msg: Any) -> list[Any]:
+        if self.replay is None:
+            raise GustlabError("no replay is loaded: load a telemetry file (Statistics → Replay) first")
+        if isinstance(msg, P.ReplaySeek):
+            self.replay.seek(msg.t_s)
+        elif isinstance(msg, P.ReplaySpeed):
+            self.replay.speed = msg.value
+        elif msg.action == "play":
+            self.replay.play()
+        elif msg.action == "pause":
+            self.replay.playing = False
+        else:
+            self.replay = None
+            self._debt_s = 0.0
+            return [inactive_status(), self.state_message()]
+        return [self.replay.status(), self.state_message()]
+
+    def take_outbox(self) -> list[Any]:
+        out, self.outbox = self.outbox, []
+        return out
 
     def _reset_keep_control(self) -> None:
         c = self.sim.scenario.control
@@ -260,9 +256,12 @@ class Session:
     def recording_table(self):
         import pyarrow as pa
 
+        from ..output import with_scenario_metadata
+
         data = np.array(self.rows, dtype=float).reshape(-1, len(self.channels))
-        return pa.table({c: (data[:, i].astype(np.uint8) if c == "status" else data[:, i])
-                         for i, c in enumerate(self.channels)})
+        table = pa.table({c: (data[:, i].astype(np.uint8) if c == "status" else data[:, i])
+                          for i, c in enumerate(self.channels)})
+        return with_scenario_metadata(table, self.sim.scenario.to_toml())  # a replay draws this airframe
 
     def recording_bytes(self, fmt: str) -> bytes:
         import pyarrow.csv as pacsv
