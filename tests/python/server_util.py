@@ -34,3 +34,28 @@ def running_server(persist_path: Path | None = None, preset: str = "thesis-quad"
     finally:
         server.should_exit = True
         thread.join(timeout=10)
+
+
+def fly_telemetry(out_dir: Path, preset: str = "thesis-hexa", seconds: float = 3.0, vehicles: int = 1) -> Path:
+    """A short ``gustlab fly --out`` flight (in-process CLI); returns its telemetry.parquet."""
+    from gustlab.cli import main
+
+    argv = ["fly", "--preset", preset, "--seconds", str(seconds), "--seed", "1", "--out", str(out_dir),
+            "--vehicles", str(vehicles), "--csv", "--threads", "1"]
+    assert main(argv) == 0
+    return out_dir / "telemetry.parquet"
+
+
+def post(url: str, body: bytes, headers: dict[str, str] | None = None) -> tuple[int, dict]:
+    """POST ``body``; (HTTP status, JSON answer) also for error statuses."""
+    import json
+    import urllib.error
+    import urllib.request
+
+    req = urllib.request.Request(url, data=body, method="POST",
+                                 headers={"Content-Type": "application/octet-stream", **(headers or {})})
+    try:
+        with urllib.request.urlopen(req, timeout=30) as r:
+            return r.status, json.loads(r.read())
+    except urllib.error.HTTPError as err:
+        return err.code, json.loads(err.read())

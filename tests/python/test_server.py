@@ -294,3 +294,83 @@ def test_cli_serve_bad_input_exits_2(argv, tmp_path):
     from gustlab.cli import main
 
     assert main(["serve", "--no-browser", "--settings-file", str(tmp_path / "x.toml"), *argv]) == 2
+
+
+def test_controller_switch_changes_the_controller_the_server_flies_with(base):
+    # From the ground the thesis-pid climbs at up to ~18 m/s; the cascaded pid is limited to
+    # control.pid.max_vertical_speed_mps = 3 m/s. The climb shows which one flies.
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            hello = await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "sim", "action": "pause"}))
+            await ws.send(json.dumps({"type": "controller", "controller": "pid"}))
+            ctl = await next_of(ws, "control")
+            await ws.send(json.dumps({"type": "gains", "controller": "pid", "loop": "rate", "kp": 30.0}))
+            gains = await next_of(ws, "control")
+            await ws.send(json.dumps({"type": "time_scale", "value": 5.0}))
+            await ws.send(json.dumps({"type": "sim", "action": "resume"}))
+            climb = []
+            end = time.monotonic() + 1.0  # ≈ 5 s simulated
+            while time.monotonic() < end:
+                climb.append(await next_of(ws, "state"))
+            await ws.send(json.dumps({"type": "controller", "controller": "open-loop"}))
+            err = await next_of(ws, "error")
+            await ws.send(json.dumps({"type": "controller", "controller": "thesis-pid"}))
+            back = await next_of(ws, "control")
+            return hello, ctl, gains, climb, err, back
+
+    hello, ctl, gains, climb, err, back = run(go())
+    assert hello["control"]["controller"] == "thesis-pid"
+    assert ctl["control"]["controller"] == "pid" and set(ctl["control"]["pid"]) == {
+        "position", "altitude", "attitude", "yaw", "rate", "yaw_rate"}
+    assert gains["control"]["pid"]["rate"]["kp"] == 30.0
+    flying = [s for s in climb if not s["paused"]]
+    assert flying[-1]["t_s"] > 3.0 and flying[-1]["status"] == "ok"
+    assert flying[-1]["p_W"][2] > 4.0  # climbing …
+    assert max(s["v_W"][2] for s in flying) < 3.5  # … at the pid's speed limit, not the thesis-pid's ~18 m/s
+    assert err["field"] == "controller"
+    assert back["control"]["controller"] == "thesis-pid"
+
+
+def test_apply_with_two_wind_components_and_a_bad_one_names_its_field(base, tmp_path):
+    thesis = {"type": "thesis", "direction_deg": 45.0, "intensity": 1.2, "direction_fluctuation": 1.0,
+              "intensity_fluctuation": 1.0, "speed_per_intensity_mps": 5.0, "noise_rate_per_s": 0.1}
+    gust = {"type": "gust", "amplitude_mps": 3.0, "direction_deg": 90.0, "start_s": 1.0, "rise_time_s": 0.5,
+            "hold": True}
+
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            hello = await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "apply", "settings": {**SETTINGS, "fidelity": "physical",
+                                                                     "wind": [thesis, gust]}}))
+            two = await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "apply", "settings": {**SETTINGS, "wind": [
+                thesis, {**gust, "rise_time_s": 0.0}]}}))
+            bad = await next_of(ws, "error")
+            await ws.send(json.dumps({"type": "apply", "settings": {**SETTINGS, "wind": [{"type": "hurricane"}]}}))
+            bad_type = await next_of(ws, "error")
+            await ws.send(json.dumps({"type": "time_scale", "value": 5.0}))
+            windy = await state_after(ws, 1.0)  # ≈ 5 s simulated: the held gust blows toward +y
+            await ws.send(json.dumps({"type": "apply", "settings": SETTINGS}))  # leave the shared server calm
+            await next_of(ws, "hello")
+            return hello, two, bad, bad_type, windy
+
+    hello, two, bad, bad_type, windy = run(go())
+    assert {t["type"] for t in hello["wind_types"]} == {"thesis", "constant", "gust", "dryden"}
+    assert two["settings"]["wind"] == [thesis, gust]
+    assert bad["field"] == "wind[1].rise_time_s" and "0.0" in bad["message"]
+    assert bad_type["field"] == "wind[0].type" and "dryden" in bad_type["message"]
+    assert windy["wind_v_W"][1] > 2.0  # the gust component is in force in the server's simulation
+
+
+def test_settings_round_trip_keeps_every_wind_component():
+    from gustlab.config import load_preset
+    from gustlab.server.settings import apply_settings, settings_of
+
+    sc = load_preset("thesis-quad").with_updates({"wind": [
+        load_preset("thesis-quad").wind[0].to_dict(),
+        {"type": "dryden", "wind_speed_20ft_mps": 4.0, "direction_deg": 10.0, "altitude_m": -1.0,
+         "min_airspeed_mps": 1.0}]})
+    s = settings_of(sc)
+    assert [w["type"] for w in s.wind] == ["thesis", "dryden"]
+    assert apply_settings(load_preset("thesis-quad"), s).wind == sc.wind
