@@ -5,18 +5,24 @@ from __future__ import annotations
 import statistics
 import time
 
+import numpy as np
 import pytest
 from playwright.sync_api import expect, sync_playwright
 
-from server_util import running_server
+from server_util import fly_telemetry, running_server
 
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--enable-unsafe-swiftshader"]
 
 
 @pytest.fixture(scope="module")
-def base(tmp_path_factory):
-    with running_server(tmp_path_factory.mktemp("persist") / "last.toml") as url:
+def persist(tmp_path_factory):
+    return tmp_path_factory.mktemp("persist") / "last.toml"
+
+
+@pytest.fixture(scope="module")
+def base(persist):
+    with running_server(persist) as url:
         yield url
 
 
@@ -126,3 +132,109 @@ def test_invalid_message_is_rejected_with_a_visible_error(page):
     expect(page.locator("#error")).to_contain_text("thrust")
     n = js(page, "gustlab.states")
     page.wait_for_function(f"gustlab.states > {n} + 10", timeout=5_000)  # still streaming
+
+
+@pytest.fixture(scope="module")
+def octo_flight(tmp_path_factory):
+    """3 s of the thesis octocopter from `gustlab fly` (its Parquet names the airframe)."""
+    import pyarrow.parquet as pq
+
+    path = fly_telemetry(tmp_path_factory.mktemp("fly"), "thesis-octo", 3.0)
+    table = pq.read_table(path)
+    return path, {c: table.column(c).to_numpy() for c in ("t_s", "x_m", "y_m", "z_m", "qw", "qx", "qy", "qz")}
+
+
+POSE = """[gustlab.state.replay, gustlab.state.t_s, gustlab.state.p_W, gustlab.state.q_WB_wxyz, gustlab.view.drawnT_s,
+           gustlab.view.vehicle.position.toArray(), gustlab.view.vehicle.quaternion.toArray()]"""
+
+
+def test_replay_of_a_fly_parquet_moves_the_drawn_vehicle_along_the_recorded_path(page, octo_flight):
+    path, rec = octo_flight
+    page.locator("#panel-stats summary").click()
+    page.locator("#replay-file").set_input_files(path)
+    page.locator("#replay-load").click()
+    page.wait_for_function("gustlab.replay && gustlab.replay.active && gustlab.state.replay", timeout=10_000)
+    assert js(page, "gustlab.view.arms.length") == 8  # the file's octocopter, not the live vehicle
+    expect(page.locator("#replay-status")).to_contain_text("thesis-octo")
+    expect(page.locator("#hud")).to_contain_text("REPLAY")
+    poses = []
+    for _ in range(12):
+        poses.append(js(page, POSE))
+        time.sleep(0.12)
+    sample = lambda t: int(np.flatnonzero(np.abs(rec["t_s"] - t) < 1e-9)[0])  # noqa: E731 — a row of the file
+    for replay, t_s, p_W, q, drawn_t, drawn_p, drawn_q in poses:
+        k = sample(t_s)  # the streamed state is the file's sample at its time …
+        assert replay and p_W == [rec["x_m"][k], rec["y_m"][k], rec["z_m"][k]]
+        assert q == [rec["qw"][k], rec["qx"][k], rec["qy"][k], rec["qz"][k]]
+        d = sample(drawn_t)  # … and the 3D view draws the vehicle at the file's pose (three.js: x y z w)
+        assert drawn_p == pytest.approx([rec["x_m"][d], rec["y_m"][d], rec["z_m"][d]], abs=1e-9)
+        assert drawn_q == pytest.approx([rec["qx"][d], rec["qy"][d], rec["qz"][d], rec["qw"][d]], abs=1e-9)
+    assert poses[-1][1] - poses[0][1] > 0.8 and poses[-1][2][2] > poses[0][2][2] + 0.5  # it climbs in time
+    assert js(page, "gustlab.view.trailCount") > 10
+    # pause and scrub: the pose is the file's sample at the chosen time
+    page.locator("#replay-pause").click()
+    page.locator("#replay-seek").fill("1.5")
+    page.wait_for_function("gustlab.state.paused && Math.abs(gustlab.state.t_s - 1.5) < 0.011", timeout=5_000)
+    _, t_s, p_W, *_ = js(page, POSE)
+    k = int(np.flatnonzero(rec["t_s"] <= t_s + 1e-9)[-1])
+    assert p_W == [rec["x_m"][k], rec["y_m"][k], rec["z_m"][k]]
+    # back to live: the live vehicle again, paused, and Resume continues it
+    page.locator("#replay-stop").click()
+    page.wait_for_function("gustlab.state.replay === false && gustlab.view.arms.length === gustlab.hello.model.rotors",
+                           timeout=5_000)
+    t_live = js(page, "gustlab.state.t_s")
+    page.locator("#resume").click()  # the Control panel is open from the start
+    page.wait_for_function(f"gustlab.state.t_s > {t_live} + 0.5", timeout=5_000)
+
+
+def test_replay_of_a_bad_file_shows_a_visible_error(page, tmp_path):
+    bad = tmp_path / "telemetry.csv"
+    bad.write_text("t_s,x_m,y_m,z_m,qx,qy,qz\n0,0,0,0,0,0,0\n")
+    page.locator("#panel-stats summary").click()
+    page.locator("#replay-file").set_input_files(bad)
+    page.locator("#replay-load").click()
+    expect(page.locator("#error")).to_be_visible()
+    expect(page.locator("#error")).to_contain_text("missing column qw")
+    expect(page.locator("#replay-status")).to_contain_text("rejected")
+    n = js(page, "gustlab.states")
+    page.wait_for_function(f"gustlab.states > {n} + 10 && gustlab.state.replay === false", timeout=5_000)
+
+
+def test_controller_switch_in_the_pid_panel_changes_the_servers_controller(page):
+    page.locator("#panel-pid summary").click()
+    assert js(page, "gustlab.control.controller") == "thesis-pid"
+    expect(page.locator("#pid-rate-kp")).to_have_count(0)  # the thesis-pid has no rate loop
+    page.locator("#pid-controller").select_option("pid")
+    page.wait_for_function("gustlab.control.controller === 'pid'", timeout=5_000)
+    for loop in ("position", "altitude", "attitude", "yaw", "rate", "yaw_rate"):
+        for k in ("kp", "ki", "kd"):
+            expect(page.locator(f"#pid-{loop}-{k}")).to_have_count(1)
+            expect(page.locator(f"#pidn-{loop}-{k}")).to_have_count(1)
+    page.locator("#pidn-rate-kp").fill("30")
+    page.locator("#pidn-rate-kp").press("Enter")
+    page.wait_for_function("gustlab.control.pid.rate.kp === 30", timeout=5_000)
+    page.locator("#pid-controller").select_option("thesis-pid")
+    page.wait_for_function("gustlab.control.controller === 'thesis-pid'", timeout=5_000)
+    expect(page.locator("#pid-rate-kp")).to_have_count(0)
+
+
+def test_adding_a_second_wind_component_changes_the_servers_config(page, persist):
+    from gustlab.config import load_scenario
+
+    page.locator("#panel-settings summary").click()
+    n0 = js(page, "gustlab.hello.settings.wind.length")
+    page.locator("#wind-add-type").select_option("gust")
+    page.locator("#wind-add").click()
+    page.locator(f"#wind-{n0}-amplitude_mps").fill("4")
+    page.locator("#apply").click()
+    page.wait_for_function(f"gustlab.hello.settings.wind.length === {n0 + 1}", timeout=10_000)
+    assert js(page, f"gustlab.hello.settings.wind[{n0}]") == {
+        "type": "gust", "amplitude_mps": 4.0, "direction_deg": 0.0, "start_s": 5.0, "rise_time_s": 1.0, "hold": False}
+    assert [w.type for w in load_scenario(persist).wind][-1] == "gust"  # the server's scenario, as saved
+    page.locator(f"#wind-{n0}-rise_time_s").fill("0")
+    page.locator("#apply").click()
+    expect(page.locator("#error")).to_be_visible()
+    expect(page.locator("#error")).to_contain_text(f"wind[{n0}].rise_time_s")
+    page.locator(f"#wind-{n0}-remove").click()
+    page.locator("#apply").click()
+    page.wait_for_function(f"gustlab.hello.settings.wind.length === {n0}", timeout=10_000)

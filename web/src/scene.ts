@@ -25,6 +25,8 @@ export class View {
   private trailPos = new Float32Array(TRAIL_POINTS * 3);
   private trailCount = 0;
   private propAngle = 0;
+  /** t_s of the State last drawn (tests compare the drawn pose with the file at this time). */
+  drawnT_s = NaN;
 
   constructor(host: HTMLElement) {
     // No MSAA: with software WebGL (headless, VMs) it costs more than the whole scene.
@@ -123,6 +125,7 @@ export class View {
 
   update(s: State, setpoint: [number, number, number], dtFrame: number): void {
     const [w, x, y, z] = s.q_WB_wxyz;
+    this.drawnT_s = s.t_s;
     this.vehicle.position.set(...s.p_W);
     this.vehicle.quaternion.set(x, y, z, w);
     const hover = this.model?.hover_thrust_per_rotor_n || 1;
