@@ -1,4 +1,5 @@
-"""README snippets that run: the Python quick start and the two set-up commands."""
+"""README snippets that run: the Python quick start and the two set-up commands (and the Makefile
+targets they name)."""
 
 import re
 import subprocess
@@ -11,7 +12,16 @@ README = (Path(__file__).resolve().parents[2] / "README.md").read_text()
 def test_readme_starts_with_exactly_two_setup_commands():
     first_block = re.search(r"```\n(.*?)```", README, re.S).group(1)
     commands = [line.split("#")[0].strip() for line in first_block.splitlines() if line.strip()]
-    assert commands == ["make fly", "make test"]
+    assert commands == ["make serve", "make test"]
+
+
+def test_make_serve_installs_then_starts_the_simulator_and_make_fly_is_the_first_example():
+    makefile = (Path(__file__).resolve().parents[2] / "Makefile").read_text()
+    recipe = re.search(r"^serve: install\n((?:\t.*\n)+)", makefile, re.M)
+    assert recipe is not None and recipe.group(1).split() == ["gustlab", "serve"]
+    assert re.search(r"^fly: install$", makefile, re.M)
+    use = re.search(r"## Use\n\n```\n(.*?)```", README, re.S).group(1)
+    assert use.splitlines()[0].split("#")[0].strip() == "make fly"
 
 
 def test_python_quickstart_runs():
