@@ -73,8 +73,8 @@ export function settingsPanel(conn: Connection): (s: Settings, windTypes: WindTy
 export function pidPanel(conn: Connection): (c: ControlState) => void {
   const b = body("panel-pid");
   const pick = el("select", { id: "pid-controller" },
-    el("option", { value: "thesis-pid" }, "thesis-pid (Algorithm 2, frame-based)"),
-    el("option", { value: "pid" }, "pid (cascaded, dt-aware)"));
+    el("option", { value: "thesis-pid", title: "thesis Algorithm 2, frame-based" }, "thesis-pid"),
+    el("option", { value: "pid", title: "cascaded position → attitude → rate, dt-aware" }, "pid (cascaded)"));
   pick.addEventListener("change", () => conn.send({ type: "controller", controller: pick.value as "pid" }));
   const gains = el("div", { id: "pid-gains" });
   b.append(row("controller", pick), gains);

@@ -149,6 +149,7 @@ export class View {
       this.wind.setLength(0.3 + 0.2 * speed, 0.15, 0.08);
     }
     this.setpoint.position.set(...setpoint);
+    this.setpoint.visible = !s.replay; // a replay has no set-point to show
     if (this.trailCount < TRAIL_POINTS) {
       this.trailPos.set(s.p_W, 3 * this.trailCount++);
     } else {
