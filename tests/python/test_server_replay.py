@@ -7,6 +7,7 @@ import asyncio
 import io
 import json
 import time
+import urllib.request
 from urllib.parse import quote
 
 import numpy as np
@@ -37,6 +38,11 @@ def flight(tmp_path_factory):
 def upload(base: str, sid: str, body: bytes, name: str, **query) -> tuple[int, dict]:
     q = "&".join(f"{k}={quote(str(v))}" for k, v in {"name": name, **query}.items())
     return post(f"{base}/replay/{sid}?{q}", body)
+
+
+def download(url: str) -> bytes:
+    with urllib.request.urlopen(url, timeout=30) as r:
+        return r.read()
 
 
 def parquet_bytes(table: pa.Table) -> bytes:
@@ -226,3 +232,28 @@ def test_multi_run_fly_file_replays_the_chosen_run(base, tmp_path):
     r = row_at(rows, s["t_s"])
     assert s["replay"] and s["paused"] and s["t_s"] == pytest.approx(0.5)
     assert s["p_W"] == [r["x_m"], r["y_m"], r["z_m"]]
+
+
+def test_the_sessions_own_recording_replays_its_samples(base):
+    async def go():
+        async with connect(ws_url(base)) as ws:
+            await next_of(ws, "hello")
+            await ws.send(json.dumps({"type": "replay_recording"}))
+            nothing = await next_of(ws, "error")
+            await ws.send(json.dumps({"type": "record", "action": "start"}))
+            await state_after(ws, 0.6)
+            await ws.send(json.dumps({"type": "replay_recording"}))  # stops the recording, then replays it
+            rec = await next_of(ws, "recording")
+            status = await next_of(ws, "replay_status")
+            frames = [await next_of(ws, "state") for _ in range(15)]
+            body = await asyncio.to_thread(download, base + rec["parquet_url"])
+            return nothing, rec, status, frames, pq.read_table(io.BytesIO(body))
+
+    nothing, rec, status, frames, recorded = asyncio.run(go())
+    assert nothing["field"] == "replay_recording" and "nothing recorded" in nothing["message"]
+    assert rec["active"] is False and status["rows"] == rec["rows"] == recorded.num_rows > 10
+    assert status["source"] == "this session's recording" and status["model"]["rotors"] == 4
+    for f in frames:
+        assert f["replay"]
+        r = row_at(recorded, f["t_s"])
+        assert f["p_W"] == [r["x_m"], r["y_m"], r["z_m"]]

@@ -124,6 +124,18 @@ def test_recording_downloads_a_csv_with_rows(page, tmp_path):
     info.value.save_as(path)
     lines = path.read_text().strip().splitlines()
     assert "delta_alt_m" in lines[0] and len(lines) > 20
+    # replaying it shows the recorded samples
+    page.locator("#replay-recording").click()
+    page.wait_for_function("gustlab.state.replay && gustlab.replay.source === \"this session's recording\"",
+                           timeout=5_000)
+    import pyarrow.csv as pacsv
+
+    rec = pacsv.read_csv(path)
+    t_s, p_W = js(page, "[gustlab.state.t_s, gustlab.state.p_W]")
+    k = int(np.flatnonzero(np.abs(rec.column("t_s").to_numpy() - t_s) < 1e-9)[0])
+    assert p_W == pytest.approx([rec.column(c)[k].as_py() for c in ("x_m", "y_m", "z_m")], abs=1e-9)
+    page.locator("#replay-stop").click()
+    page.wait_for_function("gustlab.state.replay === false", timeout=5_000)
 
 
 def test_invalid_message_is_rejected_with_a_visible_error(page):

@@ -150,6 +150,11 @@ export interface ReplayControl {
   action: "play" | "pause" | "stop";
 }
 
+/** Replay this session's recording (what Record … Stop captured) without downloading it. */
+export interface ReplayRecording {
+  type: "replay_recording";
+}
+
 /** Jump the replay to a time (clamped to the file's range). */
 export interface ReplaySeek {
   type: "replay_seek";
@@ -266,5 +271,5 @@ export interface Pong {
   t_s: number;
 }
 
-export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplaySeek | ReplaySpeed | Ping;
+export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | Ping;
 export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | Pong;

@@ -1,5 +1,6 @@
-// Replay controls of the Statistics panel: load a telemetry file (`gustlab fly` Parquet/CSV or a
-// recording of this page) by POST /replay/<session>, then play, pause, scrub, change speed, stop.
+// Replay controls of the Statistics panel: replay this session's recording, or load a telemetry
+// file (`gustlab fly` Parquet/CSV or a downloaded recording) by POST /replay/<session>; then play,
+// pause, scrub, change speed, go back to live.
 // The server streams the replay as ordinary State messages (State.replay = true).
 import type { Connection } from "./connection";
 import { el, row } from "./dom";
@@ -28,7 +29,9 @@ export class ReplayPanel {
     speed.addEventListener("change", () => conn.send({ type: "replay_speed", value: +speed.value }));
     this.seek.addEventListener("input", () => { this.dragging = true; conn.send({ type: "replay_seek", t_s: +this.seek.value }); });
     this.seek.addEventListener("change", () => (this.dragging = false));
-    host.append(el("h4", {}, "Replay"), el("p", { class: "note" }, "telemetry.parquet / .csv of gustlab fly, or a recording"),
+    const mine = el("button", { id: "replay-recording", title: "replay what Record … Stop captured" }, "Replay recording");
+    mine.addEventListener("click", () => conn.send({ type: "replay_recording" }));
+    host.append(el("h4", {}, "Replay"), el("div", { class: "buttons" }, mine), el("p", { class: "note" }, "telemetry.parquet / .csv of gustlab fly, or a recording"),
       file, row("run index", run), el("div", { class: "buttons" }, load, btn("replay-play", "Play", "play"),
         btn("replay-pause", "Pause", "pause"), btn("replay-stop", "Back to live", "stop")),
       row("time", this.seek, this.time), row("speed", speed), this.status);

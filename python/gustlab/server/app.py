@@ -211,7 +211,9 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
                          f"allowed: {FORMATS}")
         if sessions.get(session.id) is not session:
             return error("session", "the session ended during the upload", 404)
-        return JSONResponse(session.start_replay(playback).model_dump())
+        status = session.start_replay(playback)
+        session.outbox.append(status)  # the page's WebSocket hears of it too
+        return JSONResponse(status.model_dump())
 
     async def missing_bundle(request) -> Response:
         return HTMLResponse("<h1>gustlab</h1><p>The web bundle is not built (cd web && npm ci && npm run build).</p>",

@@ -154,6 +154,12 @@ class ReplayControl(_Msg):
     action: Literal["play", "pause", "stop"]
 
 
+class ReplayRecording(_Msg):
+    """Replay this session's recording (what Record … Stop captured) without downloading it."""
+
+    type: Literal["replay_recording"]
+
+
 class ReplaySeek(_Msg):
     """Jump the replay to a time (clamped to the file's range)."""
 
@@ -177,7 +183,7 @@ class Ping(_Msg):
 
 ClientMessage = Annotated[
     Union[SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand, SetTimeScale, ApplySettings,
-          RecordCommand, ReplayControl, ReplaySeek, ReplaySpeed, Ping],
+          RecordCommand, ReplayControl, ReplayRecording, ReplaySeek, ReplaySpeed, Ping],
     Field(discriminator="type"),
 ]
 CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
@@ -308,8 +314,8 @@ ServerMessage = Annotated[
 ]
 
 CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand,
-                                              SetTimeScale, ApplySettings, RecordCommand, ReplayControl, ReplaySeek,
-                                              ReplaySpeed, Ping)
+                                              SetTimeScale, ApplySettings, RecordCommand, ReplayControl,
+                                              ReplayRecording, ReplaySeek, ReplaySpeed, Ping)
 SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, Pong)
 SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, Settings, ModelInfo, Gains, ControlState)
 

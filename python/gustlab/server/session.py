@@ -19,7 +19,7 @@ from ..config import Scenario
 from ..errors import ConfigError, GustlabError
 from ..sim import STATUS_NAMES, Simulator
 from . import protocol as P
-from .playback import Playback, inactive_status
+from .playback import Playback, inactive_status, prepare_playback
 from .settings import apply_settings, model_of, settings_of, wind_types
 
 STREAM_HZ = 60.0
@@ -173,6 +173,13 @@ class Session:
             self.sim.set_control({"controller": msg.controller})
             self.persist()
             return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+        if isinstance(msg, P.ReplayRecording):
+            if not self.rows:
+                raise GustlabError("nothing recorded yet: Record, then Stop, then Replay recording")
+            self.recording = False
+            playback = prepare_playback(self.recording_bytes("parquet"), "this session's recording", None,
+                                        model_of(self.sim))
+            return [self.recording_status(), self.start_replay(playback), self.state_message()]
         if isinstance(msg, (P.ReplayControl, P.ReplaySeek, P.ReplaySpeed)):
             return self._handle_replay(msg)
         if isinstance(msg, P.SimCommand):
@@ -216,9 +223,7 @@ class Session:
         after the replay is stopped)."""
         self.replay = playback
         self.paused = True
-        status = playback.status()
-        self.outbox.append(status)
-        return status
+        return playback.status()
 
     def _handle_replay(self, msg: Any) -> list[Any]:
         if self.replay is None:
