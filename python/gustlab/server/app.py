@@ -32,6 +32,7 @@ from . import protocol as P
 from .playback import prepare_playback
 from .replay import FORMATS, MAX_REPLAY_BYTES, ReplayFileError
 from .session import STREAM_HZ, Session
+from .settings import model_of
 
 STATIC_DIR = Path(__file__).with_name("static")
 MAX_MESSAGE_BYTES = 64 * 1024
@@ -53,6 +54,11 @@ def validation_error(err: ValidationError) -> P.Error:
     got = e.get("input")
     shown = json.dumps(got)[:60] if isinstance(got, (int, float, str, bool)) or got is None else type(got).__name__
     return P.Error(field=field, message=f"{field} = {shown}: {e['msg']}")
+
+
+def http_error(field: str, message: str, status: int = 400) -> Response:
+    """An HTTP answer carrying the same Error message the WebSocket sends."""
+    return JSONResponse(P.Error(field=field, message=message).model_dump(), status_code=status)
 
 
 def config_error(err: ConfigError) -> P.Error:
@@ -89,6 +95,7 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
     """The app serving ``scenario`` (each session starts from it and the last Apply persists to
     ``persist_path`` as TOML)."""
     sessions: dict[str, Session] = {}
+    reading: set[str] = set()  # sessions with a replay upload being read (one at a time)
     state = {"scenario": scenario}
 
     async def ws_endpoint(ws: WebSocket) -> None:
@@ -175,15 +182,12 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
 
     async def replay_upload(request) -> Response:
         """Body = the file's bytes; query: name (the file name, shown in the page), run_index (optional)."""
-        def error(field: str, message: str, status: int = 400) -> Response:
-            return JSONResponse(P.Error(field=field, message=message).model_dump(), status_code=status)
-
         port = request.scope.get("server", (None, None))[1]
         if not origin_allowed(request.headers.get("origin"), port, host):
-            return error("origin", "cross-origin uploads are not accepted", 403)
+            return http_error("origin", "cross-origin uploads are not accepted", 403)
         session = sessions.get(request.path_params["sid"])
         if session is None:
-            return error("session", "no such session (reload the page)", 404)
+            return http_error("session", "no such session (reload the page)", 404)
         name = request.query_params.get("name", "upload")[:200]
         run_raw = request.query_params.get("run_index")
         run_index = None
@@ -191,26 +195,35 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
             try:
                 run_index = int(run_raw)
             except ValueError:
-                return error("run_index", f"run_index = {run_raw[:40]!r}: allowed an integer ≥ 0")
+                return http_error("run_index", f"run_index = {run_raw[:40]!r}: allowed an integer ≥ 0")
         declared = request.headers.get("content-length")
         if declared is not None and declared.isdigit() and int(declared) > MAX_REPLAY_BYTES:
-            return error("file", f"{name}: {declared} bytes exceeds the limit of {MAX_REPLAY_BYTES} bytes", 413)
+            return http_error("file", f"{name}: {declared} bytes exceeds the limit of {MAX_REPLAY_BYTES} bytes", 413)
+        if session.id in reading:
+            return http_error("file", "a replay file is already being read for this session; wait for it", 429)
+        reading.add(session.id)
+        try:
+            return await read_and_start(request, session, name, run_index)
+        finally:
+            reading.discard(session.id)
+
+    async def read_and_start(request, session: Session, name: str, run_index: int | None) -> Response:
         chunks, size = [], 0
         async for chunk in request.stream():
             size += len(chunk)
             if size > MAX_REPLAY_BYTES:
-                return error("file", f"{name}: more than {MAX_REPLAY_BYTES} bytes; allowed up to that size", 413)
+                return http_error("file", f"{name}: more than {MAX_REPLAY_BYTES} bytes; allowed up to that size", 413)
             chunks.append(chunk)
         try:
             playback = await asyncio.to_thread(prepare_playback, b"".join(chunks), name, run_index,
-                                               session.hello().model)
+                                               model_of(session.sim))
         except ReplayFileError as err:
-            return error(err.field, str(err))
+            return http_error(err.field, str(err))
         except Exception as err:  # noqa: BLE001 — a file no reader anticipated must not end the session
-            return error("file", f"{name}: could not be read ({type(err).__name__}: {str(err)[:200]}); "
+            return http_error("file", f"{name}: could not be read ({type(err).__name__}: {str(err)[:200]}); "
                          f"allowed: {FORMATS}")
         if sessions.get(session.id) is not session:
-            return error("session", "the session ended during the upload", 404)
+            return http_error("session", "the session ended during the upload", 404)
         status = session.start_replay(playback)
         session.outbox.append(status)  # the page's WebSocket hears of it too
         return JSONResponse(status.model_dump())
