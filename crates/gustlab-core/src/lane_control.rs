@@ -15,7 +15,7 @@
 use crate::airframe::MAX_ROTORS;
 use crate::allocation::Mixer;
 use crate::config::{ControlConfig, ControllerKind, Fidelity};
-use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
+use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf, PidConstants};
 use crate::control::{Command, ControlPlant};
 use crate::lanes::Kernel;
 use crate::math::Vec3;
@@ -39,8 +39,15 @@ struct Output {
 }
 
 #[inline(always)]
-fn period(cfg: &ControlConfig, plant: &ControlPlant, mixer: &Mixer, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
-    let (thrust_n, torque_B) = control_of(cfg, plant, mem, x);
+fn period(
+    k: &PidConstants,
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    mixer: &Mixer,
+    mem: &mut CascadedMem<F4>,
+    x: &InputsOf<F4>,
+) -> Output {
+    let (thrust_n, torque_B) = control_of(k, cfg, plant, mem, x);
     let (fits, rotor_thrust_n, _) = mixer.allocate_unsaturated(thrust_n, torque_B).unwrap_or((
         M4::splat(false),
         [F4::splat(0.0); MAX_ROTORS],
@@ -52,24 +59,26 @@ fn period(cfg: &ControlConfig, plant: &ControlPlant, mixer: &Mixer, mem: &mut Ca
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn period_avx2(
+    k: &PidConstants,
     cfg: &ControlConfig,
     plant: &ControlPlant,
     mixer: &Mixer,
     mem: &mut CascadedMem<F4>,
     x: &InputsOf<F4>,
 ) -> Output {
-    period(cfg, plant, mixer, mem, x)
+    period(k, cfg, plant, mixer, mem, x)
 }
 
 #[inline(never)]
 fn period_portable(
+    k: &PidConstants,
     cfg: &ControlConfig,
     plant: &ControlPlant,
     mixer: &Mixer,
     mem: &mut CascadedMem<F4>,
     x: &InputsOf<F4>,
 ) -> Output {
-    period(cfg, plant, mixer, mem, x)
+    period(k, cfg, plant, mixer, mem, x)
 }
 
 /// Run the controller and the mixer for the vehicles of `group` marked `due` (each
@@ -81,48 +90,37 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
     };
     let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() && due[l] { l } else { first });
     let st: [&VehicleState; LANES] = src.map(|i| &group[i]);
-    let z = F4::splat(0.0);
-    let mut x = InputsOf {
-        p_W: [z; 3],
-        v_W: [z; 3],
-        q_WB: [z; 4],
-        w_B: [z; 3],
-        setpoint_p_W: [z; 3],
-        setpoint_yaw_rad: z,
-        manual: [z; 4],
+    // The observation's attitude is the normalised quaternion, as `vehicle::observe`.
+    let q = st.map(|s| s.body.attitude());
+    let f = |g: fn(&VehicleState) -> f64| F4(st.map(g));
+    let v3 = |g: fn(&VehicleState) -> &Vec3| -> [F4; 3] { std::array::from_fn(|i| F4(st.map(|s| g(s)[i]))) };
+    let x = InputsOf {
+        p_W: v3(|s| &s.body.p_W),
+        v_W: v3(|s| &s.body.v_W),
+        q_WB: [F4(q.map(|q| q.w)), F4(q.map(|q| q.i)), F4(q.map(|q| q.j)), F4(q.map(|q| q.k))],
+        w_B: v3(|s| &s.body.w_B),
+        setpoint_p_W: v3(|s| &s.inputs.setpoint.p_W),
+        setpoint_yaw_rad: f(|s| s.inputs.setpoint.yaw_rad),
+        manual: [
+            f(|s| s.inputs.manual.thrust),
+            f(|s| s.inputs.manual.roll),
+            f(|s| s.inputs.manual.pitch),
+            f(|s| s.inputs.manual.yaw_rate),
+        ],
     };
-    for (l, s) in st.iter().enumerate() {
-        let b = &s.body;
-        // The observation's attitude is the normalised quaternion, as `vehicle::observe`.
-        let q = b.attitude();
-        for i in 0..3 {
-            x.p_W[i].0[l] = b.p_W[i];
-            x.v_W[i].0[l] = b.v_W[i];
-            x.w_B[i].0[l] = b.w_B[i];
-            x.setpoint_p_W[i].0[l] = s.inputs.setpoint.p_W[i];
-        }
-        for (c, v) in x.q_WB.iter_mut().zip([q.w, q.i, q.j, q.k]) {
-            c.0[l] = v;
-        }
-        x.setpoint_yaw_rad.0[l] = s.inputs.setpoint.yaw_rad;
-        let mi = &s.inputs.manual;
-        for (c, v) in x.manual.iter_mut().zip([mi.thrust, mi.roll, mi.pitch, mi.yaw_rate]) {
-            c.0[l] = v;
-        }
-    }
     let mut mem = CascadedMem::gather(st.map(|s| &s.controller.pid));
     let (cfg, plant, mixer) = (&m.cfg.control, &m.plant, &m.mixer);
     #[cfg(target_arch = "x86_64")]
     let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
         // SAFETY: the CPU supports AVX2 (checked just above).
-        unsafe { period_avx2(cfg, plant, mixer, &mut mem, &x) }
+        unsafe { period_avx2(&m.pid_constants, cfg, plant, mixer, &mut mem, &x) }
     } else {
-        period_portable(cfg, plant, mixer, &mut mem, &x)
+        period_portable(&m.pid_constants, cfg, plant, mixer, &mut mem, &x)
     };
     #[cfg(not(target_arch = "x86_64"))]
     let out = {
         let _ = kernel;
-        period_portable(cfg, plant, mixer, &mut mem, &x)
+        period_portable(&m.pid_constants, cfg, plant, mixer, &mut mem, &x)
     };
 
     for (l, st) in group.iter_mut().enumerate() {

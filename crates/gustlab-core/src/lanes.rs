@@ -48,7 +48,7 @@ use crate::model::VehicleModel;
 use crate::state::{BodyState, VehicleState};
 use crate::vehicle;
 
-use crate::real::{avx2_available, Real};
+use crate::real::{avx2_available, Mask, Real, M4};
 pub use crate::real::{F4, LANES};
 
 /// How a batch integrates its vehicles.
@@ -127,6 +127,23 @@ impl<const R: usize> BodyLanes<R> {
         Self { p_W: [z; 3], v_W: [z; 3], q_WB: [z; 4], w_B: [z; 3], rotor_w: [z; R], servo_rad: z }
     }
 
+    /// Lane group of the vehicles `x` (their R rotors), built in registers (writing one lane at a
+    /// time into memory and reading whole vectors back stalls store forwarding).
+    #[inline(always)]
+    pub fn gather(x: [&BodyState; LANES]) -> Self {
+        fn v3(x: &[&BodyState; LANES], f: impl Fn(&BodyState) -> &crate::math::Vec3) -> V3 {
+            std::array::from_fn(|i| F4([f(x[0])[i], f(x[1])[i], f(x[2])[i], f(x[3])[i]]))
+        }
+        Self {
+            p_W: v3(&x, |b| &b.p_W),
+            v_W: v3(&x, |b| &b.v_W),
+            q_WB: [F4(x.map(|b| b.q_WB.w)), F4(x.map(|b| b.q_WB.i)), F4(x.map(|b| b.q_WB.j)), F4(x.map(|b| b.q_WB.k))],
+            w_B: v3(&x, |b| &b.w_B),
+            rotor_w: std::array::from_fn(|k| F4(x.map(|b| b.rotor_w[k]))),
+            servo_rad: F4(x.map(|b| b.servo_rad)),
+        }
+    }
+
     /// Write vehicle `x` into lane `l` (its R rotors).
     #[inline]
     pub fn set(&mut self, l: usize, x: &BodyState) {
@@ -163,6 +180,21 @@ impl<const R: usize> BodyLanes<R> {
         x
     }
 
+    /// Write lane `l` into `x` (rotors `0..R`; the others keep their value).
+    #[inline(always)]
+    pub fn write_lane(&self, l: usize, x: &mut BodyState) {
+        for i in 0..3 {
+            x.p_W[i] = self.p_W[i].0[l];
+            x.v_W[i] = self.v_W[i].0[l];
+            x.w_B[i] = self.w_B[i].0[l];
+        }
+        x.q_WB = crate::math::Quaternion::new(self.q_WB[0].0[l], self.q_WB[1].0[l], self.q_WB[2].0[l], self.q_WB[3].0[l]);
+        for k in 0..R {
+            x.rotor_w[k] = self.rotor_w[k].0[l];
+        }
+        x.servo_rad = self.servo_rad.0[l];
+    }
+
     /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
     #[inline(always)]
     fn add_scaled(&self, d: &Self, h: F4) -> Self {
@@ -187,6 +219,18 @@ impl<const R: usize> InputLanes<R> {
     pub fn zero() -> Self {
         let z = F4::splat(0.0);
         Self { rotor_cmd_rad_s: [z; R], rotor_health: [z; R], v_wind_W: [z; 3], force_W: [z; 3], torque_W: [z; 3] }
+    }
+
+    /// Lane group of the inputs `u` (their R rotors), built in registers.
+    #[inline(always)]
+    pub fn gather(u: [&StepInputs; LANES]) -> Self {
+        Self {
+            rotor_cmd_rad_s: std::array::from_fn(|k| F4(u.map(|x| x.rotor_cmd_rad_s[k]))),
+            rotor_health: std::array::from_fn(|k| F4(u.map(|x| x.rotor_health[k]))),
+            v_wind_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.v_wind_W[i]))),
+            force_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.force_W[i]))),
+            torque_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.torque_W[i]))),
+        }
     }
 
     /// Write vehicle inputs `u` into lane `l` (its R rotors).
@@ -419,6 +463,21 @@ pub fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes
     step_portable(m, x, u, h)
 }
 
+/// Per lane: whether the step needs nothing of [`vehicle::finish_step`] but the commit (finite,
+/// within the envelope, clear of the ground), and the shaft power, W (as `vehicle::power_w`).
+#[inline]
+fn in_air_and_power<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
+    let mut finite = x.servo_rad.is_finite();
+    for c in x.p_W.iter().chain(&x.v_W).chain(&x.q_WB).chain(&x.w_B).chain(&x.rotor_w) {
+        finite = finite & c.is_finite();
+    }
+    let mut ok = finite & vehicle::within_envelope(&x.p_W, &x.v_W, &x.w_B);
+    if m.cfg.ground.enabled {
+        ok = ok & x.p_W[2].gt(F4::splat(0.0));
+    }
+    (ok, vehicle::shaft_power_w(&x.rotor_w, &u.rotor_health, m.cfg.rotor.torque_coefficient))
+}
+
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
 pub const LANE_ROTOR_COUNTS: [usize; 4] = [3, 4, 6, 8];
 
@@ -444,7 +503,6 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     let dt = m.dt_s();
     // Scratch reused over the steps (built once, not per step).
     let mut inputs = [StepInputs::default(); LANES];
-    let (mut xl, mut ul) = (BodyLanes::<R>::zero(), InputLanes::<R>::zero());
     let lane_control = crate::lane_control::supported(m);
     for _ in 0..steps {
         // The controller for the vehicles due (at least two; one takes the per-vehicle path).
@@ -479,16 +537,21 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             vehicle::finish_step(m, st, &inputs[first], next);
             continue;
         }
-        for l in 0..LANES {
-            let src = if active[l] { l } else { first };
-            xl.set(l, &group[src].body);
-            ul.set(l, &inputs[src]);
-        }
+        let src: [usize; LANES] = std::array::from_fn(|l| if active[l] { l } else { first });
+        let xl = BodyLanes::<R>::gather(src.map(|i| &group[i].body));
+        let ul = InputLanes::<R>::gather(src.map(|i| &inputs[i]));
         let next = integrate(kernel, m, &xl, &ul, dt);
+        let (in_air, power_w) = in_air_and_power(m, &next, &ul);
         for (l, st) in group.iter_mut().enumerate() {
             if active[l] {
-                let x = next.get(l, &st.body);
-                vehicle::finish_step(m, st, &inputs[l], x);
+                if in_air.lane(l) {
+                    // What finish_step does for such a step, with the lane-wise power.
+                    next.write_lane(l, &mut st.body);
+                    vehicle::commit_step_in_place(st, power_w.lane(l) * dt);
+                } else {
+                    let x = next.get(l, &st.body);
+                    vehicle::finish_step(m, st, &inputs[l], x);
+                }
             }
         }
     }

@@ -20,6 +20,8 @@ pub struct VehicleModel {
     pub mixer: Mixer,
     pub wind: WindModel,
     pub plant: ControlPlant,
+    /// Constants of the `pid` controller for this configuration.
+    pub pid_constants: crate::control::cascaded_pid::PidConstants,
     /// Physics steps per control period.
     pub steps_per_control: u64,
     /// Gravity vector, world, m/s².
@@ -74,10 +76,7 @@ impl VehicleModel {
         if cfg.fidelity == Fidelity::Thesis && hover_thrust_n > cfg.thesis_model.thrust_max_n {
             return Err(ConfigError::new(
                 "thesis_model.thrust_max_n",
-                format!(
-                    "got {}; hover needs {:.3} N per rotor",
-                    cfg.thesis_model.thrust_max_n, hover_thrust_n
-                ),
+                format!("got {}; hover needs {:.3} N per rotor", cfg.thesis_model.thrust_max_n, hover_thrust_n),
             ));
         }
         let hover_speed_rad_s = (hover_thrust_n / r.thrust_coefficient).sqrt();
@@ -106,6 +105,7 @@ impl VehicleModel {
             mixer,
             wind,
             plant,
+            pid_constants: crate::control::cascaded_pid::PidConstants::new(&cfg.control, &plant),
             steps_per_control,
             g_W: Vec3::new(0.0, 0.0, -g),
             inv_mass_per_kg,

@@ -9,6 +9,7 @@ use crate::dynamics::{rotor_thrust_n, StepInputs};
 use crate::integrate::integrate;
 use crate::math::{quat_from_rpy, tilt_angle, Vec3};
 use crate::model::VehicleModel;
+use crate::real::Real;
 use crate::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
 
 /// Largest |position| (m), |velocity| (m/s) and |body rate| (rad/s) before a vehicle counts as diverged.
@@ -128,7 +129,21 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
         }
         OpenLoop::Wrench { thrust_n, torque_B } => apply_command(m, st, Command::Wrench { thrust_n, torque_B }),
         OpenLoop::None => {
-            if m.controller() != ControllerKind::OpenLoop {
+            if m.controller() == ControllerKind::Pid {
+                // The pid controller with the model's precomputed constants.
+                let obs = observe(m, st);
+                let (c, i) = (&mut st.controller.pid, &st.inputs);
+                let cmd = control::cascaded_pid::control_with(
+                    &m.pid_constants,
+                    &m.cfg.control,
+                    &m.plant,
+                    c,
+                    &obs,
+                    &i.setpoint,
+                    &i.manual,
+                );
+                apply_command(m, st, cmd);
+            } else if m.controller() != ControllerKind::OpenLoop {
                 let obs = observe(m, st);
                 let cmd =
                     control::control(&m.cfg.control, &m.plant, &mut st.controller, &obs, &st.inputs.setpoint, &st.inputs.manual);
@@ -223,12 +238,8 @@ pub fn finish_step(m: &VehicleModel, st: &mut VehicleState, u: &StepInputs, mut 
     let dt = m.dt_s();
     let t_next = st.step_index as f64 * dt + dt;
     let n = m.airframe.n;
-    if !next.is_finite(n)
-        // Squared norms against squared limits (exact squares): no square roots.
-        || next.p_W.norm_squared() > MAX_POSITION_M * MAX_POSITION_M
-        || next.v_W.norm_squared() > MAX_SPEED_MPS * MAX_SPEED_MPS
-        || next.w_B.norm_squared() > MAX_BODY_RATE_RAD_S * MAX_BODY_RATE_RAD_S
-    {
+    let v3 = |v: &Vec3| [v.x, v.y, v.z];
+    if !(next.is_finite(n) && within_envelope::<f64>(&v3(&next.p_W), &v3(&next.v_W), &v3(&next.w_B))) {
         st.step_index += 1;
         freeze(st, Status::Diverged, t_next);
         return;
@@ -257,13 +268,52 @@ pub fn finish_step(m: &VehicleModel, st: &mut VehicleState, u: &StepInputs, mut 
         next.v_W = Vec3::zeros();
         next.w_B = Vec3::zeros();
         st.on_ground = true;
-    } else {
-        st.on_ground = false;
+        st.energy_j += power_w(m, &next, u) * dt;
+        st.body = next;
+        st.step_index += 1;
+        return;
     }
 
-    st.energy_j += power_w(m, &next, u) * dt;
+    commit_step(st, next, power_w(m, &next, u) * dt);
+}
+
+/// The end of [`finish_step`] for a step that stays in the air within the envelope: take the
+/// integrated state `next` and the rotor energy `energy_j` (J) of the step.
+#[inline]
+pub fn commit_step(st: &mut VehicleState, next: BodyState, energy_j: f64) {
     st.body = next;
+    commit_step_in_place(st, energy_j);
+}
+
+/// [`commit_step`] for a vehicle whose `body` already holds the integrated state.
+#[inline]
+pub fn commit_step_in_place(st: &mut VehicleState, energy_j: f64) {
+    st.on_ground = false;
+    st.energy_j += energy_j;
     st.step_index += 1;
+}
+
+/// Whether position, velocity and body rates are within the plausible envelope (squared norms
+/// against squared limits, exact squares: no square roots), per lane. False for NaN.
+#[inline(always)]
+pub fn within_envelope<R: Real>(p_W: &[R; 3], v_W: &[R; 3], w_B: &[R; 3]) -> R::Mask {
+    let sq = |v: &[R; 3]| (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
+    let s = R::splat;
+    sq(p_W).le(s(MAX_POSITION_M * MAX_POSITION_M))
+        & sq(v_W).le(s(MAX_SPEED_MPS * MAX_SPEED_MPS))
+        & sq(w_B).le(s(MAX_BODY_RATE_RAD_S * MAX_BODY_RATE_RAD_S))
+}
+
+/// Shaft power Σ h_k·k_m·max(ω_k, 0)³, W, of rotors at speeds `rotor_w` (rad/s) with thrust
+/// health `health`, per lane.
+#[inline(always)]
+pub fn shaft_power_w<R: Real>(rotor_w: &[R], health: &[R], k_m: f64) -> R {
+    let mut p = R::splat(-0.0);
+    for (w, h) in rotor_w.iter().zip(health) {
+        let w = w.max(R::splat(0.0));
+        p = p + *h * R::splat(k_m) * (w * w * w);
+    }
+    p
 }
 
 /// Rotor power, W: shaft power Σ k_m·ω³ (physical) or ideal induced power Σ T^{3/2}/√(2ρA) (thesis).
@@ -271,7 +321,7 @@ pub fn power_w(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> f64 {
     let rc = &m.cfg.rotor;
     let n = m.airframe.n;
     match m.cfg.fidelity {
-        Fidelity::Physical => (0..n).map(|k| u.rotor_health[k] * rc.torque_coefficient * x.rotor_w[k].max(0.0).powi(3)).sum(),
+        Fidelity::Physical => shaft_power_w::<f64>(&x.rotor_w[..n], &u.rotor_health[..n], rc.torque_coefficient),
         Fidelity::Thesis => {
             let area = std::f64::consts::PI * rc.prop_radius_m.powi(2);
             let per = (u.thesis_thrust_per_rotor_n.max(0.0)).powf(1.5) / (2.0 * m.cfg.aero.air_density_kg_m3 * area).sqrt();

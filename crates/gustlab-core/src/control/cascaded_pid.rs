@@ -371,12 +371,12 @@ fn attitude_reference<R: Real>(
     st: &mut CascadedMem<R>,
     x: &InputsOf<R>,
     (sy, cy): (R, R),
-    alpha: f64,
+    k: &PidConstants,
 ) -> (R, R) {
     let pc = &cfg.pid;
     let s = R::splat;
+    let (alpha, tan_max_tilt) = (k.alpha, k.tan_max_tilt);
     let max_tilt = cfg.max_tilt_deg.to_radians();
-    let tan_max_tilt = max_tilt.clamp(0.0, 1.5).tan();
     let g = plant.gravity_mps2.max(0.1);
     if cfg.keep_position && cfg.keep_attitude {
         let a_lim = pc.max_horizontal_accel_mps2;
@@ -386,8 +386,8 @@ fn attitude_reference<R: Real>(
         let a_x = st.position_x.update(&prm, ki, alpha, e_x, DerivativeOf::Rate(x.v_W[0])).out;
         let a_y = st.position_y.update(&prm, ki, alpha, e_y, DerivativeOf::Rate(x.v_W[1])).out;
         let n = fast_hypot_of(a_x, a_y);
-        let k = R::select(n.gt(s(a_lim)) & n.gt(s(0.0)), s(a_lim) / n, s(1.0));
-        let (a_x, a_y) = (a_x * k, a_y * k);
+        let lim = R::select(n.gt(s(a_lim)) & n.gt(s(0.0)), s(a_lim) / n, s(1.0));
+        let (a_x, a_y) = (a_x * lim, a_y * lim);
         let a_f = cy * a_x + sy * a_y;
         let a_l = -sy * a_x + cy * a_y;
         let inv_g = s(1.0 / g);
@@ -400,6 +400,26 @@ fn attitude_reference<R: Real>(
     }
 }
 
+/// The controller's constants that depend on the configuration only (one `exp` and one `tan`):
+/// computed once per model by the engine instead of once per period.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PidConstants {
+    /// Derivative filter coefficient α = 1 − exp(−2π f_c dt) shared by every loop.
+    pub alpha: f64,
+    /// tan of the tilt limit (clamped to [0, 1.5] rad).
+    pub tan_max_tilt: f64,
+}
+
+impl PidConstants {
+    pub fn new(cfg: &ControlConfig, plant: &ControlPlant) -> Self {
+        let pc = &cfg.pid;
+        Self {
+            alpha: PidParams::symmetric(pc.rate, plant.dt_s, 1.0, pc.integral_limit_fraction, pc.derivative_cutoff_hz).alpha(),
+            tan_max_tilt: cfg.max_tilt_deg.to_radians().clamp(0.0, 1.5).tan(),
+        }
+    }
+}
+
 /// One control period.
 pub fn control(
     cfg: &ControlConfig,
@@ -409,8 +429,21 @@ pub fn control(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
+    control_with(&PidConstants::new(cfg, plant), cfg, plant, st, obs, sp, manual)
+}
+
+/// [`control`] with the constants `k` (= `PidConstants::new(cfg, plant)`) given.
+pub fn control_with(
+    k: &PidConstants,
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    st: &mut CascadedPidState,
+    obs: &Observation,
+    sp: &Setpoint,
+    manual: &ManualInput,
+) -> Command {
     let mut mem = CascadedMem::<f64>::from(*st);
-    let (thrust_n, [tx, ty, tz]) = control_of(cfg, plant, &mut mem, &InputsOf::of(obs, sp, manual));
+    let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, &InputsOf::of(obs, sp, manual));
     *st = mem.into();
     Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
 }
@@ -418,7 +451,13 @@ pub fn control(
 /// One control period of one vehicle or a lane group: (collective thrust, N; body torque, N·m),
 /// finite.
 #[inline(always)]
-pub fn control_of<R: Real>(cfg: &ControlConfig, plant: &ControlPlant, st: &mut CascadedMem<R>, x: &InputsOf<R>) -> (R, [R; 3]) {
+pub fn control_of<R: Real>(
+    k: &PidConstants,
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    st: &mut CascadedMem<R>,
+    x: &InputsOf<R>,
+) -> (R, [R; 3]) {
     let pc = &cfg.pid;
     let s = R::splat;
     let dt = plant.dt_s;
@@ -432,8 +471,8 @@ pub fn control_of<R: Real>(cfg: &ControlConfig, plant: &ControlPlant, st: &mut C
 
     let ([roll, pitch, yaw], [sr, cr, sp_, cp, sy, cy]) = euler_with_trig_of(x.q_WB);
     let w = x.w_B;
-    // Every loop shares dt and the derivative cut-off: one filter coefficient (one exp) per period.
-    let alpha = PidParams::symmetric(pc.rate, dt, 1.0, frac, fc).alpha();
+    // Every loop shares dt and the derivative cut-off: one filter coefficient.
+    let alpha = k.alpha;
 
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
@@ -449,7 +488,7 @@ pub fn control_of<R: Real>(cfg: &ControlConfig, plant: &ControlPlant, st: &mut C
 
     // Attitude → body-rate commands.
     let w_cmd = if cfg.keep_attitude {
-        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, x, (sy, cy), alpha);
+        let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, x, (sy, cy), k);
         st.yaw_stick_rad = wrap_pi_of(st.yaw_stick_rad + x.manual[3].clamp_to(-1.0, 1.0) * s(max_yaw_rate) * s(dt));
         let yaw_sp = wrap_pi_of(x.setpoint_yaw_rad + st.yaw_stick_rad);
 

@@ -228,7 +228,8 @@ impl<R: Real> PidMem<R> {
         let raw_rate = match derivative {
             DerivativeOf::Rate(r) => r,
             DerivativeOf::Difference(y) => {
-                let r = if dt_ok { R::select(self.has_prev, (y - self.prev_measurement) / s(dt), s(0.0)) } else { s(0.0) };
+                // × 1/dt (one reciprocal per update, shared by the lanes) rather than ÷ dt.
+                let r = if dt_ok { R::select(self.has_prev, (y - self.prev_measurement) * s(1.0 / dt), s(0.0)) } else { s(0.0) };
                 self.prev_measurement = y;
                 self.has_prev = R::Mask::splat(true);
                 r

@@ -155,12 +155,32 @@ fn step_pair(x: &mut [f64; 2], h: f64, e: f64, om: f64, rng: &mut Pcg64Mcg) {
 /// call instead of an `exp` and an `expm1`; for larger h as `exp` and `expm1`.
 #[inline]
 fn decay(h: f64) -> (f64, f64) {
-    if h <= 0.25 {
+    if (0.0..=EXPM1_SERIES_MAX).contains(&h) {
+        let m = expm1_small(-h);
+        (1.0 + m, -m * (2.0 + m))
+    } else if h <= 0.25 {
         let m = (-h).exp_m1();
         (1.0 + m, -m * (2.0 + m))
     } else {
         ((-h).exp(), -(-2.0 * h).exp_m1())
     }
+}
+
+/// Largest |x| of [`expm1_small`].
+const EXPM1_SERIES_MAX: f64 = 1.0 / 64.0;
+
+/// e^x − 1 for |x| ≤ 1/64 by its Taylor series to x⁸ (the first omitted term is below 1e-17·|x|),
+/// x + x²·(1/2 + x/6 + …): the common case (h = V·Δt/L ≈ 1e-4 … 1e-2 for multicopter speeds and
+/// update rates), cheaper than libm's `expm1` and the same bits on every CPU.
+#[inline]
+fn expm1_small(x: f64) -> f64 {
+    // 1/k! for k = 2..=8.
+    const C: [f64; 7] = [1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0, 1.0 / 40320.0];
+    let mut p = C[6];
+    for c in C[..6].iter().rev() {
+        p = c + x * p;
+    }
+    x + (x * x) * p
 }
 
 /// Output of the second-order filter for unit σ.
@@ -181,14 +201,7 @@ impl DrydenWind {
         let L_u_m = h_ft / (k * k_04.sqrt()) * FT_M;
         let sigma_w = 0.1 * self.wind_speed_20ft_mps;
         let sigma_u = sigma_w / k_04;
-        DrydenScales {
-            L_u_m,
-            L_v_m: L_u_m,
-            L_w_m: h_ft * FT_M,
-            sigma_u_mps: sigma_u,
-            sigma_v_mps: sigma_u,
-            sigma_w_mps: sigma_w,
-        }
+        DrydenScales { L_u_m, L_v_m: L_u_m, L_w_m: h_ft * FT_M, sigma_u_mps: sigma_u, sigma_v_mps: sigma_u, sigma_w_mps: sigma_w }
     }
 
     /// Filter states drawn from their stationary distribution.
@@ -203,7 +216,15 @@ impl DrydenWind {
     /// update step, [`Self::advance`] over `every · dt_s` (sample now, propagate over the whole
     /// interval) and hold the sample; in between, the held sample. `every` = 1 is `advance`.
     #[inline]
-    pub fn advance_held(&self, s: &mut DrydenState, rng: &mut Pcg64Mcg, dt_s: f64, every: u64, p_W: &Vec3, v_rel_W: &Vec3) -> Vec3 {
+    pub fn advance_held(
+        &self,
+        s: &mut DrydenState,
+        rng: &mut Pcg64Mcg,
+        dt_s: f64,
+        every: u64,
+        p_W: &Vec3,
+        v_rel_W: &Vec3,
+    ) -> Vec3 {
         if s.steps_to_update == 0 {
             s.held_v_W = self.advance(s, rng, dt_s * every as f64, p_W, v_rel_W);
             s.steps_to_update = every.max(1) - 1;
@@ -246,13 +267,7 @@ mod tests {
     use super::*;
 
     fn model() -> DrydenWind {
-        DrydenWind {
-            wind_speed_20ft_mps: 10.0,
-            e_u_W: Vec3::x(),
-            e_v_W: Vec3::y(),
-            altitude_m: None,
-            min_airspeed_mps: 1.0,
-        }
+        DrydenWind { wind_speed_20ft_mps: 10.0, e_u_W: Vec3::x(), e_v_W: Vec3::y(), altitude_m: None, min_airspeed_mps: 1.0 }
     }
 
     #[test]
@@ -264,8 +279,18 @@ mod tests {
     }
 
     #[test]
+    fn expm1_series_within_an_ulp_of_libm() {
+        for i in -10_000..=10_000 {
+            let x = i as f64 / 10_000.0 * EXPM1_SERIES_MAX;
+            let (got, want) = (expm1_small(x), x.exp_m1());
+            assert!((got - want).abs() <= 1.5 * f64::EPSILON * want.abs(), "x={x}: {got} vs {want}");
+        }
+        assert_eq!(expm1_small(0.0), 0.0);
+    }
+
+    #[test]
     fn decay_from_one_expm1_matches_exp_and_expm1() {
-        for &h in &[1e-9_f64, 1e-6, 2e-4, 1e-2, 0.1, 0.25, 0.3, 1.0, 5.0, 40.0] {
+        for &h in &[1e-9_f64, 1e-6, 2e-4, 1e-2, 1.0 / 64.0, 0.02, 0.1, 0.25, 0.3, 1.0, 5.0, 40.0] {
             let (e, om) = decay(h);
             let (e0, om0) = ((-h).exp(), -(-2.0 * h).exp_m1());
             assert!((e - e0).abs() <= 2.0 * f64::EPSILON * e0, "h={h}: {e} vs {e0}");

@@ -149,6 +149,7 @@ impl WindModel {
                         step_direction: direction_fluctuation * noise_rate_per_s / thesis_frame_rate_hz,
                         speed_per_intensity_mps,
                         frame_rate_hz: thesis_frame_rate_hz,
+                        frame_period_s: 1.0 / thesis_frame_rate_hz,
                         fidelity,
                     })
                 }

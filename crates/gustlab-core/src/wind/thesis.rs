@@ -65,6 +65,8 @@ pub struct ThesisWind {
     pub speed_per_intensity_mps: f64,
     /// Thesis frame rate, Hz.
     pub frame_rate_hz: f64,
+    /// 1/`frame_rate_hz`, s.
+    pub frame_period_s: f64,
     /// Which output the component produces.
     pub fidelity: Fidelity,
 }
@@ -120,7 +122,8 @@ impl ThesisWind {
     /// Compute any thesis frames whose start time has been reached, then return the held sample.
     pub fn advance(&self, s: &mut ThesisState, rng: &mut Pcg64Mcg, t_s: f64) -> WindSample {
         let mut n = 0;
-        while (s.next_frame as f64) / self.frame_rate_hz <= t_s + FRAME_TIME_TOL_S {
+        // Frame k starts at k/frame_rate (as a product with the period: the tolerance covers its rounding).
+        while (s.next_frame as f64) * self.frame_period_s <= t_s + FRAME_TIME_TOL_S {
             if n == MAX_CATCH_UP_FRAMES {
                 // Skip the rest of a huge time jump; resume at the frame after t_s.
                 let k = ((t_s + FRAME_TIME_TOL_S) * self.frame_rate_hz).floor();
