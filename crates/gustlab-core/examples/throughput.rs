@@ -1,7 +1,7 @@
 //! Quick throughput figures of the engine on the benchmark scenario (see
 //! `benches/scenario/mod.rs`): physics steps/s of one vehicle, vehicle-steps/s of batches.
 //!
-//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps]]`
+//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both]]`
 //!
 //! Each figure is the best of a few repetitions (wall clock) after a warm-up; the batch figures
 //! use every core (rayon, `threads = 0`) unless `GUSTLAB_THREADS` is set.
@@ -124,7 +124,15 @@ fn main() {
         let n: usize = args.get(i + 1).and_then(|s| s.parse().ok()).expect("--batch N [steps]");
         let steps: u64 = args.get(i + 2).and_then(|s| s.parse().ok()).unwrap_or(200);
         let threads: usize = std::env::var("GUSTLAB_THREADS").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
-        let (r, cpu) = rate(&scenario::config(), n, steps, threads, 3);
+        // `--wind none|dryden|thesis|both` (default both: the scenario) to see what the wind costs.
+        let wind = match args.iter().position(|a| a == "--wind").and_then(|j| args.get(j + 1)).map(String::as_str) {
+            Some("none") => Wind::None,
+            Some("dryden") => Wind::Dryden,
+            Some("thesis") => Wind::Thesis,
+            _ => Wind::Both,
+        };
+        let cfg = scenario::config_with(Integrator::Rk4, wind, ControllerKind::Pid);
+        let (r, cpu) = rate(&cfg, n, steps, threads, 3);
         println!("N = {n:>6}  {r:>14.0} vehicle-steps/s  cpu {cpu:>6.0} ns/vehicle-step");
         return;
     }
