@@ -223,7 +223,7 @@ fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
     let dt = m.dt_s();
     let t = st.step_index as f64 * dt;
     u.rotor_health = rotor_health(m, t);
-    u.wind = m.wind.advance(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W);
+    m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, &mut u.wind);
     st.wind_v_W = u.wind.v_wind_W;
     u.rotor_cmd_rad_s = st.rotor_cmd_rad_s;
     u.servo_cmd_rad = st.servo_cmd_rad;

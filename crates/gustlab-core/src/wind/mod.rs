@@ -206,6 +206,14 @@ impl WindModel {
     /// model's `init_state` contributes nothing for the mismatched components.
     pub fn advance(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3) -> WindSample {
         let mut total = WindSample::default();
+        self.advance_into(state, t_s, dt_s, p_W, v_W, &mut total);
+        total
+    }
+
+    /// [`Self::advance`] writing the sample into `total` (the engine's step inputs: no copy of
+    /// a returned struct, whose field-wise stores a vector load would stall on).
+    pub fn advance_into(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
+        *total = WindSample::default();
         // Pass 1: non-turbulent components (their air velocity is the mean wind for Dryden).
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
             let sample = match (c, s) {
@@ -223,6 +231,5 @@ impl WindModel {
                 total.v_wind_W += m.advance_held(s, &mut state.rng, dt_s, self.dryden_update_steps, p_W, &v_rel_W);
             }
         }
-        total
     }
 }

@@ -120,6 +120,7 @@ impl ThesisWind {
     }
 
     /// Compute any thesis frames whose start time has been reached, then return the held sample.
+    #[inline]
     pub fn advance(&self, s: &mut ThesisState, rng: &mut Pcg64Mcg, t_s: f64) -> WindSample {
         let mut n = 0;
         // Frame k starts at k/frame_rate (as a product with the period: the tolerance covers its rounding).
@@ -138,6 +139,7 @@ impl ThesisWind {
     }
 
     /// One pass of Algorithm 1.
+    #[inline(never)]
     fn frame(&self, s: &mut ThesisState, rng: &mut Pcg64Mcg) {
         let i = self.intensity;
         let constant = s.constant.next_between_0_and_1(self.step_intensity) / 2.0 * (i / 2.0);
