@@ -90,8 +90,8 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
     };
     let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() && due[l] { l } else { first });
     let st: [&VehicleState; LANES] = src.map(|i| &group[i]);
-    // The observation's attitude is the normalised quaternion, as `vehicle::observe`.
-    let q = st.map(|s| s.body.attitude());
+    // The stored quaternion (the controller normalises it, as the per-vehicle path).
+    let q = st.map(|s| s.body.q_WB);
     let f = |g: fn(&VehicleState) -> f64| F4(st.map(g));
     let v3 = |g: fn(&VehicleState) -> &Vec3| -> [F4; 3] { std::array::from_fn(|i| F4(st.map(|s| g(s)[i]))) };
     let x = InputsOf {

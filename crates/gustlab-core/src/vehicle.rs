@@ -130,15 +130,14 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
         OpenLoop::Wrench { thrust_n, torque_B } => apply_command(m, st, Command::Wrench { thrust_n, torque_B }),
         OpenLoop::None => {
             if m.controller() == ControllerKind::Pid {
-                // The pid controller with the model's precomputed constants.
-                let obs = observe(m, st);
+                // The pid controller with the model's precomputed constants, on the body state.
                 let (c, i) = (&mut st.controller.pid, &st.inputs);
-                let cmd = control::cascaded_pid::control_with(
+                let cmd = control::cascaded_pid::control_body(
                     &m.pid_constants,
                     &m.cfg.control,
                     &m.plant,
                     c,
-                    &obs,
+                    &st.body,
                     &i.setpoint,
                     &i.manual,
                 );

@@ -334,7 +334,8 @@ impl CascadedMem<F4> {
 }
 
 /// What the controller reads of one vehicle or a lane group: [`Observation`], [`Setpoint`] and
-/// [`ManualInput`] with values of type `R`; `q_WB` = (w, x, y, z), unit.
+/// [`ManualInput`] with values of type `R`; `q_WB` = (w, x, y, z), any non-zero norm (the
+/// controller normalises it, as `UnitQuaternion::new_normalize`).
 #[derive(Clone, Copy, Debug)]
 pub struct InputsOf<R> {
     pub p_W: [R; 3],
@@ -350,12 +351,17 @@ pub struct InputsOf<R> {
 impl InputsOf<f64> {
     #[inline(always)]
     fn of(obs: &Observation, sp: &Setpoint, manual: &ManualInput) -> Self {
-        let q = obs.q_WB;
+        Self::of_body(&obs.p_W, &obs.v_W, &obs.q_WB, &obs.w_B, sp, manual)
+    }
+
+    /// From the body state (the engine's vehicles: the stored quaternion as it is).
+    #[inline(always)]
+    pub fn of_body(p_W: &Vec3, v_W: &Vec3, q: &Quaternion<f64>, w_B: &Vec3, sp: &Setpoint, manual: &ManualInput) -> Self {
         Self {
-            p_W: obs.p_W.into(),
-            v_W: obs.v_W.into(),
+            p_W: (*p_W).into(),
+            v_W: (*v_W).into(),
             q_WB: [q.w, q.i, q.j, q.k],
-            w_B: obs.w_B.into(),
+            w_B: (*w_B).into(),
             setpoint_p_W: sp.p_W.into(),
             setpoint_yaw_rad: sp.yaw_rad,
             manual: [manual.thrust, manual.roll, manual.pitch, manual.yaw_rate],
@@ -448,6 +454,34 @@ pub fn control_with(
     Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
 }
 
+/// q/|q| as `UnitQuaternion::new_normalize`: nalgebra's norm of the coordinates [x, y, z, w],
+/// 0 + ((x² + z²) + (y² + w²)), then a division per coordinate.
+#[inline(always)]
+fn normalised<R: Real>(q: [R; 4]) -> [R; 4] {
+    let [w, x, y, z] = q;
+    let n = (R::splat(0.0) + ((x * x + z * z) + (y * y + w * w))).sqrt();
+    [w / n, x / n, y / n, z / n]
+}
+
+/// [`control_with`] for an engine vehicle: the inputs from its body state, the stored quaternion
+/// as it is (normalised inside, as the lane path does).
+#[allow(clippy::too_many_arguments)]
+pub fn control_body(
+    k: &PidConstants,
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    st: &mut CascadedPidState,
+    body: &crate::state::BodyState,
+    sp: &Setpoint,
+    manual: &ManualInput,
+) -> Command {
+    let mut mem = CascadedMem::<f64>::from(*st);
+    let x = InputsOf::of_body(&body.p_W, &body.v_W, &body.q_WB, &body.w_B, sp, manual);
+    let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, &x);
+    *st = mem.into();
+    Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
+}
+
 /// One control period of one vehicle or a lane group: (collective thrust, N; body torque, N·m),
 /// finite.
 #[inline(always)]
@@ -469,7 +503,7 @@ pub fn control_of<R: Real>(
     let max_rate = pc.max_rate_rad_s.max(0.0);
     let max_yaw_rate = cfg.max_yaw_rate_deg_s.to_radians();
 
-    let ([roll, pitch, yaw], [sr, cr, sp_, cp, sy, cy]) = euler_with_trig_of(x.q_WB);
+    let ([roll, pitch, yaw], [sr, cr, sp_, cp, sy, cy]) = euler_with_trig_of(normalised(x.q_WB));
     let w = x.w_B;
     // Every loop shares dt and the derivative cut-off: one filter coefficient.
     let alpha = k.alpha;

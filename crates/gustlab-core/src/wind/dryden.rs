@@ -251,7 +251,7 @@ impl DrydenWind {
             let g = om_u.sqrt(); // √(1 − φ²)
             s.x_u = phi * s.x_u + g * normal(rng);
             // L_v = L_u: the v filter has the same h, so it reuses e^{−h} and 1 − e^{−2h}.
-            let h_v = V * dt_s / sc.L_v_m;
+            let h_v = if sc.L_v_m == sc.L_u_m { h_u } else { V * dt_s / sc.L_v_m };
             let (e_v, om_v) = if h_v == h_u { (phi, om_u) } else { decay(h_v) };
             step_pair(&mut s.x_v, h_v, e_v, om_v, rng);
             let h_w = V * dt_s / sc.L_w_m;
