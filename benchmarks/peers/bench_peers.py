@@ -313,20 +313,19 @@ def limits(results: list[dict]) -> list[str]:
         f"5× that would need gustlab at ≤ {cores * 1e9 / best_cf / 5:.0f} core-ns.",
         "",
         "- gustlab integrates each vehicle in float64 with its whole state (rotor lag, per-vehicle "
-        "controller, wind/status checks). Its RK4 lane kernel runs 4 vehicles per AVX2 instruction (4 × f64); "
-        "the semi_implicit integrator and the controllers run one vehicle at a time (the lane kernel covers RK4 "
-        "only), so the cheapest-integrator rows do not get the SIMD path.",
+        "controller, wind/status checks). Its lane kernel runs 4 vehicles per AVX2 instruction (4 × f64) for "
+        "the integrator (RK4 or semi_implicit), the `pid` controller and the mixer; per vehicle remain the "
+        "wind, open-loop command handling and the copies into and out of the lanes, which dominate the "
+        "open-loop semi_implicit rows (one derivative per step, no controller).",
         "- crazyflow compiles one XLA program over the whole batch in float32; on this CPU (AVX-512) that is up "
         "to 16 vehicles per instruction, and its uncontrolled rollout has no controller at all. Per vehicle it "
         "does less work in narrower numbers; gustlab's advantage at N = 1 (no dispatch, no JIT, no device "
-        "round-trips) disappears once the batch amortises XLA's per-call overhead.",
-        "- Two cores: a second, unrelated CPU benchmark shared the machine for part of the session, which "
-        "hits multi-threaded rows (gustlab's, torch's, XLA's) harder than single-threaded ones.",
+        "round-trips) shrinks once the batch amortises XLA's per-call overhead.",
+        "- Two cores in a VM whose speed moves by about ±10 % from minute to minute; the load column says how "
+        "busy the machine was before each row.",
     ]
     if rpb:
-        out.append(f"- Against RotorPy batched ({rpb:.3g} vehicle-steps/s), 50× needs {50 * rpb:.3g}; gustlab's "
-                   f"like-for-like row (semi_implicit at 10 ms with `pid` at 100 Hz) runs its controller every "
-                   f"physics step on the scalar path, so its per-step cost is mostly the controller.")
+        out.append(f"- Against RotorPy batched ({rpb:.3g} vehicle-steps/s), 50× needs {50 * rpb:.3g} vehicle-steps/s.")
     return out
 
 

@@ -518,12 +518,12 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             }
         }
         let mut active = [false; LANES];
-        for (((a, u), st), c) in active.iter_mut().zip(inputs.iter_mut()).zip(group.iter_mut()).zip(controlled) {
-            *a = if c {
-                vehicle::begin_step_controlled(m, st, u);
+        for (l, st) in group.iter_mut().enumerate() {
+            active[l] = if controlled[l] {
+                vehicle::begin_step_controlled(m, st, &mut inputs[l]);
                 true
             } else {
-                vehicle::begin_step_into(m, st, u)
+                vehicle::begin_step_into(m, st, &mut inputs[l])
             };
         }
         let Some(first) = active.iter().position(|a| *a) else {

@@ -118,6 +118,19 @@ impl VehicleModel {
         })
     }
 
+    /// Whether the controller runs at physics step `step_index` (every `steps_per_control` steps).
+    #[inline]
+    pub fn is_control_step(&self, step_index: u64) -> bool {
+        // A power of two (1, 2, 4, … physics steps per control period, the usual case) by a mask:
+        // a 64-bit division costs tens of cycles, per vehicle per step.
+        let k = self.steps_per_control;
+        if k.is_power_of_two() {
+            step_index & (k - 1) == 0
+        } else {
+            step_index % k == 0
+        }
+    }
+
     #[inline]
     pub fn dt_s(&self) -> f64 {
         self.cfg.simulation.dt_s

@@ -194,7 +194,7 @@ pub fn begin_step_into(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInpu
         st.step_index += 1;
         return false;
     }
-    if st.step_index % m.steps_per_control == 0 {
+    if m.is_control_step(st.step_index) {
         run_control(m, st);
     }
     hold_inputs(m, st, u);
@@ -205,7 +205,7 @@ pub fn begin_step_into(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInpu
 /// control step, and no open-loop user command replaces the controller).
 #[inline]
 pub fn controller_due(m: &VehicleModel, st: &VehicleState) -> bool {
-    st.status == Status::Ok && st.step_index % m.steps_per_control == 0 && matches!(st.inputs.open_loop, OpenLoop::None)
+    st.status == Status::Ok && m.is_control_step(st.step_index) && matches!(st.inputs.open_loop, OpenLoop::None)
 }
 
 /// [`begin_step_into`] of a vehicle whose controller for this step has already run (the lane
@@ -226,8 +226,10 @@ fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
     st.wind_v_W = u.wind.v_wind_W;
     u.rotor_cmd_rad_s = st.rotor_cmd_rad_s;
     u.servo_cmd_rad = st.servo_cmd_rad;
-    u.thesis_thrust_per_rotor_n = st.thesis_thrust_per_rotor_n;
-    u.thesis_torque_units_B = st.thesis_torque_units_B;
+    if m.cfg.fidelity == Fidelity::Thesis {
+        u.thesis_thrust_per_rotor_n = st.thesis_thrust_per_rotor_n;
+        u.thesis_torque_units_B = st.thesis_torque_units_B;
+    }
 }
 
 /// Second half of [`step`]: given the integrated state `next` (from `begin_step`'s inputs `u`),

@@ -212,8 +212,15 @@ impl WindModel {
 
     /// [`Self::advance`] writing the sample into `total` (the engine's step inputs: no copy of
     /// a returned struct, whose field-wise stores a vector load would stall on).
+    #[inline]
     pub fn advance_into(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
         *total = WindSample::default();
+        if !self.components.is_empty() {
+            self.advance_components(state, t_s, dt_s, p_W, v_W, total);
+        }
+    }
+
+    fn advance_components(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
         // Pass 1: non-turbulent components (their air velocity is the mean wind for Dryden).
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
             let sample = match (c, s) {
