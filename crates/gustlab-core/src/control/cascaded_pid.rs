@@ -448,8 +448,14 @@ pub fn control_with(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
+    control_one(k, cfg, plant, st, &InputsOf::of(obs, sp, manual))
+}
+
+/// One vehicle's control period on its inputs `x`, as a wrench command.
+#[inline(always)]
+fn control_one(k: &PidConstants, cfg: &ControlConfig, plant: &ControlPlant, st: &mut CascadedPidState, x: &InputsOf<f64>) -> Command {
     let mut mem = CascadedMem::<f64>::from(*st);
-    let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, &InputsOf::of(obs, sp, manual));
+    let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, x);
     *st = mem.into();
     Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
 }
@@ -475,11 +481,7 @@ pub fn control_body(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
-    let mut mem = CascadedMem::<f64>::from(*st);
-    let x = InputsOf::of_body(&body.p_W, &body.v_W, &body.q_WB, &body.w_B, sp, manual);
-    let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, &x);
-    *st = mem.into();
-    Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
+    control_one(k, cfg, plant, st, &InputsOf::of_body(&body.p_W, &body.v_W, &body.q_WB, &body.w_B, sp, manual))
 }
 
 /// One control period of one vehicle or a lane group: (collective thrust, N; body torque, N·m),
