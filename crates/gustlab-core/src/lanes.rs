@@ -120,13 +120,6 @@ pub struct InputLanes<const R: usize> {
 }
 
 impl<const R: usize> BodyLanes<R> {
-    /// All lanes zero.
-    #[inline(always)]
-    pub fn zero() -> Self {
-        let z = F4::splat(0.0);
-        Self { p_W: [z; 3], v_W: [z; 3], q_WB: [z; 4], w_B: [z; 3], rotor_w: [z; R], servo_rad: z }
-    }
-
     /// Lane group of the vehicles `x` (their R rotors), built in registers (writing one lane at a
     /// time into memory and reading whole vectors back stalls store forwarding).
     #[inline(always)]
@@ -142,25 +135,6 @@ impl<const R: usize> BodyLanes<R> {
             rotor_w: std::array::from_fn(|k| F4(x.map(|b| b.rotor_w[k]))),
             servo_rad: F4(x.map(|b| b.servo_rad)),
         }
-    }
-
-    /// Write vehicle `x` into lane `l` (its R rotors).
-    #[inline]
-    pub fn set(&mut self, l: usize, x: &BodyState) {
-        for i in 0..3 {
-            self.p_W[i].0[l] = x.p_W[i];
-            self.v_W[i].0[l] = x.v_W[i];
-            self.w_B[i].0[l] = x.w_B[i];
-        }
-        let q = &x.q_WB;
-        self.q_WB[0].0[l] = q.w;
-        self.q_WB[1].0[l] = q.i;
-        self.q_WB[2].0[l] = q.j;
-        self.q_WB[3].0[l] = q.k;
-        for k in 0..R {
-            self.rotor_w[k].0[l] = x.rotor_w[k];
-        }
-        self.servo_rad.0[l] = x.servo_rad;
     }
 
     /// Vehicle of lane `l`: rotors `0..R` from the lane, the unused entries from `base`.
@@ -214,13 +188,6 @@ impl<const R: usize> BodyLanes<R> {
 }
 
 impl<const R: usize> InputLanes<R> {
-    /// All lanes zero.
-    #[inline(always)]
-    pub fn zero() -> Self {
-        let z = F4::splat(0.0);
-        Self { rotor_cmd_rad_s: [z; R], rotor_health: [z; R], v_wind_W: [z; 3], force_W: [z; 3], torque_W: [z; 3] }
-    }
-
     /// Lane group of the inputs `u` (their R rotors), built in registers.
     #[inline(always)]
     pub fn gather(u: [&StepInputs; LANES]) -> Self {
@@ -230,20 +197,6 @@ impl<const R: usize> InputLanes<R> {
             v_wind_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.v_wind_W[i]))),
             force_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.force_W[i]))),
             torque_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.torque_W[i]))),
-        }
-    }
-
-    /// Write vehicle inputs `u` into lane `l` (its R rotors).
-    #[inline]
-    pub fn set(&mut self, l: usize, u: &StepInputs) {
-        for k in 0..R {
-            self.rotor_cmd_rad_s[k].0[l] = u.rotor_cmd_rad_s[k];
-            self.rotor_health[k].0[l] = u.rotor_health[k];
-        }
-        for i in 0..3 {
-            self.v_wind_W[i].0[l] = u.wind.v_wind_W[i];
-            self.force_W[i].0[l] = u.wind.force_W[i];
-            self.torque_W[i].0[l] = u.wind.torque_W[i];
         }
     }
 }
@@ -562,12 +515,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
 #[cfg(test)]
 pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
     fn one<const R: usize>(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        let (mut xl, mut ul) = (BodyLanes::<R>::zero(), InputLanes::<R>::zero());
-        for l in 0..LANES {
-            xl.set(l, x);
-            ul.set(l, u);
-        }
-        derivative(m, &xl, &ul).get(0, x)
+        derivative(m, &BodyLanes::<R>::gather([x; LANES]), &InputLanes::<R>::gather([u; LANES])).get(0, x)
     }
     match m.rotors.n {
         3 => one::<3>(m, x, u),

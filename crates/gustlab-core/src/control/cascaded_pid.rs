@@ -435,20 +435,7 @@ pub fn control(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
-    control_with(&PidConstants::new(cfg, plant), cfg, plant, st, obs, sp, manual)
-}
-
-/// [`control`] with the constants `k` (= `PidConstants::new(cfg, plant)`) given.
-pub fn control_with(
-    k: &PidConstants,
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    st: &mut CascadedPidState,
-    obs: &Observation,
-    sp: &Setpoint,
-    manual: &ManualInput,
-) -> Command {
-    control_one(k, cfg, plant, st, &InputsOf::of(obs, sp, manual))
+    control_one(&PidConstants::new(cfg, plant), cfg, plant, st, &InputsOf::of(obs, sp, manual))
 }
 
 /// One vehicle's control period on its inputs `x`, as a wrench command.
@@ -469,7 +456,7 @@ fn normalised<R: Real>(q: [R; 4]) -> [R; 4] {
     [w / n, x / n, y / n, z / n]
 }
 
-/// [`control_with`] for an engine vehicle: the inputs from its body state, the stored quaternion
+/// [`control`] for an engine vehicle, with the model's constants `k`: the inputs from its body state, the stored quaternion
 /// as it is (normalised inside, as the lane path does).
 #[allow(clippy::too_many_arguments)]
 pub fn control_body(
