@@ -47,6 +47,7 @@ use crate::dynamics::StepInputs;
 use crate::model::VehicleModel;
 use crate::state::{BodyState, VehicleState};
 use crate::vehicle;
+use crate::wind::WindSample;
 
 use crate::real::{avx2_available, Mask, Real, M4};
 pub use crate::real::{F4, LANES};
@@ -188,15 +189,16 @@ impl<const R: usize> BodyLanes<R> {
 }
 
 impl<const R: usize> InputLanes<R> {
-    /// Lane group of the inputs `u` (their R rotors), built in registers.
+    /// Lane group of the inputs `u` (their R rotors) and wind samples `wind` (the lane path keeps
+    /// them apart from `u`), built in registers.
     #[inline(always)]
-    pub fn gather(u: [&StepInputs; LANES]) -> Self {
+    pub fn gather(u: [&StepInputs; LANES], wind: [&WindSample; LANES]) -> Self {
         Self {
             rotor_cmd_rad_s: std::array::from_fn(|k| F4(u.map(|x| x.rotor_cmd_rad_s[k]))),
             rotor_health: std::array::from_fn(|k| F4(u.map(|x| x.rotor_health[k]))),
-            v_wind_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.v_wind_W[i]))),
-            force_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.force_W[i]))),
-            torque_W: std::array::from_fn(|i| F4(u.map(|x| x.wind.torque_W[i]))),
+            v_wind_W: std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
+            force_W: std::array::from_fn(|i| F4(wind.map(|w| w.force_W[i]))),
+            torque_W: std::array::from_fn(|i| F4(wind.map(|w| w.torque_W[i]))),
         }
     }
 }
@@ -456,6 +458,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     let dt = m.dt_s();
     // Scratch reused over the steps (built once, not per step).
     let mut inputs = [StepInputs::default(); LANES];
+    let mut winds = [WindSample::default(); LANES];
     let lane_control = crate::lane_control::supported(m);
     for _ in 0..steps {
         // The controller for the vehicles due (at least two; one takes the per-vehicle path).
@@ -472,27 +475,25 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         }
         let mut active = [false; LANES];
         for (l, st) in group.iter_mut().enumerate() {
-            active[l] = if controlled[l] {
-                vehicle::begin_step_controlled(m, st, &mut inputs[l]);
-                true
-            } else {
-                vehicle::begin_step_into(m, st, &mut inputs[l])
-            };
+            // A vehicle controlled above is active; the others run their own control (if due).
+            active[l] = controlled[l] || vehicle::begin_step_control(m, st);
         }
         let Some(first) = active.iter().position(|a| *a) else {
             continue;
         };
+        hold_group_inputs(kernel, m, group, active, first, &mut inputs, &mut winds);
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
             // same operations (bit-identical, tested) at a quarter of the work.
             let st = &mut group[first];
+            inputs[first].wind = winds[first];
             let next = crate::integrate::integrate(m, &st.body, &inputs[first], dt);
             vehicle::finish_step(m, st, &inputs[first], next);
             continue;
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if active[l] { l } else { first });
         let xl = BodyLanes::<R>::gather(src.map(|i| &group[i].body));
-        let ul = InputLanes::<R>::gather(src.map(|i| &inputs[i]));
+        let ul = InputLanes::<R>::gather(src.map(|i| &inputs[i]), src.map(|i| &winds[i]));
         let next = integrate(kernel, m, &xl, &ul, dt);
         let (in_air, power_w) = in_air_and_power(m, &next, &ul);
         for (l, st) in group.iter_mut().enumerate() {
@@ -510,12 +511,55 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     }
 }
 
+/// The inputs held over this step by the `active` vehicles of a group (`first` the first of
+/// them): the wind of all of them at once ([`crate::wind::WindModel::advance_group`]: the same
+/// samples as per vehicle) into `winds`, the commands in force into `inputs`. Vehicles at
+/// different steps (only possible if a caller set their states apart) take the wind one by one.
+#[inline]
+fn hold_group_inputs(
+    kernel: Kernel,
+    m: &VehicleModel,
+    group: &mut [VehicleState],
+    active: [bool; LANES],
+    first: usize,
+    inputs: &mut [StepInputs; LANES],
+    winds: &mut [WindSample; LANES],
+) {
+    let step = group[first].step_index;
+    if !group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
+        for (l, st) in group.iter_mut().enumerate() {
+            if active[l] {
+                vehicle::hold_inputs(m, st, &mut inputs[l]);
+                winds[l] = inputs[l].wind;
+            }
+        }
+        return;
+    }
+    let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() { l } else { first });
+    let p_W = src.map(|i| group[i].body.p_W);
+    let v_W = src.map(|i| group[i].body.v_W);
+    let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
+    for ((s, st), a) in states.iter_mut().zip(group.iter_mut()).zip(active) {
+        if a {
+            *s = Some(&mut st.wind);
+        }
+    }
+    let dt = m.dt_s();
+    m.wind.advance_group(kernel, states, step as f64 * dt, dt, &p_W, &v_W, winds);
+    for (l, st) in group.iter_mut().enumerate() {
+        if active[l] {
+            st.wind_v_W = winds[l].v_wind_W;
+            vehicle::hold_commands(m, st, &mut inputs[l]);
+        }
+    }
+}
+
 /// The lane derivative of one vehicle (lane 0; the others hold copies) — for the unit test
 /// against the reference derivative.
 #[cfg(test)]
 pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
     fn one<const R: usize>(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        derivative(m, &BodyLanes::<R>::gather([x; LANES]), &InputLanes::<R>::gather([u; LANES])).get(0, x)
+        derivative(m, &BodyLanes::<R>::gather([x; LANES]), &InputLanes::<R>::gather([u; LANES], [&u.wind; LANES])).get(0, x)
     }
     match m.rotors.n {
         3 => one::<3>(m, x, u),

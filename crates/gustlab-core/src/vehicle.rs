@@ -189,16 +189,11 @@ pub fn begin_step(m: &VehicleModel, st: &mut VehicleState) -> Option<StepInputs>
 /// whether the vehicle is active (false: frozen, its step is done).
 #[inline]
 pub fn begin_step_into(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) -> bool {
-    if st.status != Status::Ok {
-        // Frozen: the state stays, the clock runs on (every vehicle of a batch shares the time).
-        st.step_index += 1;
-        return false;
+    let active = begin_step_control(m, st);
+    if active {
+        hold_inputs(m, st, u);
     }
-    if m.is_control_step(st.step_index) {
-        run_control(m, st);
-    }
-    hold_inputs(m, st, u);
-    true
+    active
 }
 
 /// Whether the configured controller of this vehicle runs at this step (it is flying, it is a
@@ -208,22 +203,36 @@ pub fn controller_due(m: &VehicleModel, st: &VehicleState) -> bool {
     st.status == Status::Ok && m.is_control_step(st.step_index) && matches!(st.inputs.open_loop, OpenLoop::None)
 }
 
-/// [`begin_step_into`] of a vehicle whose controller for this step has already run (the lane
-/// controller, for vehicles [`controller_due`]).
+/// [`begin_step_into`] up to the inputs: a frozen vehicle advances its clock (false: its step is
+/// done); an active one runs its control if due (true). The lane path then samples the group's
+/// wind at once and holds the rest with [`hold_commands`].
 #[inline]
-pub fn begin_step_controlled(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
-    debug_assert!(controller_due(m, st));
-    hold_inputs(m, st, u);
+pub fn begin_step_control(m: &VehicleModel, st: &mut VehicleState) -> bool {
+    if st.status != Status::Ok {
+        st.step_index += 1;
+        return false;
+    }
+    if m.is_control_step(st.step_index) {
+        run_control(m, st);
+    }
+    true
 }
 
 /// Motor failures and wind, and the commands in force: the inputs held over this step.
 #[inline]
-fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
+pub fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
     let dt = m.dt_s();
     let t = st.step_index as f64 * dt;
-    u.rotor_health = rotor_health(m, t);
     m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, &mut u.wind);
     st.wind_v_W = u.wind.v_wind_W;
+    hold_commands(m, st, u);
+}
+
+/// [`hold_inputs`] without the wind (`u.wind` is left as it is): motor failures and the
+/// commands in force.
+#[inline]
+pub fn hold_commands(m: &VehicleModel, st: &VehicleState, u: &mut StepInputs) {
+    u.rotor_health = rotor_health(m, st.step_index as f64 * m.dt_s());
     u.rotor_cmd_rad_s = st.rotor_cmd_rad_s;
     u.servo_cmd_rad = st.servo_cmd_rad;
     if m.cfg.fidelity == Fidelity::Thesis {

@@ -58,7 +58,9 @@ use rand_distr::{Distribution, StandardNormal};
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
+use crate::lanes::Kernel;
 use crate::math::Vec3;
+use crate::real::{avx2_available, Mask, Real, F4, LANES};
 
 /// One foot, m.
 pub const FT_M: f64 = 0.3048;
@@ -131,22 +133,22 @@ fn stationary_pair(rng: &mut Pcg64Mcg) -> [f64; 2] {
     [FRAC_1_SQRT_2 * n1, c * n1 + c * n2]
 }
 
-/// Exact step of the second-order filter over h = V dt / L (dimensionless, > 0), given
-/// e = e^{−h} and om = 1 − e^{−2h} (shared with the u filter when L_v = L_u).
-#[inline]
-fn step_pair(x: &mut [f64; 2], h: f64, e: f64, om: f64, rng: &mut Pcg64Mcg) {
+/// Exact step of the second-order filter `x` over h = V dt / L (dimensionless, > 0), given
+/// e = e^{−h}, om = 1 − e^{−2h} and the two standard normals `n` of the step; per lane.
+#[inline(always)]
+fn step_pair<R: Real>(x: &mut [R; 2], h: R, e: R, om: R, n: [R; 2]) {
+    let s = R::splat;
     let e2 = e * e;
-    let q11 = 0.5 * om;
-    let q12 = 0.25 * om - 0.5 * e2 * h;
-    let q22 = 0.25 * om - 0.5 * e2 * h * (1.0 + h);
+    let q11 = s(0.5) * om;
+    let q12 = s(0.25) * om - s(0.5) * e2 * h;
+    let q22 = s(0.25) * om - s(0.5) * e2 * h * (s(1.0) + h);
     let l11 = q11.sqrt();
-    let l21 = if l11 > 0.0 { q12 / l11 } else { 0.0 };
-    let l22 = (q22 - l21 * l21).max(0.0).sqrt();
-    let (n1, n2) = (normal(rng), normal(rng));
+    let l21 = R::select(l11.gt(s(0.0)), q12 / l11, s(0.0));
+    let l22 = (q22 - l21 * l21).max(s(0.0)).sqrt();
     let x1 = e * x[0];
     let x2 = e * (h * x[0] + x[1]);
-    x[0] = x1 + l11 * n1;
-    x[1] = x2 + l21 * n1 + l22 * n2;
+    x[0] = x1 + l11 * n[0];
+    x[1] = x2 + l21 * n[0] + l22 * n[1];
 }
 
 /// (e^{−h}, 1 − e^{−2h}), the latter accurate for small h. For h ≤ 1/4 (always, in practice:
@@ -166,42 +168,71 @@ fn decay(h: f64) -> (f64, f64) {
     }
 }
 
+/// [`decay`] per lane: the series (the common case) 4-wide when every lane is in its range, else
+/// lane by lane.
+#[inline(always)]
+fn decay_of<R: Real>(h: R) -> (R, R) {
+    let s = R::splat;
+    if (h.ge(s(0.0)) & h.le(s(EXPM1_SERIES_MAX))).all() {
+        let m = expm1_small(-h);
+        (s(1.0) + m, -m * (s(2.0) + m))
+    } else {
+        (h.map(|h| decay(h).0), h.map(|h| decay(h).1))
+    }
+}
+
 /// Largest |x| of [`expm1_small`].
 const EXPM1_SERIES_MAX: f64 = 1.0 / 64.0;
 
 /// e^x − 1 for |x| ≤ 1/64 by its Taylor series to x⁸ (the first omitted term is below 1e-17·|x|),
 /// x + x²·(1/2 + x/6 + …): the common case (h = V·Δt/L ≈ 1e-4 … 1e-2 for multicopter speeds and
 /// update rates), cheaper than libm's `expm1` and the same bits on every CPU.
-#[inline]
-fn expm1_small(x: f64) -> f64 {
+#[inline(always)]
+fn expm1_small<R: Real>(x: R) -> R {
     // 1/k! for k = 2..=8.
     const C: [f64; 7] = [1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0, 1.0 / 40320.0];
-    let mut p = C[6];
+    let mut p = R::splat(C[6]);
     for c in C[..6].iter().rev() {
-        p = c + x * p;
+        p = R::splat(*c) + x * p;
     }
     x + (x * x) * p
 }
 
 /// Output of the second-order filter for unit σ.
-#[inline]
-fn out_pair(x: &[f64; 2]) -> f64 {
-    SQRT_3 * x[0] + (1.0 - SQRT_3) * x[1]
+#[inline(always)]
+fn out_pair<R: Real>(x: &[R; 2]) -> R {
+    R::splat(SQRT_3) * x[0] + R::splat(1.0 - SQRT_3) * x[1]
+}
+
+/// The filter states of one Dryden component for one vehicle (`f64`) or a lane group (`F4`).
+#[derive(Clone, Copy, Debug)]
+pub struct FiltersOf<R> {
+    pub x_u: R,
+    pub x_v: [R; 2],
+    pub x_w: [R; 2],
 }
 
 impl DrydenWind {
     /// Scales and intensities at altitude `h_m` (m; clamped to [10, 1000] ft, NaN → 10 ft).
     pub fn scales(&self, h_m: f64) -> DrydenScales {
-        // max/min rather than clamp: f64::max maps NaN to the lower bound instead of propagating.
-        #[allow(clippy::manual_clamp)]
-        let h_ft = (h_m / FT_M).max(H_MIN_FT).min(H_MAX_FT);
-        let k = 0.177 + 0.000823 * h_ft;
-        // One pow per call (this runs every step): k^1.2 = k·√(k^0.4), to within 2 ulp.
-        let k_04 = k.powf(0.4);
-        let L_u_m = h_ft / (k * k_04.sqrt()) * FT_M;
+        let (L_u_m, L_w_m, sigma_u) = self.scales_of(h_m);
         let sigma_w = 0.1 * self.wind_speed_20ft_mps;
-        let sigma_u = sigma_w / k_04;
-        DrydenScales { L_u_m, L_v_m: L_u_m, L_w_m: h_ft * FT_M, sigma_u_mps: sigma_u, sigma_v_mps: sigma_u, sigma_w_mps: sigma_w }
+        DrydenScales { L_u_m, L_v_m: L_u_m, L_w_m, sigma_u_mps: sigma_u, sigma_v_mps: sigma_u, sigma_w_mps: sigma_w }
+    }
+
+    /// (L_u = L_v (m), L_w (m), σ_u = σ_v (m/s)) at altitude `h_m` (m), per lane; σ_w = 0.1·W₂₀
+    /// does not depend on it.
+    #[inline(always)]
+    fn scales_of<R: Real>(&self, h_m: R) -> (R, R, R) {
+        let s = R::splat;
+        // max/min rather than clamp: f64::max maps NaN to the lower bound instead of propagating.
+        let h_ft = (h_m / s(FT_M)).max(s(H_MIN_FT)).min(s(H_MAX_FT));
+        let k = s(0.177) + s(0.000823) * h_ft;
+        // One pow per call (this runs every update; libm per lane): k^1.2 = k·√(k^0.4), to within 2 ulp.
+        let k_04 = k.map(|k| k.powf(0.4));
+        let L_u_m = h_ft / (k * k_04.sqrt()) * s(FT_M);
+        let sigma_u = s(0.1 * self.wind_speed_20ft_mps) / k_04;
+        (L_u_m, h_ft * s(FT_M), sigma_u)
     }
 
     /// Filter states drawn from their stationary distribution.
@@ -237,29 +268,149 @@ impl DrydenWind {
     /// Turbulence air velocity for this step (world frame, m/s), then propagate the states by
     /// `dt_s`. `v_rel_W` = v_mean − v_W (m/s, world), whose norm is the airspeed V.
     pub fn advance(&self, s: &mut DrydenState, rng: &mut Pcg64Mcg, dt_s: f64, p_W: &Vec3, v_rel_W: &Vec3) -> Vec3 {
+        let normals = Self::propagates(dt_s).then(|| Self::draw_normals(rng));
+        let mut f = FiltersOf { x_u: s.x_u, x_v: s.x_v, x_w: s.x_w };
         let h_m = self.altitude_m.unwrap_or(p_W.z);
-        let sc = self.scales(h_m);
-        let u = sc.sigma_u_mps * s.x_u;
-        let v = sc.sigma_v_mps * out_pair(&s.x_v);
-        let w = sc.sigma_w_mps * out_pair(&s.x_w);
-        let out = self.e_u_W * u + self.e_v_W * v + Vec3::new(0.0, 0.0, w);
+        let [x, y, z] = self.update_of(&mut f, h_m, [v_rel_W.x, v_rel_W.y, v_rel_W.z], dt_s, normals);
+        (s.x_u, s.x_v, s.x_w) = (f.x_u, f.x_v, f.x_w);
+        Vec3::new(x, y, z)
+    }
 
-        if dt_s > 0.0 && dt_s.is_finite() {
-            let V = v_rel_W.norm().max(self.min_airspeed_mps); // NaN → min airspeed
-            let h_u = V * dt_s / sc.L_u_m;
-            let (phi, om_u) = decay(h_u);
+    /// Whether an update over `dt_s` propagates the states (and draws its five normals).
+    #[inline]
+    pub fn propagates(dt_s: f64) -> bool {
+        dt_s > 0.0 && dt_s.is_finite()
+    }
+
+    /// [`Self::advance`] per lane: the turbulence (world, m/s) from the filter states `f` at
+    /// altitude `h_m` (m; the component's fixed altitude is the caller's choice), then, when
+    /// `normals` (the update's standard normals u, v₁, v₂, w₁, w₂; `None` when not
+    /// [`Self::propagates`]) are given, `f` propagated over `dt_s` at the airspeed |`v_rel_W`|.
+    /// One code for one vehicle (`f64`) and for a lane group ([`crate::real::F4`]): the same
+    /// operations per lane, so the same bits.
+    #[inline(always)]
+    pub fn update_of<R: Real>(
+        &self,
+        f: &mut FiltersOf<R>,
+        h_m: R,
+        v_rel_W: [R; 3],
+        dt_s: f64,
+        normals: Option<[R; 5]>,
+    ) -> [R; 3] {
+        let s = R::splat;
+        let (L_u_m, L_w_m, sigma_u) = self.scales_of(h_m);
+        let u = sigma_u * f.x_u;
+        let v = sigma_u * out_pair(&f.x_v);
+        let w = s(0.1 * self.wind_speed_20ft_mps) * out_pair(&f.x_w);
+        // e_u·u + e_v·v + (0, 0, w), component by component as nalgebra adds the vectors.
+        let (e_u, e_v) = (&self.e_u_W, &self.e_v_W);
+        let out =
+            [(s(e_u.x) * u + s(e_v.x) * v) + s(0.0), (s(e_u.y) * u + s(e_v.y) * v) + s(0.0), (s(e_u.z) * u + s(e_v.z) * v) + w];
+
+        if let Some(n) = normals {
+            // |v_rel| as nalgebra's norm ((x² + y²) + z²); NaN → min airspeed.
+            let [a, b, c] = v_rel_W;
+            let V = ((a * a + b * b) + c * c).sqrt().max(s(self.min_airspeed_mps));
+            let h_u = V * s(dt_s) / L_u_m;
+            let (phi, om_u) = decay_of(h_u);
             let g = om_u.sqrt(); // √(1 − φ²)
-            s.x_u = phi * s.x_u + g * normal(rng);
+            f.x_u = phi * f.x_u + g * n[0];
             // L_v = L_u: the v filter has the same h, so it reuses e^{−h} and 1 − e^{−2h}.
-            let h_v = if sc.L_v_m == sc.L_u_m { h_u } else { V * dt_s / sc.L_v_m };
-            let (e_v, om_v) = if h_v == h_u { (phi, om_u) } else { decay(h_v) };
-            step_pair(&mut s.x_v, h_v, e_v, om_v, rng);
-            let h_w = V * dt_s / sc.L_w_m;
-            let (e_w, om_w) = decay(h_w);
-            step_pair(&mut s.x_w, h_w, e_w, om_w, rng);
+            step_pair(&mut f.x_v, h_u, phi, om_u, [n[1], n[2]]);
+            let h_w = V * s(dt_s) / L_w_m;
+            let (e_w, om_w) = decay_of(h_w);
+            step_pair(&mut f.x_w, h_w, e_w, om_w, [n[3], n[4]]);
         }
         out
     }
+
+    /// Draw the five standard normals of one update (u, v₁, v₂, w₁, w₂) from `rng`.
+    #[inline]
+    pub fn draw_normals(rng: &mut Pcg64Mcg) -> [f64; 5] {
+        std::array::from_fn(|_| normal(rng))
+    }
+
+    /// The update of the lanes of a group marked `due` (a state whose `steps_to_update` is 0),
+    /// as [`Self::advance_held`] does it for each: sample at its position `p_W` with the airspeed
+    /// |`v_rel_W`|, propagate over `interval_s` (= `every` physics steps), hold the sample for
+    /// `every` steps. 4-wide; lanes not due carry copies of a due lane and are discarded.
+    #[allow(clippy::too_many_arguments)] // the group's lanes, their motion and the update interval
+    pub fn update_group(
+        &self,
+        kernel: Kernel,
+        lanes: &mut [Option<(&mut DrydenState, &mut Pcg64Mcg)>; LANES],
+        due: [bool; LANES],
+        p_W: &[Vec3; LANES],
+        v_rel_W: &[Vec3; LANES],
+        interval_s: f64,
+        every: u64,
+    ) {
+        let Some(first) = (0..LANES).find(|&l| due[l] && lanes[l].is_some()) else {
+            return;
+        };
+        let propagates = Self::propagates(interval_s);
+        let mut normals = [[0.0; 5]; LANES];
+        let mut x = [FiltersOf { x_u: 0.0, x_v: [0.0; 2], x_w: [0.0; 2] }; LANES];
+        for l in 0..LANES {
+            if let (true, Some((s, rng))) = (due[l], &mut lanes[l]) {
+                if propagates {
+                    normals[l] = Self::draw_normals(rng);
+                }
+                x[l] = FiltersOf { x_u: s.x_u, x_v: s.x_v, x_w: s.x_w };
+            }
+        }
+        let src: [usize; LANES] = std::array::from_fn(|l| if due[l] && lanes[l].is_some() { l } else { first });
+        let lane = |g: &dyn Fn(usize) -> f64| F4(src.map(g));
+        let mut f = FiltersOf {
+            x_u: lane(&|l| x[l].x_u),
+            x_v: [lane(&|l| x[l].x_v[0]), lane(&|l| x[l].x_v[1])],
+            x_w: [lane(&|l| x[l].x_w[0]), lane(&|l| x[l].x_w[1])],
+        };
+        let h_m = match self.altitude_m {
+            Some(h) => F4::splat(h),
+            None => lane(&|l| p_W[l].z),
+        };
+        let v_rel = [lane(&|l| v_rel_W[l].x), lane(&|l| v_rel_W[l].y), lane(&|l| v_rel_W[l].z)];
+        let n = propagates.then(|| std::array::from_fn(|k| lane(&|l| normals[l][k])));
+        #[cfg(target_arch = "x86_64")]
+        let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            unsafe { update_avx2(self, &mut f, h_m, v_rel, interval_s, n) }
+        } else {
+            update_portable(self, &mut f, h_m, v_rel, interval_s, n)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let out = {
+            let _ = kernel;
+            update_portable(self, &mut f, h_m, v_rel, interval_s, n)
+        };
+        for l in 0..LANES {
+            if let (true, Some((s, _))) = (due[l], &mut lanes[l]) {
+                (s.x_u, s.x_v, s.x_w) =
+                    (f.x_u.lane(l), [f.x_v[0].lane(l), f.x_v[1].lane(l)], [f.x_w[0].lane(l), f.x_w[1].lane(l)]);
+                s.held_v_W = Vec3::new(out[0].lane(l), out[1].lane(l), out[2].lane(l));
+                s.steps_to_update = every.max(1) - 1;
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn update_avx2(
+    w: &DrydenWind,
+    f: &mut FiltersOf<F4>,
+    h_m: F4,
+    v_rel_W: [F4; 3],
+    dt_s: f64,
+    n: Option<[F4; 5]>,
+) -> [F4; 3] {
+    w.update_of(f, h_m, v_rel_W, dt_s, n)
+}
+
+#[inline(never)]
+fn update_portable(w: &DrydenWind, f: &mut FiltersOf<F4>, h_m: F4, v_rel_W: [F4; 3], dt_s: f64, n: Option<[F4; 5]>) -> [F4; 3] {
+    w.update_of(f, h_m, v_rel_W, dt_s, n)
 }
 
 #[cfg(test)]
@@ -295,6 +446,25 @@ mod tests {
             let (e0, om0) = ((-h).exp(), -(-2.0 * h).exp_m1());
             assert!((e - e0).abs() <= 2.0 * f64::EPSILON * e0, "h={h}: {e} vs {e0}");
             assert!((om - om0).abs() <= 4.0 * f64::EPSILON * om0, "h={h}: {om} vs {om0}");
+        }
+    }
+
+    #[test]
+    fn decay_per_lane_is_decay_of_each_lane() {
+        // The lane form takes the series only where every lane is in its range; a group with one
+        // lane out of it (or a NaN) goes lane by lane. Either way each lane is `decay` exactly.
+        let hs = [0.0, 1e-4, 1.0 / 64.0, 0.017, 0.2, 3.0, f64::NAN, -1e-3];
+        for a in hs {
+            for b in hs {
+                let h = F4([a, 1e-3, b, 2e-3]);
+                let (e, om) = decay_of(h);
+                for l in 0..LANES {
+                    let (e0, om0) = decay(h.0[l]);
+                    assert_eq!((e.0[l].to_bits(), om.0[l].to_bits()), (e0.to_bits(), om0.to_bits()), "h = {:?}", h.0);
+                }
+                let (e1, om1) = decay_of(a);
+                assert_eq!((e1.to_bits(), om1.to_bits()), (decay(a).0.to_bits(), decay(a).1.to_bits()));
+            }
         }
     }
 

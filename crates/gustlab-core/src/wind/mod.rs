@@ -30,14 +30,16 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{Fidelity, SimConfig, WindComponentConfig};
 use crate::error::ConfigError;
+use crate::lanes::Kernel;
 use crate::math::Vec3;
+use crate::real::LANES;
 use crate::rng::{vehicle_rng, Stream};
 
 use constant::ConstantWind;
 use dryden::{DrydenState, DrydenWind};
 use gust::GustWind;
-use thesis::{ThesisState, ThesisWind};
 pub use thesis::ThesisTerms;
+use thesis::{ThesisState, ThesisWind};
 
 /// What the wind does to one vehicle during one physics step (held constant over the step).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -221,7 +223,20 @@ impl WindModel {
     }
 
     fn advance_components(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
-        // Pass 1: non-turbulent components (their air velocity is the mean wind for Dryden).
+        self.mean_wind(state, t_s, total);
+        // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
+        let v_rel_W = total.v_wind_W - v_W;
+        for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
+            if let (Component::Dryden(m), ComponentState::Dryden(s)) = (c, s) {
+                total.v_wind_W += m.advance_held(s, &mut state.rng, dt_s, self.dryden_update_steps, p_W, &v_rel_W);
+            }
+        }
+    }
+
+    /// Pass 1: the non-turbulent components (their air velocity is the mean wind for Dryden),
+    /// added to `total`.
+    #[inline]
+    fn mean_wind(&self, state: &mut WindState, t_s: f64, total: &mut WindSample) {
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
             let sample = match (c, s) {
                 (Component::Thesis(m), ComponentState::Thesis(s)) => m.advance(s, &mut state.rng, t_s),
@@ -231,11 +246,58 @@ impl WindModel {
             };
             total.add(&sample);
         }
-        // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
-        let v_rel_W = total.v_wind_W - v_W;
-        for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
-            if let (Component::Dryden(m), ComponentState::Dryden(s)) = (c, s) {
-                total.v_wind_W += m.advance_held(s, &mut state.rng, dt_s, self.dryden_update_steps, p_W, &v_rel_W);
+    }
+
+    /// [`Self::advance_into`] for the vehicles of a lane group (`states[l]`, `None` for a lane
+    /// not stepped: its sample is left as it is; `p_W`, `v_W` as in `advance_into`) at the same
+    /// step [t_s, t_s + dt_s): the same samples and states, bit for bit (the arithmetic is the
+    /// same per lane and each vehicle draws from its own stream in the same order). The Dryden
+    /// updates of two or more vehicles at one step run 4-wide ([`DrydenWind::update_group`];
+    /// `kernel` picks AVX2 or portable), their normals still drawn vehicle by vehicle.
+    #[inline]
+    #[allow(clippy::too_many_arguments)] // as advance_into, per lane, plus the kernel
+    pub fn advance_group(
+        &self,
+        kernel: Kernel,
+        states: [Option<&mut WindState>; LANES],
+        t_s: f64,
+        dt_s: f64,
+        p_W: &[Vec3; LANES],
+        v_W: &[Vec3; LANES],
+        out: &mut [WindSample; LANES],
+    ) {
+        let mut states = states;
+        let mut v_rel_W = [Vec3::zeros(); LANES];
+        for l in 0..LANES {
+            if let Some(st) = states[l].as_deref_mut() {
+                out[l] = WindSample::default();
+                self.mean_wind(st, t_s, &mut out[l]);
+                v_rel_W[l] = out[l].v_wind_W - v_W[l];
+            }
+        }
+        let every = self.dryden_update_steps;
+        for (c, comp) in self.components.iter().enumerate() {
+            let Component::Dryden(model) = comp else { continue };
+            // This component's state and the stream of each vehicle (mismatched states add nothing).
+            let mut lanes: [Option<(&mut DrydenState, &mut Pcg64Mcg)>; LANES] = std::array::from_fn(|_| None);
+            for (lane, st) in lanes.iter_mut().zip(states.iter_mut()) {
+                if let Some(WindState { rng, components }) = st.as_deref_mut() {
+                    if let Some(ComponentState::Dryden(s)) = components.get_mut(c) {
+                        *lane = Some((s, rng));
+                    }
+                }
+            }
+            let due: [bool; LANES] = std::array::from_fn(|l| lanes[l].as_ref().is_some_and(|(s, _)| s.steps_to_update == 0));
+            let vector = due.iter().filter(|d| **d).count() >= 2;
+            if vector {
+                model.update_group(kernel, &mut lanes, due, p_W, &v_rel_W, dt_s * every as f64, every);
+            }
+            for l in 0..LANES {
+                if let Some((s, rng)) = &mut lanes[l] {
+                    let held =
+                        if vector && due[l] { s.held_v_W } else { model.advance_held(s, rng, dt_s, every, &p_W[l], &v_rel_W[l]) };
+                    out[l].v_wind_W += held;
+                }
             }
         }
     }
