@@ -189,6 +189,26 @@ impl<const R: usize> BodyLanes<R> {
 }
 
 impl<const R: usize> InputLanes<R> {
+    /// Lane group of what the vehicles `st` hold over this step (their R rotors): the rotor
+    /// commands in force, the rotor health (as [`vehicle::held_inputs`]) and the wind samples
+    /// `wind`, built in registers straight from the states.
+    #[inline(always)]
+    pub fn held(m: &VehicleModel, st: [&VehicleState; LANES], wind: [&WindSample; LANES]) -> Self {
+        let rotor_health = if m.cfg.failures.is_empty() {
+            [F4::splat(1.0); R]
+        } else {
+            let h = st.map(|s| vehicle::rotor_health(m, s.step_index as f64 * m.dt_s()));
+            std::array::from_fn(|k| F4(h.map(|h| h[k])))
+        };
+        Self {
+            rotor_cmd_rad_s: std::array::from_fn(|k| F4(st.map(|s| s.rotor_cmd_rad_s[k]))),
+            rotor_health,
+            v_wind_W: std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
+            force_W: std::array::from_fn(|i| F4(wind.map(|w| w.force_W[i]))),
+            torque_W: std::array::from_fn(|i| F4(wind.map(|w| w.torque_W[i]))),
+        }
+    }
+
     /// Lane group of the inputs `u` (their R rotors) and wind samples `wind` (the lane path keeps
     /// them apart from `u`), built in registers.
     #[inline(always)]
@@ -372,13 +392,9 @@ fn normalise_quaternion<const R: usize>(next: &mut BodyLanes<R>) {
     // 4-vector dot product).
     let [w, qx, qy, qz] = next.q_WB;
     let norm = (s(0.0) + ((qx * qx + qz * qz) + (qy * qy + w * w))).sqrt();
-    for l in 0..LANES {
-        let nl = norm.0[l];
-        if nl > 0.0 && nl.is_finite() {
-            for c in next.q_WB.iter_mut() {
-                c.0[l] /= nl;
-            }
-        }
+    let ok = norm.gt(s(0.0)) & norm.is_finite();
+    for c in next.q_WB.iter_mut() {
+        *c = F4::select(ok, *c / norm, *c);
     }
 }
 
@@ -457,7 +473,6 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], 
 fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
     let dt = m.dt_s();
     // Scratch reused over the steps (built once, not per step).
-    let mut inputs = [StepInputs::default(); LANES];
     let mut winds = [WindSample::default(); LANES];
     let lane_control = crate::lane_control::supported(m);
     for _ in 0..steps {
@@ -481,19 +496,19 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         let Some(first) = active.iter().position(|a| *a) else {
             continue;
         };
-        hold_group_inputs(kernel, m, group, active, first, &mut inputs, &mut winds);
+        group_wind(kernel, m, group, active, first, &mut winds);
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
             // same operations (bit-identical, tested) at a quarter of the work.
             let st = &mut group[first];
-            inputs[first].wind = winds[first];
-            let next = crate::integrate::integrate(m, &st.body, &inputs[first], dt);
-            vehicle::finish_step(m, st, &inputs[first], next);
+            let u = vehicle::held_inputs(m, st, &winds[first]);
+            let next = crate::integrate::integrate(m, &st.body, &u, dt);
+            vehicle::finish_step(m, st, &u, next);
             continue;
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if active[l] { l } else { first });
         let xl = BodyLanes::<R>::gather(src.map(|i| &group[i].body));
-        let ul = InputLanes::<R>::gather(src.map(|i| &inputs[i]), src.map(|i| &winds[i]));
+        let ul = InputLanes::<R>::held(m, src.map(|i| &group[i]), src.map(|i| &winds[i]));
         let next = integrate(kernel, m, &xl, &ul, dt);
         let (in_air, power_w) = in_air_and_power(m, &next, &ul);
         for (l, st) in group.iter_mut().enumerate() {
@@ -504,52 +519,51 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
                     vehicle::commit_step_in_place(st, power_w.lane(l) * dt);
                 } else {
                     let x = next.get(l, &st.body);
-                    vehicle::finish_step(m, st, &inputs[l], x);
+                    let u = vehicle::held_inputs(m, st, &winds[l]);
+                    vehicle::finish_step(m, st, &u, x);
                 }
             }
         }
     }
 }
 
-/// The inputs held over this step by the `active` vehicles of a group (`first` the first of
-/// them): the wind of all of them at once ([`crate::wind::WindModel::advance_group`]: the same
-/// samples as per vehicle) into `winds`, the commands in force into `inputs`. Vehicles at
-/// different steps (only possible if a caller set their states apart) take the wind one by one.
+/// The wind samples of the `active` vehicles of a group (`first` the first of them) for this
+/// step, into `winds` (and each vehicle's `wind_v_W`): all at once
+/// ([`crate::wind::WindModel::advance_group`], the same samples as per vehicle). Vehicles at
+/// different steps (only possible if a caller set their states apart) take it one by one.
 #[inline]
-fn hold_group_inputs(
+fn group_wind(
     kernel: Kernel,
     m: &VehicleModel,
     group: &mut [VehicleState],
     active: [bool; LANES],
     first: usize,
-    inputs: &mut [StepInputs; LANES],
     winds: &mut [WindSample; LANES],
 ) {
+    let dt = m.dt_s();
     let step = group[first].step_index;
-    if !group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
-        for (l, st) in group.iter_mut().enumerate() {
-            if active[l] {
-                vehicle::hold_inputs(m, st, &mut inputs[l]);
-                winds[l] = inputs[l].wind;
+    if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
+        let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() { l } else { first });
+        let p_W = src.map(|i| group[i].body.p_W);
+        let v_W = src.map(|i| group[i].body.v_W);
+        let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
+        for ((s, st), a) in states.iter_mut().zip(group.iter_mut()).zip(active) {
+            if a {
+                *s = Some(&mut st.wind);
             }
         }
-        return;
-    }
-    let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() { l } else { first });
-    let p_W = src.map(|i| group[i].body.p_W);
-    let v_W = src.map(|i| group[i].body.v_W);
-    let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
-    for ((s, st), a) in states.iter_mut().zip(group.iter_mut()).zip(active) {
-        if a {
-            *s = Some(&mut st.wind);
+        m.wind.advance_group(kernel, states, step as f64 * dt, dt, &p_W, &v_W, winds);
+    } else {
+        for ((st, w), a) in group.iter_mut().zip(winds.iter_mut()).zip(active) {
+            if a {
+                let t = st.step_index as f64 * dt;
+                m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, w);
+            }
         }
     }
-    let dt = m.dt_s();
-    m.wind.advance_group(kernel, states, step as f64 * dt, dt, &p_W, &v_W, winds);
-    for (l, st) in group.iter_mut().enumerate() {
-        if active[l] {
-            st.wind_v_W = winds[l].v_wind_W;
-            vehicle::hold_commands(m, st, &mut inputs[l]);
+    for ((st, w), a) in group.iter_mut().zip(winds.iter()).zip(active) {
+        if a {
+            st.wind_v_W = w.v_wind_W;
         }
     }
 }

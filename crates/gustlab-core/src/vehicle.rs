@@ -152,8 +152,9 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
     }
 }
 
+/// Remaining thrust fraction of each rotor at time `t_s` (s): the configured motor failures.
 #[inline]
-fn rotor_health(m: &VehicleModel, t_s: f64) -> [f64; MAX_ROTORS] {
+pub fn rotor_health(m: &VehicleModel, t_s: f64) -> [f64; MAX_ROTORS] {
     let mut h = [1.0; MAX_ROTORS];
     for f in &m.cfg.failures {
         if t_s >= f.time_s {
@@ -220,7 +221,7 @@ pub fn begin_step_control(m: &VehicleModel, st: &mut VehicleState) -> bool {
 
 /// Motor failures and wind, and the commands in force: the inputs held over this step.
 #[inline]
-pub fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
+fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
     let dt = m.dt_s();
     let t = st.step_index as f64 * dt;
     m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, &mut u.wind);
@@ -228,10 +229,19 @@ pub fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) 
     hold_commands(m, st, u);
 }
 
+/// The inputs [`hold_inputs`] holds, with the wind sample `wind` already taken (the lane path
+/// samples a group's wind at once).
+#[inline]
+pub fn held_inputs(m: &VehicleModel, st: &VehicleState, wind: &crate::wind::WindSample) -> StepInputs {
+    let mut u = StepInputs { wind: *wind, ..StepInputs::default() };
+    hold_commands(m, st, &mut u);
+    u
+}
+
 /// [`hold_inputs`] without the wind (`u.wind` is left as it is): motor failures and the
 /// commands in force.
 #[inline]
-pub fn hold_commands(m: &VehicleModel, st: &VehicleState, u: &mut StepInputs) {
+fn hold_commands(m: &VehicleModel, st: &VehicleState, u: &mut StepInputs) {
     u.rotor_health = rotor_health(m, st.step_index as f64 * m.dt_s());
     u.rotor_cmd_rad_s = st.rotor_cmd_rad_s;
     u.servo_cmd_rad = st.servo_cmd_rad;
