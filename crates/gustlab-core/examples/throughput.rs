@@ -1,7 +1,7 @@
 //! Quick throughput figures of the engine on the benchmark scenario (see
 //! `benches/scenario/mod.rs`): physics steps/s of one vehicle, vehicle-steps/s of batches.
 //!
-//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both]]`
+//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both] [--open-loop-2ms]]`
 //!
 //! Each figure is the best of a few repetitions (wall clock) after a warm-up; the batch figures
 //! use every core (rayon, `threads = 0`) unless `GUSTLAB_THREADS` is set.
@@ -73,7 +73,13 @@ fn digest(cfg: &SimConfig, n: usize, steps: u64) -> u64 {
         b.step(steps / 10);
         for s in b.states() {
             let x = &s.body;
-            x.p_W.iter().chain(x.v_W.iter()).chain(x.q_WB.coords.iter()).chain(x.w_B.iter()).chain(x.rotor_w.iter()).for_each(|v| eat(*v));
+            x.p_W
+                .iter()
+                .chain(x.v_W.iter())
+                .chain(x.q_WB.coords.iter())
+                .chain(x.w_B.iter())
+                .chain(x.rotor_w.iter())
+                .for_each(|v| eat(*v));
             eat(x.servo_rad);
             eat(s.energy_j);
             s.wind_v_W.iter().for_each(|v| eat(*v));
@@ -131,7 +137,16 @@ fn main() {
             Some("thesis") => Wind::Thesis,
             _ => Wind::Both,
         };
-        let cfg = scenario::config_with(Integrator::Rk4, wind, ControllerKind::Pid);
+        let mut cfg = scenario::config_with(Integrator::Rk4, wind, ControllerKind::Pid);
+        if args.iter().any(|a| a == "--open-loop-2ms") {
+            // The peer comparison's cheapest case: semi-implicit at 2 ms, rotors held (open loop),
+            // rotor drag on, no ground (as benchmarks/peers' crazyflie hover).
+            cfg.simulation.integrator = Integrator::SemiImplicit;
+            cfg.simulation.dt_s = 0.002;
+            cfg.control.controller = ControllerKind::OpenLoop;
+            cfg.rotor.drag_coefficient = 1e-6;
+            cfg.ground.enabled = false;
+        }
         let (r, cpu) = rate(&cfg, n, steps, threads, 3);
         println!("N = {n:>6}  {r:>14.0} vehicle-steps/s  cpu {cpu:>6.0} ns/vehicle-step");
         return;

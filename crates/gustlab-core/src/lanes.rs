@@ -421,7 +421,8 @@ fn step_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLa
 /// One integrator step (the model's: RK4 or semi-implicit) of a lane group of R-rotor vehicles
 /// (R = the model's rotor count) with `kernel` (a lane kernel; `Scalar` is treated as portable).
 /// `LanesAvx2` is checked against the CPU here, so it is never unsound.
-pub fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+#[inline]
+fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
     debug_assert_eq!(m.rotors.n, R);
     #[cfg(target_arch = "x86_64")]
     {
@@ -434,15 +435,17 @@ pub fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes
     step_portable(m, x, u, h)
 }
 
-/// Per lane: whether the step needs nothing of [`vehicle::finish_step`] but the commit (finite,
-/// within the envelope, clear of the ground), and the shaft power, W (as `vehicle::power_w`).
+/// Per lane: whether the step needs nothing of [`vehicle::finish_step`] but the commit (every
+/// component of `x` finite, within the envelope, clear of the ground), and the shaft power, W
+/// (as `vehicle::power_w`).
 #[inline]
 fn in_air_and_power<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
-    let mut finite = x.servo_rad.is_finite();
+    // c − c is 0 for finite c and NaN for ±∞ or NaN; a sum of them is finite iff all c are.
+    let mut any_not_finite = x.servo_rad - x.servo_rad;
     for c in x.p_W.iter().chain(&x.v_W).chain(&x.q_WB).chain(&x.w_B).chain(&x.rotor_w) {
-        finite = finite & c.is_finite();
+        any_not_finite = any_not_finite + (*c - *c);
     }
-    let mut ok = finite & vehicle::within_envelope(&x.p_W, &x.v_W, &x.w_B);
+    let mut ok = any_not_finite.is_finite() & vehicle::within_envelope(&x.p_W, &x.v_W, &x.w_B);
     if m.cfg.ground.enabled {
         ok = ok & x.p_W[2].gt(F4::splat(0.0));
     }
@@ -472,7 +475,7 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], 
 #[inline]
 fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
     let dt = m.dt_s();
-    // Scratch reused over the steps (built once, not per step).
+    // Scratch reused over the steps (built once, not per step; stays zero without wind).
     let mut winds = [WindSample::default(); LANES];
     let lane_control = crate::lane_control::supported(m);
     for _ in 0..steps {
@@ -496,7 +499,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         let Some(first) = active.iter().position(|a| *a) else {
             continue;
         };
-        group_wind(kernel, m, group, active, first, &mut winds);
+        group_wind(kernel, m, group, &active, first, &mut winds);
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
             // same operations (bit-identical, tested) at a quarter of the work.
@@ -536,33 +539,42 @@ fn group_wind(
     kernel: Kernel,
     m: &VehicleModel,
     group: &mut [VehicleState],
-    active: [bool; LANES],
+    active: &[bool; LANES],
     first: usize,
     winds: &mut [WindSample; LANES],
 ) {
     let dt = m.dt_s();
     let step = group[first].step_index;
+    if m.wind.is_calm() {
+        // Zero samples (`winds` starts so and is never written then), as advance_into gives.
+        for (st, a) in group.iter_mut().zip(active) {
+            if *a {
+                st.wind_v_W = crate::math::Vec3::zeros();
+            }
+        }
+        return;
+    }
     if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
         let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() { l } else { first });
         let p_W = src.map(|i| group[i].body.p_W);
         let v_W = src.map(|i| group[i].body.v_W);
         let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
         for ((s, st), a) in states.iter_mut().zip(group.iter_mut()).zip(active) {
-            if a {
+            if *a {
                 *s = Some(&mut st.wind);
             }
         }
         m.wind.advance_group(kernel, states, step as f64 * dt, dt, &p_W, &v_W, winds);
     } else {
         for ((st, w), a) in group.iter_mut().zip(winds.iter_mut()).zip(active) {
-            if a {
+            if *a {
                 let t = st.step_index as f64 * dt;
                 m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, w);
             }
         }
     }
     for ((st, w), a) in group.iter_mut().zip(winds.iter()).zip(active) {
-        if a {
+        if *a {
             st.wind_v_W = w.v_wind_W;
         }
     }

@@ -183,6 +183,12 @@ impl WindModel {
         self
     }
 
+    /// Whether there is no wind component (every sample is zero).
+    #[inline]
+    pub fn is_calm(&self) -> bool {
+        self.components.is_empty()
+    }
+
     /// Physics steps per Dryden update.
     pub fn dryden_update_steps(&self) -> u64 {
         self.dryden_update_steps
