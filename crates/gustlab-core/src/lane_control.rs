@@ -13,10 +13,9 @@
 //! path has no servo actuator).
 
 use crate::airframe::MAX_ROTORS;
-use crate::allocation::Mixer;
-use crate::config::{ControlConfig, ControllerKind, Fidelity};
-use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf, PidConstants};
-use crate::control::{Command, ControlPlant};
+use crate::config::{ControllerKind, Fidelity};
+use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
+use crate::control::Command;
 use crate::lanes::Kernel;
 use crate::math::Vec3;
 use crate::model::VehicleModel;
@@ -33,52 +32,41 @@ pub fn supported(m: &VehicleModel) -> bool {
 struct Output {
     thrust_n: F4,
     torque_B: [F4; 3],
-    /// Where the mixer's first stage is unsaturated (`rotor_thrust_n` valid).
+    /// Where the mixer's first stage is unsaturated (`rotor_cmd_rad_s` valid).
     fits: M4,
-    rotor_thrust_n: [F4; MAX_ROTORS],
+    /// The rotor speed commands of those thrusts, rad/s (as [`vehicle::set_rotor_thrusts`]).
+    rotor_cmd_rad_s: [F4; MAX_ROTORS],
 }
 
 #[inline(always)]
-fn period(
-    k: &PidConstants,
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    mixer: &Mixer,
-    mem: &mut CascadedMem<F4>,
-    x: &InputsOf<F4>,
-) -> Output {
-    let (thrust_n, torque_B) = control_of(k, cfg, plant, mem, x);
-    let (fits, rotor_thrust_n, _) = mixer.allocate_unsaturated(thrust_n, torque_B).unwrap_or((
+fn period(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
+    let (thrust_n, torque_B) = control_of(&m.pid_constants, &m.cfg.control, &m.plant, mem, x);
+    let (fits, rotor_thrust_n, _) = m.mixer.allocate_unsaturated(thrust_n, torque_B).unwrap_or((
         M4::splat(false),
         [F4::splat(0.0); MAX_ROTORS],
         F4::splat(0.0),
     ));
-    Output { thrust_n, torque_B, fits, rotor_thrust_n }
+    // vehicle::set_rotor_thrusts lane-wise: f64::clamp(lo, hi) as selects (NaN stays NaN).
+    let s = F4::splat;
+    let rc = &m.cfg.rotor;
+    let (lo, hi) = (s(rc.speed_min_rad_s), s(rc.speed_max_rad_s));
+    let mut rotor_cmd_rad_s = [s(0.0); MAX_ROTORS];
+    for (c, t) in rotor_cmd_rad_s.iter_mut().zip(&rotor_thrust_n).take(m.airframe.n) {
+        let w = (*t * s(m.inv_thrust_coefficient)).max(s(0.0)).sqrt();
+        *c = F4::select(w.lt(lo), lo, F4::select(w.gt(hi), hi, w));
+    }
+    Output { thrust_n, torque_B, fits, rotor_cmd_rad_s }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn period_avx2(
-    k: &PidConstants,
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    mixer: &Mixer,
-    mem: &mut CascadedMem<F4>,
-    x: &InputsOf<F4>,
-) -> Output {
-    period(k, cfg, plant, mixer, mem, x)
+unsafe fn period_avx2(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
+    period(m, mem, x)
 }
 
 #[inline(never)]
-fn period_portable(
-    k: &PidConstants,
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    mixer: &Mixer,
-    mem: &mut CascadedMem<F4>,
-    x: &InputsOf<F4>,
-) -> Output {
-    period(k, cfg, plant, mixer, mem, x)
+fn period_portable(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
+    period(m, mem, x)
 }
 
 /// Run the controller and the mixer for the vehicles of `group` marked `due` (each
@@ -109,18 +97,17 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
         ],
     };
     let mut mem = CascadedMem::gather(st.map(|s| &s.controller.pid));
-    let (cfg, plant, mixer) = (&m.cfg.control, &m.plant, &m.mixer);
     #[cfg(target_arch = "x86_64")]
     let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
         // SAFETY: the CPU supports AVX2 (checked just above).
-        unsafe { period_avx2(&m.pid_constants, cfg, plant, mixer, &mut mem, &x) }
+        unsafe { period_avx2(m, &mut mem, &x) }
     } else {
-        period_portable(&m.pid_constants, cfg, plant, mixer, &mut mem, &x)
+        period_portable(m, &mut mem, &x)
     };
     #[cfg(not(target_arch = "x86_64"))]
     let out = {
         let _ = kernel;
-        period_portable(&m.pid_constants, cfg, plant, mixer, &mut mem, &x)
+        period_portable(m, &mut mem, &x)
     };
 
     for (l, st) in group.iter_mut().enumerate() {
@@ -129,7 +116,10 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
         }
         st.controller.pid = mem.lane(l);
         if out.fits.lane(l) {
-            vehicle::set_rotor_thrusts(m, st, &out.rotor_thrust_n.map(|t| t.lane(l)), 0.0);
+            for (c, w) in st.rotor_cmd_rad_s.iter_mut().zip(&out.rotor_cmd_rad_s).take(m.airframe.n) {
+                *c = w.lane(l);
+            }
+            st.servo_cmd_rad = 0.0;
         } else {
             let [tx, ty, tz] = out.torque_B.map(|t| t.lane(l));
             vehicle::apply_command(m, st, Command::Wrench { thrust_n: out.thrust_n.lane(l), torque_B: Vec3::new(tx, ty, tz) });

@@ -333,7 +333,8 @@ impl DrydenWind {
     /// The update of the lanes of a group marked `due` (a state whose `steps_to_update` is 0),
     /// as [`Self::advance_held`] does it for each: sample at its position `p_W` with the airspeed
     /// |`v_rel_W`|, propagate over `interval_s` (= `every` physics steps), hold the sample for
-    /// `every` steps. 4-wide; lanes not due carry copies of a due lane and are discarded.
+    /// `every` steps; returns the samples (lanes not due: copies of a due lane). 4-wide; lanes
+    /// not due carry copies of a due lane and are discarded.
     #[allow(clippy::too_many_arguments)] // the group's lanes, their motion and the update interval
     pub fn update_group(
         &self,
@@ -344,9 +345,9 @@ impl DrydenWind {
         v_rel_W: &[Vec3; LANES],
         interval_s: f64,
         every: u64,
-    ) {
+    ) -> [F4; 3] {
         let Some(first) = (0..LANES).find(|&l| due[l] && lanes[l].is_some()) else {
-            return;
+            return [F4::splat(0.0); 3];
         };
         let propagates = Self::propagates(interval_s);
         let mut normals = [[0.0; 5]; LANES];
@@ -392,6 +393,7 @@ impl DrydenWind {
                 s.steps_to_update = every.max(1) - 1;
             }
         }
+        out
     }
 }
 

@@ -32,7 +32,7 @@ use crate::config::{Fidelity, SimConfig, WindComponentConfig};
 use crate::error::ConfigError;
 use crate::lanes::Kernel;
 use crate::math::Vec3;
-use crate::real::LANES;
+use crate::real::{Real, LANES};
 use crate::rng::{vehicle_rng, Stream};
 
 use constant::ConstantWind;
@@ -273,12 +273,14 @@ impl WindModel {
         out: &mut [WindSample; LANES],
     ) {
         let mut states = states;
+        // The samples are built here and written to `out` once (reading back fields just
+        // stored one by one as vectors stalls store forwarding).
+        let mut total = [WindSample::default(); LANES];
         let mut v_rel_W = [Vec3::zeros(); LANES];
         for l in 0..LANES {
             if let Some(st) = states[l].as_deref_mut() {
-                out[l] = WindSample::default();
-                self.mean_wind(st, t_s, &mut out[l]);
-                v_rel_W[l] = out[l].v_wind_W - v_W[l];
+                self.mean_wind(st, t_s, &mut total[l]);
+                v_rel_W[l] = total[l].v_wind_W - v_W[l];
             }
         }
         let every = self.dryden_update_steps;
@@ -294,16 +296,22 @@ impl WindModel {
                 }
             }
             let due: [bool; LANES] = std::array::from_fn(|l| lanes[l].as_ref().is_some_and(|(s, _)| s.steps_to_update == 0));
-            let vector = due.iter().filter(|d| **d).count() >= 2;
-            if vector {
-                model.update_group(kernel, &mut lanes, due, p_W, &v_rel_W, dt_s * every as f64, every);
-            }
+            let updated = (due.iter().filter(|d| **d).count() >= 2)
+                .then(|| model.update_group(kernel, &mut lanes, due, p_W, &v_rel_W, dt_s * every as f64, every));
             for l in 0..LANES {
                 if let Some((s, rng)) = &mut lanes[l] {
-                    let held =
-                        if vector && due[l] { s.held_v_W } else { model.advance_held(s, rng, dt_s, every, &p_W[l], &v_rel_W[l]) };
-                    out[l].v_wind_W += held;
+                    let held = match updated {
+                        // What update_group stored as the lane's held sample.
+                        Some(v) if due[l] => Vec3::new(v[0].lane(l), v[1].lane(l), v[2].lane(l)),
+                        _ => model.advance_held(s, rng, dt_s, every, &p_W[l], &v_rel_W[l]),
+                    };
+                    total[l].v_wind_W += held;
                 }
+            }
+        }
+        for l in 0..LANES {
+            if states[l].is_some() {
+                out[l] = total[l];
             }
         }
     }
