@@ -555,16 +555,19 @@ fn group_wind(
         return;
     }
     if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
-        let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() { l } else { first });
-        let p_W = src.map(|i| group[i].body.p_W);
-        let v_W = src.map(|i| group[i].body.v_W);
+        // The wind states and (read only) the motion of the vehicles, borrowed apart; lanes not
+        // active point at the first vehicle's motion.
         let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
-        for ((s, st), a) in states.iter_mut().zip(group.iter_mut()).zip(active) {
-            if *a {
-                *s = Some(&mut st.wind);
+        let mut bodies: [Option<&BodyState>; LANES] = [None; LANES];
+        for (l, st) in group.iter_mut().enumerate() {
+            let VehicleState { wind, body, .. } = st;
+            bodies[l] = Some(body);
+            if active[l] {
+                states[l] = Some(wind);
             }
         }
-        m.wind.advance_group(kernel, states, step as f64 * dt, dt, &p_W, &v_W, winds);
+        let body = bodies.map(|b| b.or(bodies[first]).expect("the first vehicle is in the group"));
+        m.wind.advance_group(kernel, states, step as f64 * dt, dt, body.map(|b| &b.p_W), body.map(|b| &b.v_W), winds);
     } else {
         for ((st, w), a) in group.iter_mut().zip(winds.iter_mut()).zip(active) {
             if *a {

@@ -70,7 +70,7 @@ fn compare(m: &WindModel, kernel: Kernel, dt_s: f64, steps: u64) {
                 *s = Some(st);
             }
         }
-        m.advance_group(kernel, states, t, dt_s, &p_W, &v_W, &mut out);
+        m.advance_group(kernel, states, t, dt_s, p_W.each_ref(), v_W.each_ref(), &mut out);
         for l in 0..LANES {
             if stepped[l] {
                 let want = m.advance(&mut single[l], t, dt_s, &p_W[l], &v_W[l]);

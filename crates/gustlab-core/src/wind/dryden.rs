@@ -341,7 +341,7 @@ impl DrydenWind {
         kernel: Kernel,
         lanes: &mut [Option<(&mut DrydenState, &mut Pcg64Mcg)>; LANES],
         due: [bool; LANES],
-        p_W: &[Vec3; LANES],
+        p_W: &[&Vec3; LANES],
         v_rel_W: &[Vec3; LANES],
         interval_s: f64,
         every: u64,

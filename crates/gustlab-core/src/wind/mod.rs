@@ -268,8 +268,8 @@ impl WindModel {
         states: [Option<&mut WindState>; LANES],
         t_s: f64,
         dt_s: f64,
-        p_W: &[Vec3; LANES],
-        v_W: &[Vec3; LANES],
+        p_W: [&Vec3; LANES],
+        v_W: [&Vec3; LANES],
         out: &mut [WindSample; LANES],
     ) {
         let mut states = states;
@@ -297,13 +297,13 @@ impl WindModel {
             }
             let due: [bool; LANES] = std::array::from_fn(|l| lanes[l].as_ref().is_some_and(|(s, _)| s.steps_to_update == 0));
             let updated = (due.iter().filter(|d| **d).count() >= 2)
-                .then(|| model.update_group(kernel, &mut lanes, due, p_W, &v_rel_W, dt_s * every as f64, every));
+                .then(|| model.update_group(kernel, &mut lanes, due, &p_W, &v_rel_W, dt_s * every as f64, every));
             for l in 0..LANES {
                 if let Some((s, rng)) = &mut lanes[l] {
                     let held = match updated {
                         // What update_group stored as the lane's held sample.
                         Some(v) if due[l] => Vec3::new(v[0].lane(l), v[1].lane(l), v[2].lane(l)),
-                        _ => model.advance_held(s, rng, dt_s, every, &p_W[l], &v_rel_W[l]),
+                        _ => model.advance_held(s, rng, dt_s, every, p_W[l], &v_rel_W[l]),
                     };
                     total[l].v_wind_W += held;
                 }
@@ -311,7 +311,10 @@ impl WindModel {
         }
         for l in 0..LANES {
             if states[l].is_some() {
-                out[l] = total[l];
+                // Field by field, as they were stored (a whole-struct copy reads across them).
+                out[l].v_wind_W = total[l].v_wind_W;
+                out[l].force_W = total[l].force_W;
+                out[l].torque_W = total[l].torque_W;
             }
         }
     }
