@@ -229,7 +229,7 @@ impl WindModel {
     }
 
     fn advance_components(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
-        self.mean_wind(state, t_s, total);
+        *total = self.mean_wind(state, t_s);
         // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
         let v_rel_W = total.v_wind_W - v_W;
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
@@ -240,9 +240,11 @@ impl WindModel {
     }
 
     /// Pass 1: the non-turbulent components (their air velocity is the mean wind for Dryden),
-    /// added to `total`.
+    /// summed from zero (returned, not added in memory: a sum read back from fields just stored
+    /// stalls).
     #[inline]
-    fn mean_wind(&self, state: &mut WindState, t_s: f64, total: &mut WindSample) {
+    fn mean_wind(&self, state: &mut WindState, t_s: f64) -> WindSample {
+        let mut total = WindSample::default();
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
             let sample = match (c, s) {
                 (Component::Thesis(m), ComponentState::Thesis(s)) => m.advance(s, &mut state.rng, t_s),
@@ -252,6 +254,7 @@ impl WindModel {
             };
             total.add(&sample);
         }
+        total
     }
 
     /// [`Self::advance_into`] for the vehicles of a lane group (`states[l]`, `None` for a lane
@@ -279,7 +282,7 @@ impl WindModel {
         let mut v_rel_W = [Vec3::zeros(); LANES];
         for l in 0..LANES {
             if let Some(st) = states[l].as_deref_mut() {
-                self.mean_wind(st, t_s, &mut total[l]);
+                total[l] = self.mean_wind(st, t_s);
                 v_rel_W[l] = total[l].v_wind_W - v_W[l];
             }
         }
