@@ -216,7 +216,7 @@ impl Mixer {
         }
         let mut thrust = [zero; MAX_ROTORS];
         for j in 0..n {
-            thrust[j] = (u[j] + s_y * u_y[j]).zip_map(zero, |x, _| x.clamp(self.thrust_min_n, self.thrust_max_n));
+            thrust[j] = (u[j] + s_y * u_y[j]).clamp_like_f64(self.thrust_min_n, self.thrust_max_n);
         }
         Some((fits, thrust, s_y))
     }

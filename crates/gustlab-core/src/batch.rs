@@ -98,12 +98,10 @@ impl Batch {
         let states = &mut self.states;
         let kernel = self.kernel;
         self.pool.install(|| match kernel {
-            Kernel::Scalar => states.par_iter_mut().with_min_len(8).for_each(|st| {
-                for _ in 0..steps {
-                    vehicle::step(m, st);
-                }
-            }),
-            _ => states.par_chunks_mut(LANES).with_min_len(8 / LANES).for_each(|group| lanes::step_group(kernel, m, group, steps)),
+            Kernel::Scalar => states.par_iter_mut().with_min_len(8).for_each(|st| vehicle::step_n(m, st, steps)),
+            _ => {
+                states.par_chunks_mut(LANES).with_min_len(8 / LANES).for_each(|group| lanes::step_group(kernel, m, group, steps))
+            }
         });
     }
 
@@ -119,21 +117,16 @@ impl Batch {
         let states = &mut self.states;
         let kernel = self.kernel;
         self.pool.install(|| match kernel {
-            Kernel::Scalar => {
-                states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
-                    for s in 0..samples {
-                        for _ in 0..steps_per_sample {
-                            vehicle::step(m, st);
-                        }
-                        telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
+            Kernel::Scalar => states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
+                for s in 0..samples {
+                    for _ in 0..steps_per_sample {
+                        vehicle::step(m, st);
                     }
-                })
-            }
-            _ => states
-                .par_chunks_mut(LANES)
-                .zip(buf.par_chunks_mut(LANES * samples * w))
-                .with_min_len(8 / LANES)
-                .for_each(|(group, out)| {
+                    telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
+                }
+            }),
+            _ => states.par_chunks_mut(LANES).zip(buf.par_chunks_mut(LANES * samples * w)).with_min_len(8 / LANES).for_each(
+                |(group, out)| {
                     for s in 0..samples {
                         lanes::step_group(kernel, m, group, steps_per_sample);
                         for (j, st) in group.iter().enumerate() {
@@ -141,7 +134,8 @@ impl Batch {
                             telemetry::write_sample(m, st, layout, &mut out[o..o + w]);
                         }
                     }
-                }),
+                },
+            ),
         });
         buf
     }

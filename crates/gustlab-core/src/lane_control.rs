@@ -46,14 +46,12 @@ fn period(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Outp
         [F4::splat(0.0); MAX_ROTORS],
         F4::splat(0.0),
     ));
-    // vehicle::set_rotor_thrusts lane-wise: f64::clamp(lo, hi) as selects (NaN stays NaN).
+    // vehicle::set_rotor_thrusts lane-wise.
     let s = F4::splat;
     let rc = &m.cfg.rotor;
-    let (lo, hi) = (s(rc.speed_min_rad_s), s(rc.speed_max_rad_s));
     let mut rotor_cmd_rad_s = [s(0.0); MAX_ROTORS];
     for (c, t) in rotor_cmd_rad_s.iter_mut().zip(&rotor_thrust_n).take(m.airframe.n) {
-        let w = (*t * s(m.inv_thrust_coefficient)).max(s(0.0)).sqrt();
-        *c = F4::select(w.lt(lo), lo, F4::select(w.gt(hi), hi, w));
+        *c = (*t * s(m.inv_thrust_coefficient)).max(s(0.0)).sqrt().clamp_like_f64(rc.speed_min_rad_s, rc.speed_max_rad_s);
     }
     Output { thrust_n, torque_B, fits, rotor_cmd_rad_s }
 }
@@ -114,7 +112,7 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
         if !due[l] {
             continue;
         }
-        st.controller.pid = mem.lane(l);
+        mem.write_lane(l, &mut st.controller.pid);
         if out.fits.lane(l) {
             for (c, w) in st.rotor_cmd_rad_s.iter_mut().zip(&out.rotor_cmd_rad_s).take(m.airframe.n) {
                 *c = w.lane(l);

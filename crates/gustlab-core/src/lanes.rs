@@ -462,6 +462,12 @@ pub const LANE_ROTOR_COUNTS: [usize; 4] = [3, 4, 6, 8];
 /// takes the scalar kernel instead (the same operations, so the same bits). Never allocates.
 #[inline]
 pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
+    if let [st] = group {
+        // A group of one (a batch of one): the per-vehicle step, without the group's bookkeeping
+        // (the same operations, so the same bits).
+        vehicle::step_n(m, st, steps);
+        return;
+    }
     match m.rotors.n {
         3 => step_group_n::<3>(kernel, m, group, steps),
         4 => step_group_n::<4>(kernel, m, group, steps),

@@ -181,6 +181,13 @@ pub trait Real:
     fn clamp_to(self, lo: f64, hi: f64) -> Self {
         self.max(Self::splat(lo)).min(Self::splat(hi))
     }
+    /// `f64::clamp(lo, hi)` per lane (for lo ≤ hi: below lo → lo, above hi → hi, NaN stays
+    /// NaN), as compares and selects, so it vectorises.
+    #[inline(always)]
+    fn clamp_like_f64(self, lo: f64, hi: f64) -> Self {
+        let (lo, hi) = (Self::splat(lo), Self::splat(hi));
+        Self::select(self.lt(lo), lo, Self::select(self.gt(hi), hi, self))
+    }
     /// `self` where finite, else `fallback`.
     #[inline(always)]
     fn finite_or(self, fallback: f64) -> Self {

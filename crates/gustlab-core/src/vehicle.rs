@@ -178,6 +178,19 @@ pub fn step(m: &VehicleModel, st: &mut VehicleState) {
     }
 }
 
+/// `steps` calls of [`step`], with one inputs record reused over them (cheaper than building
+/// and returning one per step).
+pub fn step_n(m: &VehicleModel, st: &mut VehicleState, steps: u64) {
+    let mut u = StepInputs::default();
+    let dt = m.dt_s();
+    for _ in 0..steps {
+        if begin_step_into(m, st, &mut u) {
+            let next = integrate(m, &st.body, &u, dt);
+            finish_step(m, st, &u, next);
+        }
+    }
+}
+
 /// First half of [`step`]: control (at its rate), motor failures and wind, giving the inputs held
 /// over the step. A frozen vehicle only advances its clock and yields `None` (then the step is done).
 #[inline]

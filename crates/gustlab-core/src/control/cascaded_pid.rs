@@ -315,6 +315,29 @@ impl CascadedMem<F4> {
         }
     }
 
+    /// Write lane `l` into `out`, field by field (no whole-state temporary and copy).
+    #[inline(always)]
+    pub fn write_lane(&self, l: usize, out: &mut CascadedPidState) {
+        let elements = [
+            (&self.position_x, &mut out.position_x),
+            (&self.position_y, &mut out.position_y),
+            (&self.altitude, &mut out.altitude),
+            (&self.roll, &mut out.roll),
+            (&self.pitch, &mut out.pitch),
+            (&self.yaw, &mut out.yaw),
+            (&self.rate_x, &mut out.rate_x),
+            (&self.rate_y, &mut out.rate_y),
+            (&self.rate_z, &mut out.rate_z),
+        ];
+        for (m, e) in elements {
+            e.integral = m.integral.0[l];
+            e.rate_filtered = m.rate_filtered.0[l];
+            e.prev_measurement = m.prev_measurement.0[l];
+            e.has_prev = m.has_prev.lane(l);
+        }
+        out.yaw_stick_rad = self.yaw_stick_rad.0[l];
+    }
+
     /// Controller state of lane `l`.
     #[inline(always)]
     pub fn lane(&self, l: usize) -> CascadedPidState {
@@ -440,7 +463,13 @@ pub fn control(
 
 /// One vehicle's control period on its inputs `x`, as a wrench command.
 #[inline(always)]
-fn control_one(k: &PidConstants, cfg: &ControlConfig, plant: &ControlPlant, st: &mut CascadedPidState, x: &InputsOf<f64>) -> Command {
+fn control_one(
+    k: &PidConstants,
+    cfg: &ControlConfig,
+    plant: &ControlPlant,
+    st: &mut CascadedPidState,
+    x: &InputsOf<f64>,
+) -> Command {
     let mut mem = CascadedMem::<f64>::from(*st);
     let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, x);
     *st = mem.into();
