@@ -242,7 +242,7 @@ impl WindModel {
     /// Pass 1: the non-turbulent components (their air velocity is the mean wind for Dryden),
     /// summed from zero (returned, not added in memory: a sum read back from fields just stored
     /// stalls).
-    #[inline]
+    #[inline(always)] // returned through memory it is reread across its stores (a stall)
     fn mean_wind(&self, state: &mut WindState, t_s: f64) -> WindSample {
         let mut total = WindSample::default();
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
