@@ -1,7 +1,7 @@
 //! Quick throughput figures of the engine on the benchmark scenario (see
 //! `benches/scenario/mod.rs`): physics steps/s of one vehicle, vehicle-steps/s of batches.
 //!
-//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both] [--open-loop-2ms]]`
+//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both] [--rotors N] [--open-loop-2ms]]`
 //!
 //! Each figure is the best of a few repetitions (wall clock) after a warm-up; the batch figures
 //! use every core (rayon, `threads = 0`) unless `GUSTLAB_THREADS` is set.
@@ -138,6 +138,9 @@ fn main() {
             _ => Wind::Both,
         };
         let mut cfg = scenario::config_with(Integrator::Rk4, wind, ControllerKind::Pid);
+        if let Some(r) = args.iter().position(|a| a == "--rotors").and_then(|j| args.get(j + 1)).and_then(|s| s.parse().ok()) {
+            cfg.airframe.rotors = r;
+        }
         if args.iter().any(|a| a == "--open-loop-2ms") {
             // The peer comparison's cheapest case: semi-implicit at 2 ms, rotors held (open loop),
             // rotor drag on, no ground (as benchmarks/peers' crazyflie hover).
