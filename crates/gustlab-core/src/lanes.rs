@@ -439,6 +439,7 @@ fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>,
 /// component of `x` finite, within the envelope, clear of the ground), and the shaft power, W
 /// (as `vehicle::power_w`).
 #[inline]
+#[allow(clippy::eq_op)] // c − c on purpose: 0 for finite c, NaN for ±∞ and NaN
 fn in_air_and_power<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
     // c − c is 0 for finite c and NaN for ±∞ or NaN; a sum of them is finite iff all c are.
     let mut any_not_finite = x.servo_rad - x.servo_rad;
