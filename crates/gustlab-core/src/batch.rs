@@ -119,9 +119,7 @@ impl Batch {
         self.pool.install(|| match kernel {
             Kernel::Scalar => states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
                 for s in 0..samples {
-                    for _ in 0..steps_per_sample {
-                        vehicle::step(m, st);
-                    }
+                    vehicle::step_n(m, st, steps_per_sample);
                     telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
                 }
             }),

@@ -47,11 +47,9 @@ fn period(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Outp
         F4::splat(0.0),
     ));
     // vehicle::set_rotor_thrusts lane-wise.
-    let s = F4::splat;
-    let rc = &m.cfg.rotor;
-    let mut rotor_cmd_rad_s = [s(0.0); MAX_ROTORS];
+    let mut rotor_cmd_rad_s = [F4::splat(0.0); MAX_ROTORS];
     for (c, t) in rotor_cmd_rad_s.iter_mut().zip(&rotor_thrust_n).take(m.airframe.n) {
-        *c = (*t * s(m.inv_thrust_coefficient)).max(s(0.0)).sqrt().clamp_like_f64(rc.speed_min_rad_s, rc.speed_max_rad_s);
+        *c = vehicle::rotor_speed_for_thrust(m, *t);
     }
     Output { thrust_n, torque_B, fits, rotor_cmd_rad_s }
 }

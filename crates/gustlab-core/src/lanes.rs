@@ -43,6 +43,7 @@
 //! so it is the same for every vehicle of a batch.
 
 use crate::config::{Fidelity, Integrator};
+#[cfg(test)]
 use crate::dynamics::StepInputs;
 use crate::model::VehicleModel;
 use crate::state::{BodyState, VehicleState};
@@ -110,7 +111,7 @@ pub struct BodyLanes<const R: usize> {
     pub servo_rad: F4,
 }
 
-/// Lane group of the inputs held over one step (the physical-fidelity part of [`StepInputs`]).
+/// Lane group of the inputs held over one step (the physical-fidelity part of [`crate::dynamics::StepInputs`]).
 #[derive(Clone, Copy, Debug)]
 pub struct InputLanes<const R: usize> {
     pub rotor_cmd_rad_s: [F4; R],
@@ -209,9 +210,9 @@ impl<const R: usize> InputLanes<R> {
         }
     }
 
-    /// Lane group of the inputs `u` (their R rotors) and wind samples `wind` (the lane path keeps
-    /// them apart from `u`), built in registers.
-    #[inline(always)]
+    /// Lane group of the inputs `u` (their R rotors) and wind samples `wind`, for the unit test of
+    /// the lane derivative (the step gathers with [`Self::held`]).
+    #[cfg(test)]
     pub fn gather(u: [&StepInputs; LANES], wind: [&WindSample; LANES]) -> Self {
         Self {
             rotor_cmd_rad_s: std::array::from_fn(|k| F4(u.map(|x| x.rotor_cmd_rad_s[k]))),

@@ -89,12 +89,21 @@ pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
 /// Hold the rotor speed commands that give thrusts `thrust_n` (N, per rotor) and the servo command.
 #[inline]
 pub fn set_rotor_thrusts(m: &VehicleModel, st: &mut VehicleState, thrust_n: &[f64; MAX_ROTORS], servo_rad: f64) {
-    let rc = &m.cfg.rotor;
     for k in 0..m.airframe.n {
-        st.rotor_cmd_rad_s[k] =
-            (thrust_n[k] * m.inv_thrust_coefficient).max(0.0).sqrt().clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
+        st.rotor_cmd_rad_s[k] = rotor_speed_for_thrust(m, thrust_n[k]);
     }
     st.servo_cmd_rad = servo_rad;
+}
+
+/// The rotor speed command (rad/s) for a thrust (N), within the speed limits; per lane (the lane
+/// controller uses it with `F4`).
+#[inline(always)]
+pub fn rotor_speed_for_thrust<R: Real>(m: &VehicleModel, thrust_n: R) -> R {
+    let rc = &m.cfg.rotor;
+    (thrust_n * R::splat(m.inv_thrust_coefficient))
+        .max(R::splat(0.0))
+        .sqrt()
+        .clamp_like_f64(rc.speed_min_rad_s, rc.speed_max_rad_s)
 }
 
 /// What a controller observes of the vehicle now.
@@ -219,10 +228,11 @@ pub fn controller_due(m: &VehicleModel, st: &VehicleState) -> bool {
 
 /// [`begin_step_into`] up to the inputs: a frozen vehicle advances its clock (false: its step is
 /// done); an active one runs its control if due (true). The lane path then samples the group's
-/// wind at once and holds the rest with [`hold_commands`].
+/// wind at once and gathers the inputs from the states (`lanes::InputLanes::held`).
 #[inline]
 pub fn begin_step_control(m: &VehicleModel, st: &mut VehicleState) -> bool {
     if st.status != Status::Ok {
+        // Frozen: the state stays, the clock runs on (every vehicle of a batch shares the time).
         st.step_index += 1;
         return false;
     }

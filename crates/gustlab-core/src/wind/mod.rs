@@ -240,8 +240,7 @@ impl WindModel {
     }
 
     /// Pass 1: the non-turbulent components (their air velocity is the mean wind for Dryden),
-    /// summed from zero (returned, not added in memory: a sum read back from fields just stored
-    /// stalls).
+    /// summed from zero.
     #[inline(always)] // returned through memory it is reread across its stores (a stall)
     fn mean_wind(&self, state: &mut WindState, t_s: f64) -> WindSample {
         let mut total = WindSample::default();
@@ -268,14 +267,13 @@ impl WindModel {
     pub fn advance_group(
         &self,
         kernel: Kernel,
-        states: [Option<&mut WindState>; LANES],
+        mut states: [Option<&mut WindState>; LANES],
         t_s: f64,
         dt_s: f64,
         p_W: [&Vec3; LANES],
         v_W: [&Vec3; LANES],
         out: &mut [WindSample; LANES],
     ) {
-        let mut states = states;
         // The samples are built here and written to `out` once (reading back fields just
         // stored one by one as vectors stalls store forwarding).
         let mut total = [WindSample::default(); LANES];
