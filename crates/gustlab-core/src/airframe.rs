@@ -51,6 +51,9 @@ pub struct Airframe {
     pub inertia_B: Mat3,
     /// Inverse of `inertia_B`.
     pub inertia_inv_B: Mat3,
+    /// Whether `inertia_B` (and so its inverse) is diagonal: products of inertia exactly 0 (those
+    /// within 1e-12 of the largest moment, a symmetric layout's rounding, are set to 0).
+    pub inertia_diagonal: bool,
     /// Rotor tilt ψ, rad.
     pub tilt_rad: f64,
     /// Yaw servo, if fitted.
@@ -121,6 +124,16 @@ impl Airframe {
         for p in p_rotor_B.iter().take(n) {
             inertia += point_inertia(arm_mass, p);
         }
+        // A symmetric layout's products of inertia cancel up to rounding (cos 90° ≈ 6e-17): make
+        // them exactly 0, so the dynamics can take the diagonal shortcut.
+        let scale = inertia.diagonal().max();
+        for (i, j) in [(0, 1), (0, 2), (1, 2)] {
+            if inertia[(i, j)].abs() <= 1e-12 * scale {
+                inertia[(i, j)] = 0.0;
+                inertia[(j, i)] = 0.0;
+            }
+        }
+        let inertia_diagonal = (0..3).all(|i| (0..3).all(|j| i == j || inertia[(i, j)] == 0.0));
         let inertia_inv_B = inertia
             .try_inverse()
             .ok_or_else(|| ConfigError::new("airframe", "the inertia matrix is singular; check the masses and sizes"))?;
@@ -152,6 +165,7 @@ impl Airframe {
             arm_mass_kg: arm_mass,
             inertia_B: inertia,
             inertia_inv_B,
+            inertia_diagonal,
             tilt_rad: tilt,
             servo,
         })

@@ -21,6 +21,7 @@ use crate::airframe::MAX_ROTORS;
 use crate::config::Fidelity;
 use crate::math::{rotation_matrix, Mat3, Quaternion, Vec3};
 use crate::model::VehicleModel;
+use crate::real::Real;
 use crate::state::BodyState;
 use crate::wind::WindSample;
 
@@ -53,7 +54,7 @@ impl Default for StepInputs {
 /// z held at or above R/2 (factor ≤ 4/3) where the formula stops being meaningful.
 #[inline]
 pub fn ground_effect_factor(prop_radius_m: f64, rotor_height_m: f64) -> f64 {
-    let z = rotor_height_m.max(0.5 * prop_radius_m);
+    let z = Real::max(rotor_height_m, 0.5 * prop_radius_m);
     let r = prop_radius_m / (4.0 * z);
     1.0 / (1.0 - r * r)
 }
@@ -72,7 +73,35 @@ pub fn rotor_thrust_n(m: &VehicleModel, omega: f64, health: f64, rotor_z_W: f64)
 /// q̇ = ½·q ⊗ (0, w_B).
 #[inline(always)]
 fn quat_rate(q: &Quaternion<f64>, w_B: &Vec3) -> Quaternion<f64> {
-    q * Quaternion::new(0.0, w_B.x, w_B.y, w_B.z) * 0.5
+    let [w, x, y, z] = quat_rate_of([q.w, q.i, q.j, q.k], [w_B.x, w_B.y, w_B.z]);
+    Quaternion::new(w, x, y, z)
+}
+
+/// q̇ = ½·q ⊗ (0, ω) for q = [w, x, y, z], per lane: the Hamilton product without its terms in
+/// the zero scalar part, shared by the per-vehicle and the lane derivative (the same bits).
+#[inline(always)]
+pub fn quat_rate_of<R: Real>(q: [R; 4], w_B: [R; 3]) -> [R; 4] {
+    let [w, qx, qy, qz] = q;
+    let [ox, oy, oz] = w_B;
+    let half = R::splat(0.5);
+    [
+        (-(qx * ox) - qy * oy - qz * oz) * half,
+        (w * ox + qy * oz - qz * oy) * half,
+        (w * oy - qx * oz + qz * ox) * half,
+        (w * oz + qx * oy - qy * ox) * half,
+    ]
+}
+
+/// J·ω for the inertia `J` (body, kg·m²), its diagonal only when `diagonal` (the off-diagonal
+/// entries are then exactly 0); shared by both kernels. `J` by rows.
+#[inline(always)]
+pub fn inertia_times_of<R: Real>(J: &Mat3, diagonal: bool, w: [R; 3]) -> [R; 3] {
+    let s = R::splat;
+    if diagonal {
+        [s(J[(0, 0)]) * w[0], s(J[(1, 1)]) * w[1], s(J[(2, 2)]) * w[2]]
+    } else {
+        std::array::from_fn(|i| s(J[(i, 0)]) * w[0] + s(J[(i, 1)]) * w[1] + s(J[(i, 2)]) * w[2])
+    }
 }
 
 /// Time derivative of the state (the derivative's fields hold rates, e.g. `p_W` holds ṗ).
@@ -84,15 +113,14 @@ pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState 
     }
 }
 
-/// Linear acceleration (world), q̇ and ẇ_B from the body force `f_B`, world force `f_W` and body
-/// torque `tau_B`; `R_WB` is the rotation of the normalised attitude.
+/// q̇ and ẇ_B = J⁻¹·(τ_B − ω × J·ω) from the body torque `tau_B`.
 #[inline(always)]
-fn rigid_body_rates(m: &VehicleModel, x: &BodyState, R_WB: &Mat3, f_B: Vec3, f_W: Vec3, tau_B: Vec3) -> (Vec3, Quaternion<f64>, Vec3) {
+fn rotation_rates(m: &VehicleModel, x: &BodyState, tau_B: Vec3) -> (Quaternion<f64>, Vec3) {
     let af = &m.airframe;
-    let a_W = (R_WB * f_B + f_W) * m.inv_mass_per_kg + m.g_W;
-    let jw = af.inertia_B * x.w_B;
-    let wdot = af.inertia_inv_B * (tau_B - x.w_B.cross(&jw));
-    (a_W, quat_rate(&x.q_WB, &x.w_B), wdot)
+    let w: [f64; 3] = x.w_B.into();
+    let jw = Vec3::from(inertia_times_of(&af.inertia_B, af.inertia_diagonal, w));
+    let wdot = inertia_times_of(&af.inertia_inv_B, af.inertia_diagonal, (tau_B - x.w_B.cross(&jw)).into());
+    (quat_rate(&x.q_WB, &x.w_B), Vec3::from(wdot))
 }
 
 #[inline]
@@ -106,7 +134,7 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
     let mut tau_B = Vec3::zeros();
     let mut rotor_w = [0.0; MAX_ROTORS];
     for k in 0..rs.n {
-        let omega = x.rotor_w[k].max(0.0);
+        let omega = Real::max(x.rotor_w[k], 0.0);
         let health = u.rotor_health[k];
         let mut thrust = health * rs.k_f * omega * omega;
         if rs.ground_effect {
@@ -121,8 +149,16 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
         } else {
             (rs.axis_B[k], rs.p_cross_axis_B[k])
         };
-        f_B += axis * thrust;
-        tau_B += moment_arm * thrust - axis * reaction;
+        if rs.axes_along_z && !deflected {
+            // Axis (0, 0, 1), moment arm (p_y, −p_x, 0): the terms in the zeros left out.
+            f_B.z += thrust;
+            tau_B.x += moment_arm.x * thrust;
+            tau_B.y += moment_arm.y * thrust;
+            tau_B.z -= reaction;
+        } else {
+            f_B += axis * thrust;
+            tau_B += moment_arm * thrust - axis * reaction;
+        }
         if rs.rotor_drag {
             let v_perp = v_rel_B - axis * v_rel_B.dot(&axis);
             let h = v_perp * (-rs.drag_coefficient * omega);
@@ -136,7 +172,10 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
         f_B[i] -= aero.drag_linear[i] * vi + aero.drag_quadratic[i] * vi.abs() * vi;
         tau_B[i] -= aero.angular_damping[i] * x.w_B[i];
     }
-    let (a_W, qdot, wdot) = rigid_body_rates(m, x, &R_WB, f_B, u.wind.force_W, tau_B + R_WB.tr_mul(&u.wind.torque_W));
+    // The wind acts through the air velocity only: in physical fidelity no component yields a
+    // direct force or torque (`WindSample`).
+    let a_W = (R_WB * f_B) * m.inv_mass_per_kg + m.g_W;
+    let (qdot, wdot) = rotation_rates(m, x, tau_B);
     let servo_rate = match &m.airframe.servo {
         Some(s) => (u.servo_cmd_rad - x.servo_rad) / s.time_constant_s,
         None => 0.0,
@@ -156,8 +195,8 @@ fn derivative_thesis(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodySta
         tau_B += m.rotors.p_cross_axis_B[k] * thrust;
     }
     let damping_W = (x.v_W - u.wind.v_wind_W) * (-tm.linear_damping_per_s * af.mass_kg);
-    let (a_W, qdot, wdot) =
-        rigid_body_rates(m, x, &R_WB, f_B, u.wind.force_W + damping_W, tau_B + R_WB.tr_mul(&u.wind.torque_W));
+    let a_W = (R_WB * f_B + (u.wind.force_W + damping_W)) * m.inv_mass_per_kg + m.g_W;
+    let (qdot, wdot) = rotation_rates(m, x, tau_B + R_WB.tr_mul(&u.wind.torque_W));
     BodyState {
         p_W: x.v_W,
         v_W: a_W,
@@ -307,10 +346,15 @@ mod tests {
                     rotor_cmd_rad_s: [0.0; MAX_ROTORS],
                     servo_cmd_rad: 0.05,
                     rotor_health: [1.0; MAX_ROTORS],
-                    wind: WindSample {
-                        v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t),
-                        force_W: Vec3::new(0.1, 0.0, -0.2),
-                        torque_W: Vec3::new(0.01, -0.02, 0.003 * t),
+                    // A direct force and torque come from the thesis wind in thesis fidelity only.
+                    wind: if cfg.fidelity == Fidelity::Thesis {
+                        WindSample {
+                            v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t),
+                            force_W: Vec3::new(0.1, 0.0, -0.2),
+                            torque_W: Vec3::new(0.01, -0.02, 0.003 * t),
+                        }
+                    } else {
+                        WindSample { v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t), ..Default::default() }
                     },
                     thesis_thrust_per_rotor_n: 1.5 + 0.1 * t,
                     thesis_torque_units_B: Vec3::new(3.0, -2.0, 1.0),

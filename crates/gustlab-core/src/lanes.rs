@@ -45,6 +45,7 @@
 use crate::config::{Fidelity, Integrator};
 #[cfg(test)]
 use crate::dynamics::StepInputs;
+use crate::dynamics::{inertia_times_of, quat_rate_of};
 use crate::model::VehicleModel;
 use crate::state::{BodyState, VehicleState};
 use crate::vehicle;
@@ -92,34 +93,42 @@ impl Kernel {
     }
 }
 
-type V3 = [F4; 3];
+type V3<L = F4> = [L; 3];
 
 #[inline(always)]
-fn cross(a: &V3, b: &V3) -> V3 {
+fn cross<L: Real>(a: &V3<L>, b: &V3<L>) -> V3<L> {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 /// Lane group of body states (same fields, units and frames as [`BodyState`]); quaternion
-/// `q_WB` = [w, x, y, z].
+/// `q_WB` = [w, x, y, z]. Lane type `L`: [`F4`] (portable, and how groups are stored) or the AVX2
+/// build's register type (`repr(C)`: the two instantiations share one layout).
 #[derive(Clone, Copy, Debug)]
-pub struct BodyLanes<const R: usize> {
-    pub p_W: V3,
-    pub v_W: V3,
-    pub q_WB: [F4; 4],
-    pub w_B: V3,
-    pub rotor_w: [F4; R],
-    pub servo_rad: F4,
+#[repr(C)]
+pub struct BodyOf<L, const R: usize> {
+    pub p_W: [L; 3],
+    pub v_W: [L; 3],
+    pub q_WB: [L; 4],
+    pub w_B: [L; 3],
+    pub rotor_w: [L; R],
+    pub servo_rad: L,
 }
 
-/// Lane group of the inputs held over one step (the physical-fidelity part of [`crate::dynamics::StepInputs`]).
+/// Lane group of the inputs held over one step (the physical-fidelity part of
+/// [`crate::dynamics::StepInputs`]); lane type `L` as [`BodyOf`].
 #[derive(Clone, Copy, Debug)]
-pub struct InputLanes<const R: usize> {
-    pub rotor_cmd_rad_s: [F4; R],
-    pub rotor_health: [F4; R],
-    pub v_wind_W: V3,
-    pub force_W: V3,
-    pub torque_W: V3,
+#[repr(C)]
+pub struct InputsOf<L, const R: usize> {
+    pub rotor_cmd_rad_s: [L; R],
+    pub rotor_health: [L; R],
+    /// Air velocity (the wind's only action in physical fidelity), world, m/s.
+    pub v_wind_W: [L; 3],
 }
+
+/// A lane group's body states as stored between steps.
+pub type BodyLanes<const R: usize> = BodyOf<F4, R>;
+/// A lane group's step inputs as gathered.
+pub type InputLanes<const R: usize> = InputsOf<F4, R>;
 
 impl<const R: usize> BodyLanes<R> {
     /// Lane group of the vehicles `x` (their R rotors), built in registers (writing one lane at a
@@ -170,12 +179,14 @@ impl<const R: usize> BodyLanes<R> {
         }
         x.servo_rad = self.servo_rad.0[l];
     }
+}
 
+impl<L: Real, const R: usize> BodyOf<L, R> {
     /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
     #[inline(always)]
-    fn add_scaled(&self, d: &Self, h: F4) -> Self {
+    fn add_scaled(&self, d: &Self, h: L) -> Self {
         // Built field by field (no copy of `self` first: a whole-struct copy becomes a memcpy call).
-        let v3 = |a: &V3, b: &V3| [a[0] + b[0] * h, a[1] + b[1] * h, a[2] + b[2] * h];
+        let v3 = |a: &V3<L>, b: &V3<L>| [a[0] + b[0] * h, a[1] + b[1] * h, a[2] + b[2] * h];
         let q = &self.q_WB;
         let dq = &d.q_WB;
         Self {
@@ -205,8 +216,6 @@ impl<const R: usize> InputLanes<R> {
             rotor_cmd_rad_s: std::array::from_fn(|k| F4(st.map(|s| s.rotor_cmd_rad_s[k]))),
             rotor_health,
             v_wind_W: std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
-            force_W: std::array::from_fn(|i| F4(wind.map(|w| w.force_W[i]))),
-            torque_W: std::array::from_fn(|i| F4(wind.map(|w| w.torque_W[i]))),
         }
     }
 
@@ -218,15 +227,13 @@ impl<const R: usize> InputLanes<R> {
             rotor_cmd_rad_s: std::array::from_fn(|k| F4(u.map(|x| x.rotor_cmd_rad_s[k]))),
             rotor_health: std::array::from_fn(|k| F4(u.map(|x| x.rotor_health[k]))),
             v_wind_W: std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
-            force_W: std::array::from_fn(|i| F4(wind.map(|w| w.force_W[i]))),
-            torque_W: std::array::from_fn(|i| F4(wind.map(|w| w.torque_W[i]))),
         }
     }
 }
 
 /// R·v for R given by rows.
 #[inline(always)]
-fn mat_vec(r: &[V3; 3], v: &V3) -> V3 {
+fn mat_vec<L: Real>(r: &[V3<L>; 3], v: &V3<L>) -> V3<L> {
     [
         r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
         r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
@@ -236,7 +243,7 @@ fn mat_vec(r: &[V3; 3], v: &V3) -> V3 {
 
 /// Rᵀ·v for R given by rows.
 #[inline(always)]
-fn mat_tr_vec(r: &[V3; 3], v: &V3) -> V3 {
+fn mat_tr_vec<L: Real>(r: &[V3<L>; 3], v: &V3<L>) -> V3<L> {
     [
         r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
         r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
@@ -244,24 +251,13 @@ fn mat_tr_vec(r: &[V3; 3], v: &V3) -> V3 {
     ]
 }
 
-/// A constant 3 × 3 matrix broadcast to every lane, by rows.
-#[inline(always)]
-fn splat_mat(m: &crate::math::Mat3) -> [V3; 3] {
-    let s = F4::splat;
-    [
-        [s(m[(0, 0)]), s(m[(0, 1)]), s(m[(0, 2)])],
-        [s(m[(1, 0)]), s(m[(1, 1)]), s(m[(1, 2)])],
-        [s(m[(2, 0)]), s(m[(2, 1)]), s(m[(2, 2)])],
-    ]
-}
-
 /// Physical-fidelity derivative, lane-wise; the operations of `dynamics::derivative_physical`
 /// (without the yaw-servo branch) in the same order.
 #[inline(always)]
-fn derivative<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> BodyLanes<R> {
+fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>) -> BodyOf<L, R> {
     let rs = &m.rotors;
     let aero = &m.cfg.aero;
-    let s = F4::splat;
+    let s = L::splat;
     let zero = s(0.0);
 
     // rotation_matrix(q) (math.rs).
@@ -272,7 +268,7 @@ fn derivative<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes
     let (xx, xy, xz) = (qx * xs, qx * ys, qx * zs);
     let (yy, yz, zz) = (qy * ys, qy * zs, qz * zs);
     let one = s(1.0);
-    let r: [V3; 3] =
+    let r: [V3<L>; 3] =
         [[one - (yy + zz), xy - wz, xz + wy], [xy + wz, one - (xx + zz), yz - wx], [xz - wy, yz + wx, one - (xx + yy)]];
     let dv = [x.v_W[0] - u.v_wind_W[0], x.v_W[1] - u.v_wind_W[1], x.v_W[2] - u.v_wind_W[2]];
     let v_rel_B = mat_tr_vec(&r, &dv);
@@ -297,11 +293,19 @@ fn derivative<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes
         let reaction = s(rs.spin_k_m[k]) * health * omega * omega;
         let axis = [s(rs.axis_B[k].x), s(rs.axis_B[k].y), s(rs.axis_B[k].z)];
         let arm = [s(rs.p_cross_axis_B[k].x), s(rs.p_cross_axis_B[k].y), s(rs.p_cross_axis_B[k].z)];
-        for i in 0..3 {
-            f_B[i] = f_B[i] + axis[i] * thrust;
-        }
-        for i in 0..3 {
-            tau_B[i] = tau_B[i] + (arm[i] * thrust - axis[i] * reaction);
+        if rs.axes_along_z {
+            // Axis (0, 0, 1), moment arm (p_y, −p_x, 0): the terms in the zeros left out.
+            f_B[2] = f_B[2] + thrust;
+            tau_B[0] = tau_B[0] + arm[0] * thrust;
+            tau_B[1] = tau_B[1] + arm[1] * thrust;
+            tau_B[2] = tau_B[2] - reaction;
+        } else {
+            for i in 0..3 {
+                f_B[i] = f_B[i] + axis[i] * thrust;
+            }
+            for i in 0..3 {
+                tau_B[i] = tau_B[i] + (arm[i] * thrust - axis[i] * reaction);
+            }
         }
         if rs.rotor_drag {
             let along = v_rel_B[0] * axis[0] + v_rel_B[1] * axis[1] + v_rel_B[2] * axis[2];
@@ -323,37 +327,24 @@ fn derivative<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes
         f_B[i] = f_B[i] - (s(aero.drag_linear[i]) * vi + s(aero.drag_quadratic[i]) * vi.abs() * vi);
         tau_B[i] = tau_B[i] - s(aero.angular_damping[i]) * x.w_B[i];
     }
-    let tw = mat_tr_vec(&r, &u.torque_W);
-    let tau_B = [tau_B[0] + tw[0], tau_B[1] + tw[1], tau_B[2] + tw[2]];
 
     // rigid_body_rates (dynamics.rs).
     let af = &m.airframe;
     let rf = mat_vec(&r, &f_B);
     let inv_mass = s(m.inv_mass_per_kg);
-    let a_W = [
-        (rf[0] + u.force_W[0]) * inv_mass + s(m.g_W.x),
-        (rf[1] + u.force_W[1]) * inv_mass + s(m.g_W.y),
-        (rf[2] + u.force_W[2]) * inv_mass + s(m.g_W.z),
-    ];
-    let jw = mat_vec(&splat_mat(&af.inertia_B), &x.w_B);
+    // The wind acts through the air velocity only (no direct force or torque in physical fidelity).
+    let a_W = [rf[0] * inv_mass + s(m.g_W.x), rf[1] * inv_mass + s(m.g_W.y), rf[2] * inv_mass + s(m.g_W.z)];
+    let jw = inertia_times_of(&af.inertia_B, af.inertia_diagonal, x.w_B);
     let wxjw = cross(&x.w_B, &jw);
-    let wdot = mat_vec(&splat_mat(&af.inertia_inv_B), &[tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]]);
-    // ½·q ⊗ (0, w_B), nalgebra's Hamilton product term by term.
-    let [ox, oy, oz] = x.w_B;
-    let half = s(0.5);
-    let qdot = [
-        (w * zero - qx * ox - qy * oy - qz * oz) * half,
-        (w * ox + qx * zero + qy * oz - qz * oy) * half,
-        (w * oy - qx * oz + qy * zero + qz * ox) * half,
-        (w * oz + qx * oy - qy * ox + qz * zero) * half,
-    ];
-    BodyLanes { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: zero }
+    let wdot = inertia_times_of(&af.inertia_inv_B, af.inertia_diagonal, [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]]);
+    let qdot = quat_rate_of(x.q_WB, x.w_B);
+    BodyOf { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: zero }
 }
 
 /// One RK4 step of `h` s and the quaternion renormalisation, as `integrate::integrate`.
 #[inline(always)]
-fn rk4_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    let s = F4::splat;
+fn rk4_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
+    let s = L::splat;
     let k1 = derivative(m, x, u);
     let k2 = derivative(m, &x.add_scaled(&k1, s(0.5 * h)), u);
     let k3 = derivative(m, &x.add_scaled(&k2, s(0.5 * h)), u);
@@ -370,38 +361,38 @@ fn rk4_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R
 /// `integrate::integrate`: velocities, body rates and rotor speeds from the derivative at the
 /// start, then position and attitude ([`crate::attitude_step`]) with the new velocities.
 #[inline(always)]
-fn semi_implicit_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    let hs = F4::splat(h);
+fn semi_implicit_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
+    let hs = L::splat(h);
     let d = derivative(m, x, u);
-    let v_W: V3 = std::array::from_fn(|i| x.v_W[i] + d.v_W[i] * hs);
-    let w_B: V3 = std::array::from_fn(|i| x.w_B[i] + d.w_B[i] * hs);
+    let v_W: V3<L> = std::array::from_fn(|i| x.v_W[i] + d.v_W[i] * hs);
+    let w_B: V3<L> = std::array::from_fn(|i| x.w_B[i] + d.w_B[i] * hs);
     let rotor_w = std::array::from_fn(|k| x.rotor_w[k] + d.rotor_w[k] * hs);
     let servo_rad = x.servo_rad + d.servo_rad * hs;
-    let p_W: V3 = std::array::from_fn(|i| x.p_W[i] + v_W[i] * hs);
+    let p_W: V3<L> = std::array::from_fn(|i| x.p_W[i] + v_W[i] * hs);
     let dq = crate::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
     let q_WB = crate::attitude_step::quat_mul(x.q_WB, dq);
-    let mut next = BodyLanes { p_W, v_W, q_WB, w_B, rotor_w, servo_rad };
+    let mut next = BodyOf { p_W, v_W, q_WB, w_B, rotor_w, servo_rad };
     normalise_quaternion(&mut next);
     next
 }
 
 /// The renormalisation of `integrate::integrate`: q / |q| where |q| is positive and finite.
 #[inline(always)]
-fn normalise_quaternion<const R: usize>(next: &mut BodyLanes<R>) {
-    let s = F4::splat;
+fn normalise_quaternion<L: Real, const R: usize>(next: &mut BodyOf<L, R>) {
+    let s = L::splat;
     // nalgebra's norm of the coordinates [x, y, z, w]: 0 + ((x² + z²) + (y² + w²)) (its unrolled
     // 4-vector dot product).
     let [w, qx, qy, qz] = next.q_WB;
     let norm = (s(0.0) + ((qx * qx + qz * qz) + (qy * qy + w * w))).sqrt();
     let ok = norm.gt(s(0.0)) & norm.is_finite();
     for c in next.q_WB.iter_mut() {
-        *c = F4::select(ok, *c / norm, *c);
+        *c = L::select(ok, *c / norm, *c);
     }
 }
 
 /// The integrator step of `integrate::integrate` for this model's integrator.
 #[inline(always)]
-fn step_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
     match m.integrator() {
         Integrator::Rk4 => rk4_impl(m, x, u, h),
         Integrator::SemiImplicit => semi_implicit_impl(m, x, u, h),
@@ -411,7 +402,12 @@ fn step_impl<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    step_impl(m, x, u, h)
+    use crate::avx4::{recast, Avx4};
+    // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
+    let (x, u): (BodyOf<Avx4, R>, InputsOf<Avx4, R>) = unsafe { (recast(x), recast(u)) };
+    let next = step_impl(m, &x, &u, h);
+    // SAFETY: as above.
+    unsafe { recast(&next) }
 }
 
 #[inline(never)]

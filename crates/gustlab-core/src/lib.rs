@@ -22,6 +22,7 @@ pub use error::ConfigError;
 pub mod airframe;
 pub mod allocation;
 pub mod attitude_step;
+mod avx4;
 pub mod batch;
 pub mod dynamics;
 pub mod integrate;

@@ -18,7 +18,7 @@ use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 /// Vehicles per lane group.
 pub const LANES: usize = 4;
 
-/// One f64 per lane.
+/// One f64 per lane (the layout of [`crate::avx4`]'s AVX register type).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C, align(32))]
 pub struct F4(pub [f64; LANES]);
@@ -26,6 +26,7 @@ pub struct F4(pub [f64; LANES]);
 /// One truth value per lane: all bits set (true) or none (false), as a vector compare yields, so
 /// that selects and mask logic stay in vector registers.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[repr(C, align(32))]
 pub struct M4(pub [u64; LANES]);
 
 impl M4 {
@@ -158,15 +159,18 @@ pub trait Real:
     /// Whether the sign bit is set (also for −0 and NaN).
     fn sign_negative(self) -> Self::Mask;
 
-    /// `f64::max` per lane (NaN yields the other operand).
+    /// The larger of `self` and `o` per lane: `o` where `self < o` or `self` is NaN, else `self`
+    /// (so NaN yields the other operand, as `f64::max`). Spelled out rather than `f64::max`, whose
+    /// sign of a zero result (max(−0, +0)) LLVM may choose differently for a constant operand:
+    /// every lane type must give the same bits ([`crate::avx4`]).
     #[inline(always)]
     fn max(self, o: Self) -> Self {
-        self.zip_map(o, f64::max)
+        Self::select(self.lt(o) | !self.le(self), o, self)
     }
-    /// `f64::min` per lane.
+    /// The smaller per lane: `o` where `self > o` or `self` is NaN, else `self` (as [`Self::max`]).
     #[inline(always)]
     fn min(self, o: Self) -> Self {
-        self.zip_map(o, f64::min)
+        Self::select(self.gt(o) | !self.le(self), o, self)
     }
     #[inline(always)]
     fn abs(self) -> Self {
@@ -329,10 +333,17 @@ mod tests {
         let b = F4([2.0, 0.0, 1.0, f64::INFINITY]);
         let m = a.max(b);
         for l in 0..LANES {
-            assert_eq!(m.0[l].to_bits(), a.0[l].max(b.0[l]).to_bits());
+            assert_eq!(m.0[l].to_bits(), Real::max(a.0[l], b.0[l]).to_bits());
             assert_eq!(a.lt(b).lane(l), a.0[l] < b.0[l]);
             assert_eq!(a.is_finite().lane(l), a.0[l].is_finite());
         }
+        // Real::max is f64::max up to the sign of a zero result, and fixes it: max(−0, +0) = −0.
+        for (x, y) in [(1.0, f64::NAN), (f64::NAN, -2.0), (3.0, -4.0), (-0.0, 5.0)] {
+            assert_eq!(Real::max(x, y).to_bits(), f64::max(x, y).to_bits());
+            assert_eq!(Real::min(x, y).to_bits(), f64::min(x, y).to_bits());
+        }
+        assert_eq!(Real::max(-0.0, 0.0).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(Real::min(0.0, -0.0).to_bits(), 0.0f64.to_bits());
         let s = F4::select(M4::from_bools([true, false, true, false]), a, b);
         assert_eq!(s.0[1], 0.0);
         assert!(s.0[2].is_nan());

@@ -35,6 +35,9 @@ pub struct RotorSet {
     pub prop_radius_m: f64,
     /// Index of the rotor carried by the yaw servo, if one is fitted.
     pub servo_rotor: Option<usize>,
+    /// Whether every axis (undeflected) is exactly body z (no tilt, no cant): the dynamics then
+    /// leave out the terms in the axes' zero components.
+    pub axes_along_z: bool,
 }
 
 impl RotorSet {
@@ -59,6 +62,7 @@ impl RotorSet {
             ground_effect: rc.ground_effect,
             prop_radius_m: rc.prop_radius_m,
             servo_rotor: af.servo.map(|s| s.rotor),
+            axes_along_z: af.axis_B[..af.n].iter().all(|a| a.x == 0.0 && a.y == 0.0 && a.z == 1.0),
         }
     }
 }
