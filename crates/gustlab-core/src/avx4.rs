@@ -273,6 +273,26 @@ pub(crate) unsafe fn recast<T: Copy, U: Copy>(x: &T) -> U {
     std::mem::transmute_copy(x)
 }
 
+/// [`recast`] of a reference, in place (no copy of a large structure).
+///
+/// # Safety
+/// As [`recast`]; `U`'s alignment must not exceed `T`'s (both are 32 for the lane types).
+#[inline(always)]
+pub(crate) unsafe fn recast_ref<T, U>(x: &T) -> &U {
+    const { assert!(std::mem::size_of::<T>() == std::mem::size_of::<U>() && std::mem::align_of::<U>() <= std::mem::align_of::<T>()) };
+    &*(x as *const T as *const U)
+}
+
+/// [`recast_ref`] for a mutable reference.
+///
+/// # Safety
+/// As [`recast_ref`].
+#[inline(always)]
+pub(crate) unsafe fn recast_mut<T, U>(x: &mut T) -> &mut U {
+    const { assert!(std::mem::size_of::<T>() == std::mem::size_of::<U>() && std::mem::align_of::<U>() <= std::mem::align_of::<T>()) };
+    &mut *(x as *mut T as *mut U)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

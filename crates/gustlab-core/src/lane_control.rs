@@ -19,7 +19,7 @@ use crate::control::Command;
 use crate::lanes::Kernel;
 use crate::math::Vec3;
 use crate::model::VehicleModel;
-use crate::real::{avx2_available, Mask, Real, F4, LANES, M4};
+use crate::real::{avx2_available, Mask, Real, F4, LANES};
 use crate::state::VehicleState;
 use crate::vehicle;
 
@@ -28,26 +28,29 @@ pub fn supported(m: &VehicleModel) -> bool {
     m.controller() == ControllerKind::Pid && m.cfg.fidelity == Fidelity::Physical && m.airframe.servo.is_none()
 }
 
-/// What one lane-group control period yields.
-struct Output {
-    thrust_n: F4,
-    torque_B: [F4; 3],
+/// What one lane-group control period yields; lane type `L` ([`F4`] or the AVX2 build's, one
+/// `repr(C)` layout).
+#[derive(Clone, Copy)]
+#[repr(C)]
+struct Output<L: Real> {
+    thrust_n: L,
+    torque_B: [L; 3],
     /// Where the mixer's first stage is unsaturated (`rotor_cmd_rad_s` valid).
-    fits: M4,
+    fits: L::Mask,
     /// The rotor speed commands of those thrusts, rad/s (as [`vehicle::set_rotor_thrusts`]).
-    rotor_cmd_rad_s: [F4; MAX_ROTORS],
+    rotor_cmd_rad_s: [L; MAX_ROTORS],
 }
 
 #[inline(always)]
-fn period(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
+fn period<L: Real>(m: &VehicleModel, mem: &mut CascadedMem<L>, x: &InputsOf<L>) -> Output<L> {
     let (thrust_n, torque_B) = control_of(&m.pid_constants, &m.cfg.control, &m.plant, mem, x);
     let (fits, rotor_thrust_n, _) = m.mixer.allocate_unsaturated(thrust_n, torque_B).unwrap_or((
-        M4::splat(false),
-        [F4::splat(0.0); MAX_ROTORS],
-        F4::splat(0.0),
+        L::Mask::splat(false),
+        [L::splat(0.0); MAX_ROTORS],
+        L::splat(0.0),
     ));
     // vehicle::set_rotor_thrusts lane-wise.
-    let mut rotor_cmd_rad_s = [F4::splat(0.0); MAX_ROTORS];
+    let mut rotor_cmd_rad_s = [L::splat(0.0); MAX_ROTORS];
     for (c, t) in rotor_cmd_rad_s.iter_mut().zip(&rotor_thrust_n).take(m.airframe.n) {
         *c = vehicle::rotor_speed_for_thrust(m, *t);
     }
@@ -56,12 +59,18 @@ fn period(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Outp
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn period_avx2(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
-    period(m, mem, x)
+unsafe fn period_avx2(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4> {
+    use crate::avx4::{recast, recast_mut, recast_ref, Avx4};
+    // SAFETY: CascadedMem, InputsOf and Output are repr(C) over their lane type; F4/M4 and
+    // Avx4/AvxMask share a layout.
+    let (mem, x): (&mut CascadedMem<Avx4>, &InputsOf<Avx4>) = unsafe { (recast_mut(mem), recast_ref(x)) };
+    let out = period(m, mem, x);
+    // SAFETY: as above.
+    unsafe { recast(&out) }
 }
 
 #[inline(never)]
-fn period_portable(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output {
+fn period_portable(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4> {
     period(m, mem, x)
 }
 

@@ -402,10 +402,10 @@ fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &In
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    use crate::avx4::{recast, Avx4};
+    use crate::avx4::{recast, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
-    let (x, u): (BodyOf<Avx4, R>, InputsOf<Avx4, R>) = unsafe { (recast(x), recast(u)) };
-    let next = step_impl(m, &x, &u, h);
+    let (x, u): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>) = unsafe { (recast_ref(x), recast_ref(u)) };
+    let next = step_impl(m, x, u, h);
     // SAFETY: as above.
     unsafe { recast(&next) }
 }

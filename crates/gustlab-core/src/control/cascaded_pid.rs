@@ -248,6 +248,7 @@ fn leash_1d<R: Real>(e: R, prm: &PidParams, v_max: f64) -> (R, R) {
 
 /// [`CascadedPidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub struct CascadedMem<R: Real> {
     pub position_x: PidMem<R>,
     pub position_y: PidMem<R>,
@@ -360,6 +361,7 @@ impl CascadedMem<F4> {
 /// [`ManualInput`] with values of type `R`; `q_WB` = (w, x, y, z), any non-zero norm (the
 /// controller normalises it, as `UnitQuaternion::new_normalize`).
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub struct InputsOf<R> {
     pub p_W: [R; 3],
     pub v_W: [R; 3],

@@ -152,6 +152,7 @@ impl PidState {
 
 /// [`PidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub struct PidMem<R: Real> {
     pub integral: R,
     pub rate_filtered: R,

@@ -206,6 +206,7 @@ fn out_pair<R: Real>(x: &[R; 2]) -> R {
 
 /// The filter states of one Dryden component for one vehicle (`f64`) or a lane group (`F4`).
 #[derive(Clone, Copy, Debug)]
+#[repr(C)]
 pub struct FiltersOf<R> {
     pub x_u: R,
     pub x_v: [R; 2],
@@ -407,7 +408,14 @@ unsafe fn update_avx2(
     dt_s: f64,
     n: Option<[F4; 5]>,
 ) -> [F4; 3] {
-    w.update_of(f, h_m, v_rel_W, dt_s, n)
+    use crate::avx4::{recast, recast_mut, Avx4};
+    // SAFETY: FiltersOf is repr(C) over its lane type, the others arrays of it; F4 and Avx4 share
+    // a layout.
+    let (f, h, v, na): (&mut FiltersOf<Avx4>, Avx4, [Avx4; 3], Option<[Avx4; 5]>) =
+        unsafe { (recast_mut(f), recast(&h_m), recast(&v_rel_W), n.map(|n| recast(&n))) };
+    let out = w.update_of(f, h, v, dt_s, na);
+    // SAFETY: as above.
+    unsafe { recast(&out) }
 }
 
 #[inline(never)]
