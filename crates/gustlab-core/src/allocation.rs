@@ -190,12 +190,13 @@ impl Mixer {
         let mut u = [zero; MAX_ROTORS];
         let mut fits = R::Mask::splat(true);
         for j in 0..n {
-            // B₃⁺·(0, τ_x, τ_y), then the collective along a_T (s_rp = 1).
+            // B₃⁺·(0, τ_x, τ_y) (without the term in the zero), then the collective along a_T
+            // (s_rp = 1).
             let p = &self.pinv3[j];
-            let u_rp = s(p[0]) * zero + s(p[1]) * torque_B[0] + s(p[2]) * torque_B[1];
+            let u_rp = s(p[1]) * torque_B[0] + s(p[2]) * torque_B[1];
             let v = thrust_n * s(self.a_t[j]) + u_rp;
             fits = fits & v.ge(s(self.thrust_min_n)) & v.le(s(self.thrust_max_n));
-            u[j] = thrust_n * s(self.a_t[j]) + s(1.0) * u_rp;
+            u[j] = v;
         }
         // Stage 2: the largest fraction of the missing yaw torque that fits.
         let mut yaw_1 = s(-0.0);
@@ -207,7 +208,8 @@ impl Mixer {
         let mut s_y = s(1.0);
         for j in 0..n {
             let p = &self.pinv[j];
-            let d = s(p[0]) * zero + s(p[1]) * zero + s(p[2]) * zero + s(p[3]) * d_yaw;
+            // B⁺·(0, 0, 0, Δτ_z): its last column only.
+            let d = s(p[3]) * d_yaw;
             u_y[j] = d;
             // The bound the yaw moves this rotor toward (by the sign of d): one division.
             let bound = R::select(d.gt(zero), s(self.thrust_max_n), s(self.thrust_min_n));

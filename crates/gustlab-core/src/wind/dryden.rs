@@ -198,6 +198,30 @@ fn expm1_small<R: Real>(x: R) -> R {
     x + (x * x) * p
 }
 
+/// Least-squares (Chebyshev) fit of k^0.4 on [0.18, 1], degree 5, ascending powers: relative
+/// error ≤ 9.2e-4, the start of [`pow_0_4_of`]'s Newton steps.
+const POW_0_4_START: [f64; 6] = [0.248_854_015_342_596_44, 1.830_322_303_000_018, -2.828_880_864_403_461, 3.371_067_662_683_837_6, -2.230_463_694_900_528, 0.609_324_401_309_765_6];
+
+/// k^0.4 for k ∈ [0.18, 1] (the Dryden scale factor's range), per lane, from + − × ÷ only (the
+/// same bits on every CPU and in every lane, and 4-wide, unlike libm's `pow`): y⁵ = k² solved by
+/// three Newton steps y ← (4y + k²/y⁴)/5 from [`POW_0_4_START`] (relative error 9e-4 → 2e-6 →
+/// 6e-12 → below rounding); within a few ulp of `powf` (tested).
+#[inline(always)]
+fn pow_0_4_of<R: Real>(k: R) -> R {
+    let s = R::splat;
+    let c = POW_0_4_START;
+    let mut y = s(c[5]);
+    for &ci in c[..5].iter().rev() {
+        y = s(ci) + k * y;
+    }
+    let a = k * k;
+    for _ in 0..3 {
+        let y2 = y * y;
+        y = (s(4.0) * y + a / (y2 * y2)) * s(0.2);
+    }
+    y
+}
+
 /// Output of the second-order filter for unit σ.
 #[inline(always)]
 fn out_pair<R: Real>(x: &[R; 2]) -> R {
@@ -229,8 +253,8 @@ impl DrydenWind {
         // max/min rather than clamp: f64::max maps NaN to the lower bound instead of propagating.
         let h_ft = (h_m / s(FT_M)).max(s(H_MIN_FT)).min(s(H_MAX_FT));
         let k = s(0.177) + s(0.000823) * h_ft;
-        // One pow per call (this runs every update; libm per lane): k^1.2 = k·√(k^0.4), to within 2 ulp.
-        let k_04 = k.map(|k| k.powf(0.4));
+        // k^1.2 = k·√(k^0.4); k ∈ [0.185, 1] for h in [10, 1000] ft.
+        let k_04 = pow_0_4_of(k);
         let L_u_m = h_ft / (k * k_04.sqrt()) * s(FT_M);
         let sigma_u = s(0.1 * self.wind_speed_20ft_mps) / k_04;
         (L_u_m, h_ft * s(FT_M), sigma_u)
@@ -426,6 +450,20 @@ fn update_portable(w: &DrydenWind, f: &mut FiltersOf<F4>, h_m: F4, v_rel_W: [F4;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pow_0_4_matches_libm_over_the_range() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=100_000 {
+            let h_ft = H_MIN_FT + (H_MAX_FT - H_MIN_FT) * i as f64 / 100_000.0;
+            let k = 0.177 + 0.000823 * h_ft;
+            let (ours, libm) = (pow_0_4_of(k), k.powf(0.4));
+            worst = worst.max(((ours - libm) / libm).abs());
+            // Lane-wise the same bits.
+            assert_eq!(pow_0_4_of(F4::splat(k)).0[3].to_bits(), ours.to_bits());
+        }
+        assert!(worst <= 4.0 * f64::EPSILON, "worst relative error {worst:e}");
+    }
 
     fn model() -> DrydenWind {
         DrydenWind { wind_speed_20ft_mps: 10.0, e_u_W: Vec3::x(), e_v_W: Vec3::y(), altitude_m: None, min_airspeed_mps: 1.0 }
