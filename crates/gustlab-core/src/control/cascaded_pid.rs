@@ -411,7 +411,7 @@ fn attitude_reference<R: Real>(
     let g = plant.gravity_mps2.max(0.1);
     if cfg.keep_position && cfg.keep_attitude {
         let a_lim = pc.max_horizontal_accel_mps2;
-        let prm = PidParams::symmetric(pc.position, plant.dt_s, a_lim, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
+        let prm = k.position;
         let (e_x, e_y, ki) =
             leash_xy(x.setpoint_p_W[0] - x.p_W[0], x.setpoint_p_W[1] - x.p_W[1], &prm, pc.max_horizontal_speed_mps);
         let a_x = st.position_x.update(&prm, ki, alpha, e_x, DerivativeOf::Rate(x.v_W[0])).out;
@@ -431,22 +431,41 @@ fn attitude_reference<R: Real>(
     }
 }
 
-/// The controller's constants that depend on the configuration only (one `exp` and one `tan`):
-/// computed once per model by the engine instead of once per period.
+/// The controller's constants that depend on the configuration and plant only (an `exp`, a
+/// `tan` and each loop's parameters): computed once per model by the engine instead of once per
+/// period.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PidConstants {
     /// Derivative filter coefficient α = 1 − exp(−2π f_c dt) shared by every loop.
     pub alpha: f64,
     /// tan of the tilt limit (clamped to [0, 1.5] rad).
     pub tan_max_tilt: f64,
+    /// Each loop's gains and limits (module docs).
+    pub position: PidParams,
+    pub altitude: PidParams,
+    pub attitude: PidParams,
+    pub yaw: PidParams,
+    pub rate: PidParams,
+    pub yaw_rate: PidParams,
 }
 
 impl PidConstants {
     pub fn new(cfg: &ControlConfig, plant: &ControlPlant) -> Self {
         let pc = &cfg.pid;
+        let (dt, frac, fc) = (plant.dt_s, pc.integral_limit_fraction, pc.derivative_cutoff_hz);
+        let g = plant.gravity_mps2;
+        let climb_max = (plant.max_thrust_n.max(0.0) / plant.mass_kg.max(1e-9) - g).max(0.0);
+        let max_rate = pc.max_rate_rad_s.max(0.0);
+        let a_lim = pc.max_angular_accel_rad_s2;
         Self {
-            alpha: PidParams::symmetric(pc.rate, plant.dt_s, 1.0, pc.integral_limit_fraction, pc.derivative_cutoff_hz).alpha(),
+            alpha: PidParams::symmetric(pc.rate, dt, 1.0, frac, fc).alpha(),
             tan_max_tilt: cfg.max_tilt_deg.to_radians().clamp(0.0, 1.5).tan(),
+            position: PidParams::symmetric(pc.position, dt, pc.max_horizontal_accel_mps2, frac, fc),
+            altitude: PidParams::asymmetric(pc.altitude, dt, -0.8 * g, climb_max, frac, fc),
+            attitude: PidParams::symmetric(pc.attitude, dt, max_rate, frac, fc),
+            yaw: PidParams::symmetric(pc.yaw, dt, max_rate, frac, fc),
+            rate: PidParams::symmetric(pc.rate, dt, a_lim, frac, fc),
+            yaw_rate: PidParams::symmetric(pc.yaw_rate, dt, a_lim, frac, fc),
         }
     }
 }
@@ -515,8 +534,6 @@ pub fn control_of<R: Real>(
     let pc = &cfg.pid;
     let s = R::splat;
     let dt = plant.dt_s;
-    let frac = pc.integral_limit_fraction;
-    let fc = pc.derivative_cutoff_hz;
     let m = plant.mass_kg.max(1e-9);
     let g = plant.gravity_mps2;
     let t_max = plant.max_thrust_n.max(0.0);
@@ -530,8 +547,7 @@ pub fn control_of<R: Real>(
 
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
-        let hi = (t_max / m - g).max(0.0);
-        let prm = PidParams::asymmetric(pc.altitude, dt, -0.8 * g, hi, frac, fc);
+        let prm = k.altitude;
         let (e, ki) = leash_1d(x.setpoint_p_W[2] - x.p_W[2], &prm, pc.max_vertical_speed_mps);
         let a_z = st.altitude.update(&prm, ki, alpha, e, DerivativeOf::Rate(x.v_W[2])).out;
         let c = (cr * cp).max(s(0.5));
@@ -552,8 +568,7 @@ pub fn control_of<R: Real>(
         let roll_dot = w[0] + yaw_dot * sp_;
         let pitch_dot = w[1] * cr - w[2] * sr;
 
-        let prm_att = PidParams::symmetric(pc.attitude, dt, max_rate, frac, fc);
-        let prm_yaw = PidParams::symmetric(pc.yaw, dt, max_rate, frac, fc);
+        let (prm_att, prm_yaw) = (&k.attitude, &k.yaw);
         let (ki_att, ki_yaw) = (s(pc.attitude.ki), s(pc.yaw.ki));
         let rd = st.roll.update(&prm_att, ki_att, alpha, wrap_pi_of(roll_ref - roll), DerivativeOf::Rate(roll_dot)).out;
         let pd = st.pitch.update(&prm_att, ki_att, alpha, wrap_pi_of(pitch_ref - pitch), DerivativeOf::Rate(pitch_dot)).out;
@@ -569,9 +584,7 @@ pub fn control_of<R: Real>(
     let w_cmd = w_cmd.map(|v| v.clamp_to(-max_rate, max_rate));
 
     // Rate loop → angular acceleration → torque.
-    let a_lim = pc.max_angular_accel_rad_s2;
-    let prm_rate = PidParams::symmetric(pc.rate, dt, a_lim, frac, fc);
-    let prm_yaw_rate = PidParams::symmetric(pc.yaw_rate, dt, a_lim, frac, fc);
+    let (prm_rate, prm_yaw_rate) = (&k.rate, &k.yaw_rate);
     let (ki_rate, ki_yaw_rate) = (s(pc.rate.ki), s(pc.yaw_rate.ki));
     let acc = [
         st.rate_x.update(&prm_rate, ki_rate, alpha, w_cmd[0] - w[0], DerivativeOf::Difference(w[0])).out,
