@@ -203,9 +203,9 @@ fn expm1_small<R: Real>(x: R) -> R {
 const POW_0_4_START: [f64; 6] = [0.248_854_015_342_596_44, 1.830_322_303_000_018, -2.828_880_864_403_461, 3.371_067_662_683_837_6, -2.230_463_694_900_528, 0.609_324_401_309_765_6];
 
 /// k^0.4 for k ∈ [0.18, 1] (the Dryden scale factor's range), per lane, from + − × ÷ only (the
-/// same bits on every CPU and in every lane, and 4-wide, unlike libm's `pow`): y⁵ = k² solved by
-/// three Newton steps y ← (4y + k²/y⁴)/5 from [`POW_0_4_START`] (relative error 9e-4 → 2e-6 →
-/// 6e-12 → below rounding); within a few ulp of `powf` (tested).
+/// same bits on every CPU and in every lane, and 4-wide, unlike libm's `pow`): y⁵ = a = k² solved
+/// by two Halley steps y ← y·(2y⁵ + 3a)/(3y⁵ + 2a) (cubic convergence: relative error 9e-4 from
+/// [`POW_0_4_START`] → 1e-9 → below rounding); within 2 ulp of `powf` (tested).
 #[inline(always)]
 fn pow_0_4_of<R: Real>(k: R) -> R {
     let s = R::splat;
@@ -215,9 +215,10 @@ fn pow_0_4_of<R: Real>(k: R) -> R {
         y = s(ci) + k * y;
     }
     let a = k * k;
-    for _ in 0..3 {
+    for _ in 0..2 {
         let y2 = y * y;
-        y = (s(4.0) * y + a / (y2 * y2)) * s(0.2);
+        let y5 = y2 * y2 * y;
+        y = y * (s(2.0) * y5 + s(3.0) * a) / (s(3.0) * y5 + s(2.0) * a);
     }
     y
 }
@@ -240,24 +241,38 @@ pub struct FiltersOf<R> {
 impl DrydenWind {
     /// Scales and intensities at altitude `h_m` (m; clamped to [10, 1000] ft, NaN → 10 ft).
     pub fn scales(&self, h_m: f64) -> DrydenScales {
-        let (L_u_m, L_w_m, sigma_u) = self.scales_of(h_m);
+        let (h_ft, k, k_04) = Self::scale_factors_of(h_m);
+        // As `scales_of` below, as lengths.
+        let L_u_m = h_ft / (k * k_04.sqrt()) * FT_M;
+        let L_w_m = h_ft * FT_M;
+        let sigma_u = 0.1 * self.wind_speed_20ft_mps / k_04;
         let sigma_w = 0.1 * self.wind_speed_20ft_mps;
         DrydenScales { L_u_m, L_v_m: L_u_m, L_w_m, sigma_u_mps: sigma_u, sigma_v_mps: sigma_u, sigma_w_mps: sigma_w }
     }
 
-    /// (L_u = L_v (m), L_w (m), σ_u = σ_v (m/s)) at altitude `h_m` (m), per lane; σ_w = 0.1·W₂₀
-    /// does not depend on it.
+    /// (h_ft, k, k^0.4) at altitude `h_m` (m): the altitude in feet clamped to [10, 1000] (NaN →
+    /// 10) and the low-altitude factor k = 0.177 + 0.000823·h_ft, per lane. Then
+    /// L_u = L_v = h_ft/k^1.2 ft, L_w = h_ft ft, σ_u = σ_v = 0.1·W₂₀/k^0.4, σ_w = 0.1·W₂₀.
     #[inline(always)]
-    fn scales_of<R: Real>(&self, h_m: R) -> (R, R, R) {
+    fn scale_factors_of<R: Real>(h_m: R) -> (R, R, R) {
         let s = R::splat;
         // max/min rather than clamp: f64::max maps NaN to the lower bound instead of propagating.
         let h_ft = (h_m / s(FT_M)).max(s(H_MIN_FT)).min(s(H_MAX_FT));
         let k = s(0.177) + s(0.000823) * h_ft;
-        // k^1.2 = k·√(k^0.4); k ∈ [0.185, 1] for h in [10, 1000] ft.
-        let k_04 = pow_0_4_of(k);
-        let L_u_m = h_ft / (k * k_04.sqrt()) * s(FT_M);
+        // k ∈ [0.185, 1] for h in [10, 1000] ft.
+        (h_ft, k, pow_0_4_of(k))
+    }
+
+    /// (1/L_u = 1/L_v (1/m), 1/L_w (1/m), σ_u = σ_v (m/s)) at altitude `h_m` (m), per lane (one
+    /// division for both lengths: 1/L_w = 1/(h_ft·ft), 1/L_u = k·√(k^0.4)/L_w, k^1.2 = k·√(k^0.4)).
+    #[inline(always)]
+    fn inverse_scales_of<R: Real>(&self, h_m: R) -> (R, R, R) {
+        let s = R::splat;
+        let (h_ft, k, k_04) = Self::scale_factors_of(h_m);
+        let inv_L_w = s(1.0) / (h_ft * s(FT_M));
+        let inv_L_u = k * k_04.sqrt() * inv_L_w;
         let sigma_u = s(0.1 * self.wind_speed_20ft_mps) / k_04;
-        (L_u_m, h_ft * s(FT_M), sigma_u)
+        (inv_L_u, inv_L_w, sigma_u)
     }
 
     /// Filter states drawn from their stationary distribution.
@@ -323,7 +338,7 @@ impl DrydenWind {
         normals: Option<[R; 5]>,
     ) -> [R; 3] {
         let s = R::splat;
-        let (L_u_m, L_w_m, sigma_u) = self.scales_of(h_m);
+        let (inv_L_u, inv_L_w, sigma_u) = self.inverse_scales_of(h_m);
         let u = sigma_u * f.x_u;
         let v = sigma_u * out_pair(&f.x_v);
         let w = s(0.1 * self.wind_speed_20ft_mps) * out_pair(&f.x_w);
@@ -336,13 +351,13 @@ impl DrydenWind {
             // |v_rel| as nalgebra's norm ((x² + y²) + z²); NaN → min airspeed.
             let [a, b, c] = v_rel_W;
             let V = ((a * a + b * b) + c * c).sqrt().max(s(self.min_airspeed_mps));
-            let h_u = V * s(dt_s) / L_u_m;
+            let h_u = V * s(dt_s) * inv_L_u;
             let (phi, om_u) = decay_of(h_u);
             let g = om_u.sqrt(); // √(1 − φ²)
             f.x_u = phi * f.x_u + g * n[0];
             // L_v = L_u: the v filter has the same h, so it reuses e^{−h} and 1 − e^{−2h}.
             step_pair(&mut f.x_v, h_u, phi, om_u, [n[1], n[2]]);
-            let h_w = V * s(dt_s) / L_w_m;
+            let h_w = V * s(dt_s) * inv_L_w;
             let (e_w, om_w) = decay_of(h_w);
             step_pair(&mut f.x_w, h_w, e_w, om_w, [n[3], n[4]]);
         }
