@@ -38,7 +38,7 @@
 //! # Coverage
 //! The lane path covers physical fidelity with RK4 or semi-implicit Euler, with or without rotor drag and ground effect,
 //! without a yaw servo (the servo's per-vehicle deflected axis would need per-lane geometry), for
-//! 3, 4, 6 or 8 rotors (one instance per rotor count, so the rotor loops unroll). Every
+//! 3 to 8 rotors (one instance per rotor count, so the rotor loops unroll). Every
 //! other configuration uses the per-vehicle path; the choice ([`Kernel`]) is made once per model,
 //! so it is the same for every vehicle of a batch.
 
@@ -451,7 +451,7 @@ fn in_air_and_power<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &Inpu
 }
 
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
-pub const LANE_ROTOR_COUNTS: [usize; 4] = [3, 4, 6, 8];
+pub const LANE_ROTOR_COUNTS: [usize; 6] = [3, 4, 5, 6, 7, 8];
 
 /// `steps` physics steps of a lane group (1..=[`LANES`] vehicles); each step: per vehicle
 /// [`vehicle::begin_step`] (control, wind), then one lane-wise integrator step, then per vehicle
@@ -469,7 +469,9 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], 
     match m.rotors.n {
         3 => step_group_n::<3>(kernel, m, group, steps),
         4 => step_group_n::<4>(kernel, m, group, steps),
+        5 => step_group_n::<5>(kernel, m, group, steps),
         6 => step_group_n::<6>(kernel, m, group, steps),
+        7 => step_group_n::<7>(kernel, m, group, steps),
         8 => step_group_n::<8>(kernel, m, group, steps),
         // Not reached (Kernel::lanes_supported); stay correct anyway.
         _ => group.iter_mut().for_each(|st| (0..steps).for_each(|_| vehicle::step(m, st))),
@@ -597,7 +599,9 @@ pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) ->
     match m.rotors.n {
         3 => one::<3>(m, x, u),
         4 => one::<4>(m, x, u),
+        5 => one::<5>(m, x, u),
         6 => one::<6>(m, x, u),
+        7 => one::<7>(m, x, u),
         8 => one::<8>(m, x, u),
         n => panic!("no lane kernel for {n} rotors"),
     }

@@ -79,7 +79,14 @@ fn lane_kernels_equal_the_scalar_path_bit_for_bit() {
     let mut semi_implicit = config();
     semi_implicit.simulation.integrator = gustlab_core::config::Integrator::SemiImplicit;
     semi_implicit.simulation.dt_s = 0.002;
-    for cfg in [config(), with_effects, sticks, rate_mode, semi_implicit] {
+    // Tilted and canted rotors (axes off body z: the derivative's general branch), odd counts.
+    let mut penta_tilted = config();
+    penta_tilted.airframe.rotors = 5;
+    penta_tilted.airframe.tilt_deg = 10.0;
+    let mut hepta_canted = config();
+    hepta_canted.airframe.rotors = 7;
+    hepta_canted.airframe.cant_deg = 3.0;
+    for cfg in [config(), with_effects, sticks, rate_mode, semi_implicit, penta_tilted, hepta_canted] {
         let m = gustlab_core::model::VehicleModel::new(&cfg).unwrap();
         assert!(Kernel::lanes_supported(&m));
         // 1, 2·LANES + 3 (not a multiple of the lane width) and 4·LANES vehicles.
