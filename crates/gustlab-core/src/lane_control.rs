@@ -74,13 +74,53 @@ fn period_portable(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>
     period(m, mem, x)
 }
 
+/// A full lane group's controller memory held in lanes across the control periods of one step
+/// call: gathered from the states when every lane is due, written back ([`Self::release`]) when
+/// that stops or the call ends. Only the controller reads or writes this memory, so the states
+/// need it back only then; the gather and scatter of every period are saved.
+pub struct HeldMemory {
+    mem: CascadedMem<F4>,
+    held: bool,
+}
+
+impl Default for HeldMemory {
+    fn default() -> Self {
+        Self { mem: CascadedMem::gather([&Default::default(); LANES]), held: false }
+    }
+}
+
+impl HeldMemory {
+    /// Whether memory is held (the states' controller memory is stale).
+    #[inline]
+    pub fn is_held(&self) -> bool {
+        self.held
+    }
+
+    /// Write the held memory back into the group's states (no-op when none is held).
+    #[inline]
+    pub fn release(&mut self, group: &mut [VehicleState]) {
+        if self.held {
+            for (l, st) in group.iter_mut().enumerate() {
+                self.mem.write_lane(l, &mut st.controller.pid);
+            }
+            self.held = false;
+        }
+    }
+}
+
 /// Run the controller and the mixer for the vehicles of `group` marked `due` (each
 /// [`vehicle::controller_due`]; at least one), as the per-vehicle path would, and hold their
-/// rotor commands. `kernel` picks the AVX2 or the portable build.
-pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], due: [bool; LANES]) {
+/// rotor commands. `kernel` picks the AVX2 or the portable build. When the group is full and every
+/// lane is due, the controller memory stays in `held` (the caller releases it before anything
+/// else runs a controller on these states, and at the end of its call).
+pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], due: [bool; LANES], held: &mut HeldMemory) {
     let Some(first) = due.iter().position(|d| *d) else {
         return;
     };
+    let all = group.len() == LANES && due.iter().all(|d| *d);
+    if !all {
+        held.release(group);
+    }
     let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() && due[l] { l } else { first });
     let st: [&VehicleState; LANES] = src.map(|i| &group[i]);
     // The stored quaternion (the controller normalises it, as the per-vehicle path).
@@ -101,25 +141,37 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
             f(|s| s.inputs.manual.yaw_rate),
         ],
     };
-    let mut mem = CascadedMem::gather(st.map(|s| &s.controller.pid));
+    let mut local;
+    let mem = if all {
+        if !held.held {
+            held.mem = CascadedMem::gather(st.map(|s| &s.controller.pid));
+            held.held = true;
+        }
+        &mut held.mem
+    } else {
+        local = CascadedMem::gather(st.map(|s| &s.controller.pid));
+        &mut local
+    };
     #[cfg(target_arch = "x86_64")]
     let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
         // SAFETY: the CPU supports AVX2 (checked just above).
-        unsafe { period_avx2(m, &mut mem, &x) }
+        unsafe { period_avx2(m, mem, &x) }
     } else {
-        period_portable(m, &mut mem, &x)
+        period_portable(m, mem, &x)
     };
     #[cfg(not(target_arch = "x86_64"))]
     let out = {
         let _ = kernel;
-        period_portable(m, &mut mem, &x)
+        period_portable(m, mem, &x)
     };
 
     for (l, st) in group.iter_mut().enumerate() {
         if !due[l] {
             continue;
         }
-        mem.write_lane(l, &mut st.controller.pid);
+        if !all {
+            mem.write_lane(l, &mut st.controller.pid);
+        }
         if out.fits.lane(l) {
             for (c, w) in st.rotor_cmd_rad_s.iter_mut().zip(&out.rotor_cmd_rad_s).take(m.airframe.n) {
                 *c = w.lane(l);

@@ -12,14 +12,15 @@
 //! The lane kernel performs, for every lane, *exactly* the IEEE operations of the scalar path
 //! ([`crate::dynamics::derivative`] physical branch + the RK4 or semi-implicit step of [`crate::integrate::integrate`] +
 //! the quaternion renormalisation), in the same order: the same association of sums (as nalgebra
-//! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the Hamilton product term by term, the
-//! quaternion norm as `(x² + z²) + (y² + w²)`), the same divisions and reciprocal products, no fused
-//! multiply-add (Rust never contracts `a*b + c`, and [`F4`] has no `mul_add`), and only
-//! correctly-rounded operations (+ − × ÷ √, max, abs). So a vehicle's result does not depend on
-//! which lane it occupies, on the other lanes, on the group size or on the instruction set: the
-//! AVX2 build (`#[target_feature(enable = "avx2")]`, chosen at run time with
-//! `is_x86_feature_detected!`) and the portable build give the same bits, and both equal the scalar
-//! path. `tests/lanes_differential.rs` checks all three against each other bit for bit over 2 s of
+//! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the quaternion norm as
+//! `(x² + z²) + (y² + w²)`; the quaternion rate and the inertia products are shared helpers
+//! of `dynamics.rs`), the same divisions and reciprocal products, the same structurally zero terms
+//! left out, no fused multiply-add (Rust never contracts `a*b + c`, and [`F4`] has no `mul_add`),
+//! and only correctly-rounded operations (+ − × ÷ √, max, abs). So a vehicle's result does not
+//! depend on which lane it occupies, on the other lanes, on the group size or on the instruction
+//! set: the AVX2 build (`#[target_feature(enable = "avx2")]`, chosen at run time with
+//! `is_x86_feature_detected!`, on [`crate::avx4`]'s register type) and the portable build (on
+//! [`F4`]) give the same bits, and both equal the scalar path. `tests/lanes_differential.rs` checks all three against each other bit for bit over 2 s of
 //! flight, and `dynamics.rs`'s unit tests check the lane derivative against the test-only
 //! reference derivative to 1e-12.
 //!
@@ -484,6 +485,8 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     // Scratch reused over the steps (built once, not per step; stays zero without wind).
     let mut winds = [WindSample::default(); LANES];
     let lane_control = crate::lane_control::supported(m);
+    // The group's controller memory, held in lanes while every lane is lane-controlled.
+    let mut held = crate::lane_control::HeldMemory::default();
     for _ in 0..steps {
         // The controller for the vehicles due (at least two; one takes the per-vehicle path).
         let mut controlled = [false; LANES];
@@ -492,8 +495,12 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
                 *c = vehicle::controller_due(m, st);
             }
             if controlled.iter().filter(|c| **c).count() >= 2 {
-                crate::lane_control::control_group(kernel, m, group, controlled);
+                crate::lane_control::control_group(kernel, m, group, controlled, &mut held);
             } else {
+                if held.is_held() && group.iter().any(|st| m.is_control_step(st.step_index)) {
+                    // Per-vehicle control may run below: give the states their memory back.
+                    held.release(group);
+                }
                 controlled = [false; LANES];
             }
         }
@@ -534,6 +541,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             }
         }
     }
+    held.release(group);
 }
 
 /// The wind samples of the `active` vehicles of a group (`first` the first of them) for this

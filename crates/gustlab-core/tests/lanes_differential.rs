@@ -114,3 +114,40 @@ fn unsupported_configs_fall_back_to_scalar() {
     let b = Batch::new(&tri, 5, SEED, 0, 1).unwrap();
     assert_eq!(b.kernel(), Kernel::Scalar);
 }
+
+/// The lane controller keeps a full group's memory in lanes across the periods of one call and
+/// writes it back when a lane stops being due (here: vehicle 6 crashes mid-call) and at the end
+/// of the call. One long `step` call: every vehicle's final body state, controller memory and
+/// status equal the scalar path's, bit for bit.
+#[test]
+fn held_controller_memory_is_written_back() {
+    let cfg = config();
+    let final_states = |kernel: Kernel, steps: u64| {
+        let mut b = Batch::new(&cfg, 8, SEED, 0, 1).unwrap();
+        b.set_kernel(kernel);
+        // Upside down at 1 m: it falls and crashes after some periods of full-group control.
+        b.states_mut()[6].body.p_W = Vec3::new(0.0, 0.0, 1.0);
+        b.states_mut()[6].body.q_WB = gustlab_core::math::quat_from_rpy(150f64.to_radians(), 0.0, 0.0).into_inner();
+        b.step(steps);
+        b.states()
+            .iter()
+            .map(|s| {
+                let body = [s.body.p_W.as_slice(), s.body.v_W.as_slice(), s.body.q_WB.coords.as_slice(), s.body.w_B.as_slice()]
+                    .concat()
+                    .iter()
+                    .map(|x| x.to_bits())
+                    .collect::<Vec<_>>();
+                (body, s.controller, s.status)
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(final_states(Kernel::Scalar, 100)[6].2, Status::Ok, "vehicle 6 crashed too early for the test");
+    let scalar = final_states(Kernel::Scalar, 2000);
+    assert_eq!(scalar[6].2, Status::Crashed, "vehicle 6 did not crash");
+    for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
+        let lanes = final_states(kernel, 2000);
+        for (i, (a, b)) in scalar.iter().zip(&lanes).enumerate() {
+            assert_eq!(a, b, "vehicle {i}, {kernel:?}");
+        }
+    }
+}

@@ -570,9 +570,9 @@ pub fn control_of<R: Real>(
 
         let (prm_att, prm_yaw) = (&k.attitude, &k.yaw);
         let (ki_att, ki_yaw) = (s(pc.attitude.ki), s(pc.yaw.ki));
-        let rd = st.roll.update(&prm_att, ki_att, alpha, wrap_pi_of(roll_ref - roll), DerivativeOf::Rate(roll_dot)).out;
-        let pd = st.pitch.update(&prm_att, ki_att, alpha, wrap_pi_of(pitch_ref - pitch), DerivativeOf::Rate(pitch_dot)).out;
-        let yd = st.yaw.update(&prm_yaw, ki_yaw, alpha, wrap_pi_of(yaw_sp - yaw), DerivativeOf::Rate(yaw_dot)).out;
+        let rd = st.roll.update(prm_att, ki_att, alpha, wrap_pi_of(roll_ref - roll), DerivativeOf::Rate(roll_dot)).out;
+        let pd = st.pitch.update(prm_att, ki_att, alpha, wrap_pi_of(pitch_ref - pitch), DerivativeOf::Rate(pitch_dot)).out;
+        let yd = st.yaw.update(prm_yaw, ki_yaw, alpha, wrap_pi_of(yaw_sp - yaw), DerivativeOf::Rate(yaw_dot)).out;
         [rd - sp_ * yd, cr * pd + sr * cp * yd, -sr * pd + cr * cp * yd]
     } else {
         [
@@ -587,9 +587,9 @@ pub fn control_of<R: Real>(
     let (prm_rate, prm_yaw_rate) = (&k.rate, &k.yaw_rate);
     let (ki_rate, ki_yaw_rate) = (s(pc.rate.ki), s(pc.yaw_rate.ki));
     let acc = [
-        st.rate_x.update(&prm_rate, ki_rate, alpha, w_cmd[0] - w[0], DerivativeOf::Difference(w[0])).out,
-        st.rate_y.update(&prm_rate, ki_rate, alpha, w_cmd[1] - w[1], DerivativeOf::Difference(w[1])).out,
-        st.rate_z.update(&prm_yaw_rate, ki_yaw_rate, alpha, w_cmd[2] - w[2], DerivativeOf::Difference(w[2])).out,
+        st.rate_x.update(prm_rate, ki_rate, alpha, w_cmd[0] - w[0], DerivativeOf::Difference(w[0])).out,
+        st.rate_y.update(prm_rate, ki_rate, alpha, w_cmd[1] - w[1], DerivativeOf::Difference(w[1])).out,
+        st.rate_z.update(prm_yaw_rate, ki_yaw_rate, alpha, w_cmd[2] - w[2], DerivativeOf::Difference(w[2])).out,
     ];
     let j = plant.inertia_diag_kg_m2;
     let j = [s(j.x), s(j.y), s(j.z)];
