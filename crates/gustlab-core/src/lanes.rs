@@ -20,9 +20,9 @@
 //! depend on which lane it occupies, on the other lanes, on the group size or on the instruction
 //! set: the AVX2 build (`#[target_feature(enable = "avx2")]`, chosen at run time with
 //! `is_x86_feature_detected!`, on [`crate::avx4`]'s register type) and the portable build (on
-//! [`F4`]) give the same bits, and both equal the scalar path. `tests/lanes_differential.rs` checks all three against each other bit for bit over 2 s of
-//! flight, and `dynamics.rs`'s unit tests check the lane derivative against the test-only
-//! reference derivative to 1e-12.
+//! [`F4`]) give the same bits, and both equal the scalar path. `tests/lanes_differential.rs`
+//! checks all three against each other bit for bit over 2 s of flight, and `dynamics.rs`'s unit
+//! tests check the lane derivative against the test-only reference derivative to 1e-12.
 //!
 //! So, unlike a kernel with FMA or reordered sums, the run-time choice of AVX2 does *not* make
 //! results differ between machines with and without it (the portable path is forced in
@@ -337,7 +337,8 @@ fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &I
     let a_W = [rf[0] * inv_mass + s(m.g_W.x), rf[1] * inv_mass + s(m.g_W.y), rf[2] * inv_mass + s(m.g_W.z)];
     let jw = inertia_times_of(&af.inertia_B, af.inertia_diagonal, x.w_B);
     let wxjw = cross(&x.w_B, &jw);
-    let wdot = inertia_times_of(&af.inertia_inv_B, af.inertia_diagonal, [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]]);
+    let wdot =
+        inertia_times_of(&af.inertia_inv_B, af.inertia_diagonal, [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]]);
     let qdot = quat_rate_of(x.q_WB, x.w_B);
     BodyOf { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: zero }
 }

@@ -199,8 +199,15 @@ fn expm1_small<R: Real>(x: R) -> R {
 }
 
 /// Least-squares (Chebyshev) fit of k^0.4 on [0.18, 1], degree 5, ascending powers: relative
-/// error ≤ 9.2e-4, the start of [`pow_0_4_of`]'s Newton steps.
-const POW_0_4_START: [f64; 6] = [0.248_854_015_342_596_44, 1.830_322_303_000_018, -2.828_880_864_403_461, 3.371_067_662_683_837_6, -2.230_463_694_900_528, 0.609_324_401_309_765_6];
+/// error ≤ 9.2e-4, the start of [`pow_0_4_of`]'s Halley steps.
+const POW_0_4_START: [f64; 6] = [
+    0.248_854_015_342_596_44,
+    1.830_322_303_000_018,
+    -2.828_880_864_403_461,
+    3.371_067_662_683_837_6,
+    -2.230_463_694_900_528,
+    0.609_324_401_309_765_6,
+];
 
 /// k^0.4 for k ∈ [0.18, 1] (the Dryden scale factor's range), per lane, from + − × ÷ only (the
 /// same bits on every CPU and in every lane, and 4-wide, unlike libm's `pow`): y⁵ = a = k² solved
@@ -241,11 +248,9 @@ pub struct FiltersOf<R> {
 impl DrydenWind {
     /// Scales and intensities at altitude `h_m` (m; clamped to [10, 1000] ft, NaN → 10 ft).
     pub fn scales(&self, h_m: f64) -> DrydenScales {
-        let (h_ft, k, k_04) = Self::scale_factors_of(h_m);
-        // As `scales_of` below, as lengths.
-        let L_u_m = h_ft / (k * k_04.sqrt()) * FT_M;
-        let L_w_m = h_ft * FT_M;
-        let sigma_u = 0.1 * self.wind_speed_20ft_mps / k_04;
+        // The update's inverse lengths (`inverse_scales_of`), as lengths.
+        let (inv_L_u, inv_L_w, sigma_u) = self.inverse_scales_of(h_m);
+        let (L_u_m, L_w_m) = (1.0 / inv_L_u, 1.0 / inv_L_w);
         let sigma_w = 0.1 * self.wind_speed_20ft_mps;
         DrydenScales { L_u_m, L_v_m: L_u_m, L_w_m, sigma_u_mps: sigma_u, sigma_v_mps: sigma_u, sigma_w_mps: sigma_w }
     }
