@@ -35,7 +35,7 @@ const SERIES_MAX_N2: f64 = 0.25;
 #[inline(always)]
 pub fn rotation_of_scaled_axis<R: Real>(theta: [R; 3]) -> [R; 4] {
     let s = R::splat;
-    let v = theta.map(|t| t * s(0.5));
+    let v = [theta[0] * s(0.5), theta[1] * s(0.5), theta[2] * s(0.5)];
     let z = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
     let (cos_c, sinc_c) = (&COEFFICIENTS.0, &COEFFICIENTS.1);
     let (mut c, mut sc) = (s(cos_c[TERMS - 1]), s(sinc_c[TERMS - 1]));

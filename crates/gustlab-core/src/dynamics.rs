@@ -100,7 +100,9 @@ pub fn inertia_times_of<R: Real>(J: &Mat3, diagonal: bool, w: [R; 3]) -> [R; 3] 
     if diagonal {
         [s(J[(0, 0)]) * w[0], s(J[(1, 1)]) * w[1], s(J[(2, 2)]) * w[2]]
     } else {
-        std::array::from_fn(|i| s(J[(i, 0)]) * w[0] + s(J[(i, 1)]) * w[1] + s(J[(i, 2)]) * w[2])
+        // Row by row (no `from_fn` closure: it is not inlined into the AVX2 entry points).
+        let row = |i: usize| s(J[(i, 0)]) * w[0] + s(J[(i, 1)]) * w[1] + s(J[(i, 2)]) * w[2];
+        [row(0), row(1), row(2)]
     }
 }
 
@@ -245,8 +247,8 @@ mod reference {
             let thrust = rotor_thrust_n(m, omega, u.rotor_health[k], rotor_z_W);
             let f_k = axis * thrust;
             f_B += f_k;
-            tau_B += af.p_rotor_B[k].cross(&f_k)
-                - axis * (af.spin[k] * u.rotor_health[k] * rc.torque_coefficient * omega * omega);
+            tau_B +=
+                af.p_rotor_B[k].cross(&f_k) - axis * (af.spin[k] * u.rotor_health[k] * rc.torque_coefficient * omega * omega);
             if rc.drag_coefficient > 0.0 {
                 let v_perp = v_rel_B - axis * v_rel_B.dot(&axis);
                 let h = v_perp * (-rc.drag_coefficient * omega);
@@ -280,7 +282,8 @@ mod reference {
             tau_B += af.p_rotor_B[k].cross(&f_k);
         }
         let damping_W = (x.v_W - u.wind.v_wind_W) * (-tm.linear_damping_per_s * af.mass_kg);
-        let (a_W, qdot, wdot) = rates(m, x, f_B, u.wind.force_W + damping_W, tau_B + q.inverse_transform_vector(&u.wind.torque_W));
+        let (a_W, qdot, wdot) =
+            rates(m, x, f_B, u.wind.force_W + damping_W, tau_B + q.inverse_transform_vector(&u.wind.torque_W));
         BodyState {
             p_W: x.v_W,
             v_W: a_W,
@@ -365,7 +368,10 @@ mod tests {
                 }
                 u.rotor_health[n - 1] = 0.7;
                 let (a, b) = (derivative(&m, &x, &u), reference::derivative(&m, &x, &u));
-                let pairs = a.p_W.iter().zip(b.p_W.iter())
+                let pairs = a
+                    .p_W
+                    .iter()
+                    .zip(b.p_W.iter())
                     .chain(a.v_W.iter().zip(b.v_W.iter()))
                     .chain(a.q_WB.coords.iter().zip(b.q_WB.coords.iter()))
                     .chain(a.w_B.iter().zip(b.w_B.iter()))

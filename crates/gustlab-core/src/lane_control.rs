@@ -113,6 +113,7 @@ impl HeldMemory {
 /// rotor commands. `kernel` picks the AVX2 or the portable build. When the group is full and every
 /// lane is due, the controller memory stays in `held` (the caller releases it before anything
 /// else runs a controller on these states, and at the end of its call).
+#[inline(always)] // into the group loop (built with AVX2 there)
 pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], due: [bool; LANES], held: &mut HeldMemory) {
     let Some(first) = due.iter().position(|d| *d) else {
         return;

@@ -182,20 +182,39 @@ impl<const R: usize> BodyLanes<R> {
     }
 }
 
+/// `a + h·b` entry-wise, as a loop: `std::array::from_fn` and closures are not inlined into the
+/// `#[target_feature]` entry points, and their calls pass every lane through memory (and call the
+/// intrinsics out of line).
+#[inline(always)]
+fn add_scaled_each<L: Real, const N: usize>(a: &[L; N], b: &[L; N], h: L) -> [L; N] {
+    let mut out = *a;
+    for k in 0..N {
+        out[k] = a[k] + h * b[k];
+    }
+    out
+}
+
+/// `a + b·h` entry-wise (the operand order of the semi-implicit step), as [`add_scaled_each`].
+#[inline(always)]
+fn add_times_each<L: Real, const N: usize>(a: &[L; N], b: &[L; N], h: L) -> [L; N] {
+    let mut out = *a;
+    for k in 0..N {
+        out[k] = a[k] + b[k] * h;
+    }
+    out
+}
+
 impl<L: Real, const R: usize> BodyOf<L, R> {
     /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
     #[inline(always)]
     fn add_scaled(&self, d: &Self, h: L) -> Self {
         // Built field by field (no copy of `self` first: a whole-struct copy becomes a memcpy call).
-        let v3 = |a: &V3<L>, b: &V3<L>| [a[0] + b[0] * h, a[1] + b[1] * h, a[2] + b[2] * h];
-        let q = &self.q_WB;
-        let dq = &d.q_WB;
         Self {
-            p_W: v3(&self.p_W, &d.p_W),
-            v_W: v3(&self.v_W, &d.v_W),
-            q_WB: [q[0] + dq[0] * h, q[1] + dq[1] * h, q[2] + dq[2] * h, q[3] + dq[3] * h],
-            w_B: v3(&self.w_B, &d.w_B),
-            rotor_w: std::array::from_fn(|k| self.rotor_w[k] + h * d.rotor_w[k]),
+            p_W: add_times_each(&self.p_W, &d.p_W, h),
+            v_W: add_times_each(&self.v_W, &d.v_W, h),
+            q_WB: add_times_each(&self.q_WB, &d.q_WB, h),
+            w_B: add_times_each(&self.w_B, &d.w_B, h),
+            rotor_w: add_scaled_each(&self.rotor_w, &d.rotor_w, h),
             servo_rad: self.servo_rad + h * d.servo_rad,
         }
     }
@@ -366,11 +385,11 @@ fn rk4_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &Inp
 fn semi_implicit_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
     let hs = L::splat(h);
     let d = derivative(m, x, u);
-    let v_W: V3<L> = std::array::from_fn(|i| x.v_W[i] + d.v_W[i] * hs);
-    let w_B: V3<L> = std::array::from_fn(|i| x.w_B[i] + d.w_B[i] * hs);
-    let rotor_w = std::array::from_fn(|k| x.rotor_w[k] + d.rotor_w[k] * hs);
+    let v_W = add_times_each(&x.v_W, &d.v_W, hs);
+    let w_B = add_times_each(&x.w_B, &d.w_B, hs);
+    let rotor_w = add_times_each(&x.rotor_w, &d.rotor_w, hs);
     let servo_rad = x.servo_rad + d.servo_rad * hs;
-    let p_W: V3<L> = std::array::from_fn(|i| x.p_W[i] + v_W[i] * hs);
+    let p_W = add_times_each(&x.p_W, &v_W, hs);
     let dq = crate::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
     let q_WB = crate::attitude_step::quat_mul(x.q_WB, dq);
     let mut next = BodyOf { p_W, v_W, q_WB, w_B, rotor_w, servo_rad };
@@ -403,6 +422,7 @@ fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &In
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
+#[inline(never)] // kept apart from the group loop: inlined there, its registers spill
 unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
     use crate::avx4::{recast, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
@@ -438,8 +458,33 @@ fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>,
 /// component of `x` finite, within the envelope, clear of the ground), and the shaft power, W
 /// (as `vehicle::power_w`).
 #[inline]
+fn in_air_and_power<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if kernel == Kernel::LanesAvx2 && avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { in_air_and_power_avx2(m, x, u) };
+        }
+    }
+    let _ = kernel;
+    in_air_and_power_of(m, x, &u.rotor_health)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn in_air_and_power_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
+    use crate::avx4::{recast, recast_ref, Avx4};
+    // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4/M4 and Avx4/AvxMask share
+    // a layout.
+    let (x, u): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>) = unsafe { (recast_ref(x), recast_ref(u)) };
+    let (ok, power_w) = in_air_and_power_of(m, x, &u.rotor_health);
+    // SAFETY: as above.
+    unsafe { (recast(&ok), recast(&power_w)) }
+}
+
+#[inline(always)]
 #[allow(clippy::eq_op)] // c − c on purpose: 0 for finite c, NaN for ±∞ and NaN
-fn in_air_and_power<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
+fn in_air_and_power_of<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, health: &[L; R]) -> (L::Mask, L) {
     // c − c is 0 for finite c and NaN for ±∞ or NaN; a sum of them is finite iff all c are.
     let mut any_not_finite = x.servo_rad - x.servo_rad;
     for c in x.p_W.iter().chain(&x.v_W).chain(&x.q_WB).chain(&x.w_B).chain(&x.rotor_w) {
@@ -447,9 +492,9 @@ fn in_air_and_power<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &Inpu
     }
     let mut ok = any_not_finite.is_finite() & vehicle::within_envelope(&x.p_W, &x.v_W, &x.w_B);
     if m.cfg.ground.enabled {
-        ok = ok & x.p_W[2].gt(F4::splat(0.0));
+        ok = ok & x.p_W[2].gt(L::splat(0.0));
     }
-    (ok, vehicle::shaft_power_w(&x.rotor_w, &u.rotor_health, m.cfg.rotor.torque_coefficient))
+    (ok, vehicle::shaft_power_w(&x.rotor_w, health, m.cfg.rotor.torque_coefficient))
 }
 
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
@@ -469,18 +514,39 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], 
         return;
     }
     match m.rotors.n {
-        3 => step_group_n::<3>(kernel, m, group, steps),
-        4 => step_group_n::<4>(kernel, m, group, steps),
-        5 => step_group_n::<5>(kernel, m, group, steps),
-        6 => step_group_n::<6>(kernel, m, group, steps),
-        7 => step_group_n::<7>(kernel, m, group, steps),
-        8 => step_group_n::<8>(kernel, m, group, steps),
+        3 => step_group_dispatch::<3>(kernel, m, group, steps),
+        4 => step_group_dispatch::<4>(kernel, m, group, steps),
+        5 => step_group_dispatch::<5>(kernel, m, group, steps),
+        6 => step_group_dispatch::<6>(kernel, m, group, steps),
+        7 => step_group_dispatch::<7>(kernel, m, group, steps),
+        8 => step_group_dispatch::<8>(kernel, m, group, steps),
         // Not reached (Kernel::lanes_supported); stay correct anyway.
         _ => group.iter_mut().for_each(|st| (0..steps).for_each(|_| vehicle::step(m, st))),
     }
 }
 
+/// The group loop compiled for the kernel: with AVX2 the whole loop (the per-vehicle bookkeeping,
+/// wind and checks inlined into it) is built with AVX2 enabled, which only changes the
+/// instructions chosen (no FMA contraction: the same bits).
 #[inline]
+fn step_group_dispatch<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if kernel == Kernel::LanesAvx2 && avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { step_group_avx2::<R>(kernel, m, group, steps) };
+        }
+    }
+    step_group_n::<R>(kernel, m, group, steps)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn step_group_avx2<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
+    step_group_n::<R>(kernel, m, group, steps)
+}
+
+#[inline(always)]
 fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
     let dt = m.dt_s();
     // Scratch reused over the steps (built once, not per step; stays zero without wind).
@@ -527,7 +593,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         let xl = BodyLanes::<R>::gather(src.map(|i| &group[i].body));
         let ul = InputLanes::<R>::held(m, src.map(|i| &group[i]), src.map(|i| &winds[i]));
         let next = integrate(kernel, m, &xl, &ul, dt);
-        let (in_air, power_w) = in_air_and_power(m, &next, &ul);
+        let (in_air, power_w) = in_air_and_power(kernel, m, &next, &ul);
         for (l, st) in group.iter_mut().enumerate() {
             if active[l] {
                 if in_air.lane(l) {
@@ -549,7 +615,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
 /// step, into `winds` (and each vehicle's `wind_v_W`): all at once
 /// ([`crate::wind::WindModel::advance_group`], the same samples as per vehicle). Vehicles at
 /// different steps (only possible if a caller set their states apart) take it one by one.
-#[inline]
+#[inline(always)]
 fn group_wind(
     kernel: Kernel,
     m: &VehicleModel,

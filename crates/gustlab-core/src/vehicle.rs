@@ -340,7 +340,10 @@ pub fn commit_step_in_place(st: &mut VehicleState, energy_j: f64) {
 /// against squared limits, exact squares: no square roots), per lane. False for NaN.
 #[inline(always)]
 pub fn within_envelope<R: Real>(p_W: &[R; 3], v_W: &[R; 3], w_B: &[R; 3]) -> R::Mask {
-    let sq = |v: &[R; 3]| (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
+    #[inline(always)] // a closure here is not inlined into the AVX2 entry points
+    fn sq<R: Real>(v: &[R; 3]) -> R {
+        (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2]
+    }
     let s = R::splat;
     sq(p_W).le(s(MAX_POSITION_M * MAX_POSITION_M))
         & sq(v_W).le(s(MAX_SPEED_MPS * MAX_SPEED_MPS))

@@ -581,7 +581,8 @@ pub fn control_of<R: Real>(
             x.manual[3].clamp_to(-1.0, 1.0) * s(max_yaw_rate),
         ]
     };
-    let w_cmd = w_cmd.map(|v| v.clamp_to(-max_rate, max_rate));
+    let w_cmd =
+        [w_cmd[0].clamp_to(-max_rate, max_rate), w_cmd[1].clamp_to(-max_rate, max_rate), w_cmd[2].clamp_to(-max_rate, max_rate)];
 
     // Rate loop → angular acceleration → torque.
     let (prm_rate, prm_yaw_rate) = (&k.rate, &k.yaw_rate);

@@ -381,6 +381,7 @@ impl DrydenWind {
     /// `every` steps; returns the samples (lanes not due: copies of a due lane). 4-wide; lanes
     /// not due carry copies of a due lane and are discarded.
     #[allow(clippy::too_many_arguments)] // the group's lanes, their motion and the update interval
+    #[inline(always)] // into the group loop (built with AVX2 there)
     pub fn update_group(
         &self,
         kernel: Kernel,

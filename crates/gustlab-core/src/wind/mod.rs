@@ -262,7 +262,7 @@ impl WindModel {
     /// same per lane and each vehicle draws from its own stream in the same order). The Dryden
     /// updates of two or more vehicles at one step run 4-wide ([`DrydenWind::update_group`];
     /// `kernel` picks AVX2 or portable), their normals still drawn vehicle by vehicle.
-    #[inline]
+    #[inline(always)] // into the group loop (built with AVX2 there)
     #[allow(clippy::too_many_arguments)] // as advance_into, per lane, plus the kernel
     pub fn advance_group(
         &self,
