@@ -407,18 +407,26 @@ impl DrydenWind {
             }
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if due[l] && lanes[l].is_some() { l } else { first });
-        let lane = |g: &dyn Fn(usize) -> f64| F4(src.map(g));
+        // The lane vector of g(source lane) (statically dispatched: a `dyn` closure per lane
+        // here cost an indirect call per value).
+        #[inline(always)]
+        fn lane(src: &[usize; LANES], g: impl Fn(usize) -> f64) -> F4 {
+            F4([g(src[0]), g(src[1]), g(src[2]), g(src[3])])
+        }
         let mut f = FiltersOf {
-            x_u: lane(&|l| x[l].x_u),
-            x_v: [lane(&|l| x[l].x_v[0]), lane(&|l| x[l].x_v[1])],
-            x_w: [lane(&|l| x[l].x_w[0]), lane(&|l| x[l].x_w[1])],
+            x_u: lane(&src, |l| x[l].x_u),
+            x_v: [lane(&src, |l| x[l].x_v[0]), lane(&src, |l| x[l].x_v[1])],
+            x_w: [lane(&src, |l| x[l].x_w[0]), lane(&src, |l| x[l].x_w[1])],
         };
         let h_m = match self.altitude_m {
             Some(h) => F4::splat(h),
-            None => lane(&|l| p_W[l].z),
+            None => lane(&src, |l| p_W[l].z),
         };
-        let v_rel = [lane(&|l| v_rel_W[l].x), lane(&|l| v_rel_W[l].y), lane(&|l| v_rel_W[l].z)];
-        let n = propagates.then(|| std::array::from_fn(|k| lane(&|l| normals[l][k])));
+        let v_rel = [lane(&src, |l| v_rel_W[l].x), lane(&src, |l| v_rel_W[l].y), lane(&src, |l| v_rel_W[l].z)];
+        let n = propagates.then(|| {
+            let k = |k: usize| lane(&src, |l| normals[l][k]);
+            [k(0), k(1), k(2), k(3), k(4)]
+        });
         #[cfg(target_arch = "x86_64")]
         let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
             // SAFETY: the CPU supports AVX2 (checked just above).
