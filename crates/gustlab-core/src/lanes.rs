@@ -486,8 +486,15 @@ unsafe fn in_air_and_power_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<
 #[allow(clippy::eq_op)] // c − c on purpose: 0 for finite c, NaN for ±∞ and NaN
 fn in_air_and_power_of<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, health: &[L; R]) -> (L::Mask, L) {
     // c − c is 0 for finite c and NaN for ±∞ or NaN; a sum of them is finite iff all c are.
+    // Array by array (a chain of iterators is not unrolled: a jump table per element).
     let mut any_not_finite = x.servo_rad - x.servo_rad;
-    for c in x.p_W.iter().chain(&x.v_W).chain(&x.q_WB).chain(&x.w_B).chain(&x.rotor_w) {
+    for c in x.p_W.iter().chain(&x.v_W) {
+        any_not_finite = any_not_finite + (*c - *c);
+    }
+    for c in x.q_WB.iter().chain(&x.w_B) {
+        any_not_finite = any_not_finite + (*c - *c);
+    }
+    for c in &x.rotor_w {
         any_not_finite = any_not_finite + (*c - *c);
     }
     let mut ok = any_not_finite.is_finite() & vehicle::within_envelope(&x.p_W, &x.v_W, &x.w_B);
