@@ -16,7 +16,7 @@ use crate::airframe::MAX_ROTORS;
 use crate::config::{ControllerKind, Fidelity};
 use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
 use crate::control::Command;
-use crate::lanes::Kernel;
+use crate::lanes::{Kernel, MotionLanes};
 use crate::math::Vec3;
 use crate::model::VehicleModel;
 use crate::real::{avx2_available, Mask, Real, F4, LANES};
@@ -112,9 +112,18 @@ impl HeldMemory {
 /// [`vehicle::controller_due`]; at least one), as the per-vehicle path would, and hold their
 /// rotor commands. `kernel` picks the AVX2 or the portable build. When the group is full and every
 /// lane is due, the controller memory stays in `held` (the caller releases it before anything
-/// else runs a controller on these states, and at the end of its call).
+/// else runs a controller on these states, and at the end of its call). `motion`: the full
+/// group's bodies as the caller holds them in lanes (every lane due; the states' bodies are then
+/// stale), else `None` (read from the states).
 #[inline(always)] // into the group loop (built with AVX2 there)
-pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], due: [bool; LANES], held: &mut HeldMemory) {
+pub fn control_group(
+    kernel: Kernel,
+    m: &VehicleModel,
+    group: &mut [VehicleState],
+    due: [bool; LANES],
+    held: &mut HeldMemory,
+    motion: Option<&MotionLanes>,
+) {
     let Some(first) = due.iter().position(|d| *d) else {
         return;
     };
@@ -122,17 +131,29 @@ pub fn control_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState
     if !all {
         held.release(group);
     }
+    debug_assert!(motion.is_none() || all, "held motion only for a full group, every lane due");
     let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() && due[l] { l } else { first });
     let st: [&VehicleState; LANES] = src.map(|i| &group[i]);
-    // The stored quaternion (the controller normalises it, as the per-vehicle path).
-    let q = st.map(|s| s.body.q_WB);
     let f = |g: fn(&VehicleState) -> f64| F4(st.map(g));
     let v3 = |g: fn(&VehicleState) -> &Vec3| -> [F4; 3] { std::array::from_fn(|i| F4(st.map(|s| g(s)[i]))) };
+    // The stored quaternion (the controller normalises it, as the per-vehicle path).
+    let (p_W, v_W, q_WB, w_B) = match motion {
+        Some(x) => (x.p_W, x.v_W, x.q_WB, x.w_B),
+        None => {
+            let q = st.map(|s| s.body.q_WB);
+            (
+                v3(|s| &s.body.p_W),
+                v3(|s| &s.body.v_W),
+                [F4(q.map(|q| q.w)), F4(q.map(|q| q.i)), F4(q.map(|q| q.j)), F4(q.map(|q| q.k))],
+                v3(|s| &s.body.w_B),
+            )
+        }
+    };
     let x = InputsOf {
-        p_W: v3(|s| &s.body.p_W),
-        v_W: v3(|s| &s.body.v_W),
-        q_WB: [F4(q.map(|q| q.w)), F4(q.map(|q| q.i)), F4(q.map(|q| q.j)), F4(q.map(|q| q.k))],
-        w_B: v3(|s| &s.body.w_B),
+        p_W,
+        v_W,
+        q_WB,
+        w_B,
         setpoint_p_W: v3(|s| &s.inputs.setpoint.p_W),
         setpoint_yaw_rad: f(|s| s.inputs.setpoint.yaw_rad),
         manual: [

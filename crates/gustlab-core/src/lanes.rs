@@ -561,22 +561,34 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     let lane_control = crate::lane_control::supported(m);
     // The group's controller memory, held in lanes while every lane is lane-controlled.
     let mut held = crate::lane_control::HeldMemory::default();
+    // The group's bodies, held in lanes while every step is a plain one.
+    let mut bodies = HeldBodies::<R>::new();
     for _ in 0..steps {
         // The controller for the vehicles due (at least two; one takes the per-vehicle path).
         let mut controlled = [false; LANES];
+        let control_step = group.iter().any(|st| m.is_control_step(st.step_index));
         if lane_control {
             for (c, st) in controlled.iter_mut().zip(group.iter()) {
                 *c = vehicle::controller_due(m, st);
             }
-            if controlled.iter().filter(|c| **c).count() >= 2 {
-                crate::lane_control::control_group(kernel, m, group, controlled, &mut held);
+            let due = controlled.iter().filter(|c| **c).count();
+            if due == LANES && bodies.is_held() {
+                let motion = bodies.motion();
+                crate::lane_control::control_group(kernel, m, group, controlled, &mut held, Some(&motion));
+            } else if due >= 2 {
+                // Per-vehicle control may run below for the others: the states need their bodies.
+                bodies.release(group);
+                crate::lane_control::control_group(kernel, m, group, controlled, &mut held, None);
             } else {
-                if held.is_held() && group.iter().any(|st| m.is_control_step(st.step_index)) {
+                if control_step {
                     // Per-vehicle control may run below: give the states their memory back.
                     held.release(group);
+                    bodies.release(group);
                 }
                 controlled = [false; LANES];
             }
+        } else if control_step {
+            bodies.release(group);
         }
         let mut active = [false; LANES];
         for (l, st) in group.iter_mut().enumerate() {
@@ -586,7 +598,13 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         let Some(first) = active.iter().position(|a| *a) else {
             continue;
         };
-        group_wind(kernel, m, group, &active, first, &mut winds);
+        if active.iter().any(|a| !a) {
+            // Not a full group this step: the per-vehicle paths below read the states' bodies.
+            // (Not reached while bodies are held today: a vehicle stops only in a step that is
+            // not plain, which drops them; kept so that another way to stop stays correct.)
+            bodies.release(group);
+        }
+        group_wind(kernel, m, group, &active, first, &mut winds, bodies.is_held().then(|| bodies.motion()).as_ref());
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
             // same operations (bit-identical, tested) at a quarter of the work.
@@ -597,10 +615,23 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             continue;
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if active[l] { l } else { first });
-        let xl = BodyLanes::<R>::gather(src.map(|i| &group[i].body));
         let ul = InputLanes::<R>::held(m, src.map(|i| &group[i]), src.map(|i| &winds[i]));
-        let next = integrate(kernel, m, &xl, &ul, dt);
+        let next = if bodies.is_held() {
+            integrate(kernel, m, &bodies.lanes, &ul, dt)
+        } else {
+            integrate(kernel, m, &BodyLanes::<R>::gather(src.map(|i| &group[i].body)), &ul, dt)
+        };
         let (in_air, power_w) = in_air_and_power(kernel, m, &next, &ul);
+        if group.len() == LANES && active.iter().all(|a| *a) && in_air.all() {
+            // A plain step of the full group: the bodies stay in lanes (written back by release).
+            for (l, st) in group.iter_mut().enumerate() {
+                vehicle::commit_step_in_place(st, power_w.lane(l) * dt);
+            }
+            bodies.hold(next, group);
+            continue;
+        }
+        // Otherwise every active state gets its body (those not held are current).
+        bodies.forget();
         for (l, st) in group.iter_mut().enumerate() {
             if active[l] {
                 if in_air.lane(l) {
@@ -616,6 +647,81 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         }
     }
     held.release(group);
+    bodies.release(group);
+}
+
+/// The motion part of a full group's bodies held in lanes (for the controller and the wind).
+pub struct MotionLanes {
+    pub p_W: [F4; 3],
+    pub v_W: [F4; 3],
+    pub q_WB: [F4; 4],
+    pub w_B: [F4; 3],
+}
+
+/// A full group's bodies held in lanes across the plain steps of one call (every vehicle active,
+/// in the air, its control in lanes or none): lane `l` is vehicle `l`'s body and the states'
+/// bodies are stale meanwhile. [`Self::release`] writes them back before anything else reads
+/// them (per-vehicle control, a step that is not plain) and at the end of the call; only the
+/// lane step, the lane controller and the group's wind read them in between. Saves the gather
+/// and the scatter of every step (the same values: the same bits).
+struct HeldBodies<const R: usize> {
+    lanes: BodyLanes<R>,
+    held: bool,
+}
+
+impl<const R: usize> HeldBodies<R> {
+    #[inline(always)]
+    fn new() -> Self {
+        let zero = F4::splat(0.0);
+        Self {
+            lanes: BodyLanes {
+                p_W: [zero; 3],
+                v_W: [zero; 3],
+                q_WB: [zero; 4],
+                w_B: [zero; 3],
+                rotor_w: [zero; R],
+                servo_rad: zero,
+            },
+            held: false,
+        }
+    }
+
+    #[inline(always)]
+    fn is_held(&self) -> bool {
+        self.held
+    }
+
+    /// Hold `x`, the bodies of the full group `group` after a plain step (its states' bodies
+    /// become stale).
+    #[inline(always)]
+    fn hold(&mut self, x: BodyLanes<R>, group: &[VehicleState]) {
+        debug_assert_eq!(group.len(), LANES);
+        self.lanes = x;
+        self.held = true;
+    }
+
+    /// Drop what is held without writing it back (the caller writes every state's body).
+    #[inline(always)]
+    fn forget(&mut self) {
+        self.held = false;
+    }
+
+    #[inline(always)]
+    fn motion(&self) -> MotionLanes {
+        let x = &self.lanes;
+        MotionLanes { p_W: x.p_W, v_W: x.v_W, q_WB: x.q_WB, w_B: x.w_B }
+    }
+
+    /// Write the held bodies back into the group's states (no-op when none are held).
+    #[inline(always)]
+    fn release(&mut self, group: &mut [VehicleState]) {
+        if self.held {
+            for (l, st) in group.iter_mut().enumerate() {
+                self.lanes.write_lane(l, &mut st.body);
+            }
+            self.held = false;
+        }
+    }
 }
 
 /// The wind samples of the `active` vehicles of a group (`first` the first of them) for this
@@ -630,6 +736,7 @@ fn group_wind(
     active: &[bool; LANES],
     first: usize,
     winds: &mut [WindSample; LANES],
+    held: Option<&MotionLanes>,
 ) {
     let dt = m.dt_s();
     let step = group[first].step_index;
@@ -642,25 +749,43 @@ fn group_wind(
         }
         return;
     }
-    if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
-        // The wind states and (read only) the motion of the vehicles, borrowed apart; lanes not
-        // active point at the first vehicle's motion.
-        let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
-        let mut bodies: [Option<&BodyState>; LANES] = [None; LANES];
-        for (l, st) in group.iter_mut().enumerate() {
-            let VehicleState { wind, body, .. } = st;
-            bodies[l] = Some(body);
-            if active[l] {
-                states[l] = Some(wind);
+    // The motion of each lane (held lanes: their own; else the state's, and lanes not active
+    // take the first vehicle's).
+    let mut p_W = [crate::math::Vec3::zeros(); LANES];
+    let mut v_W = [crate::math::Vec3::zeros(); LANES];
+    for l in 0..LANES {
+        match held {
+            Some(x) => {
+                p_W[l] = crate::math::Vec3::new(x.p_W[0].0[l], x.p_W[1].0[l], x.p_W[2].0[l]);
+                v_W[l] = crate::math::Vec3::new(x.v_W[0].0[l], x.v_W[1].0[l], x.v_W[2].0[l]);
+            }
+            None => {
+                let b = &group[if l < group.len() && active[l] { l } else { first }].body;
+                (p_W[l], v_W[l]) = (b.p_W, b.v_W);
             }
         }
-        let body = bodies.map(|b| b.or(bodies[first]).expect("the first vehicle is in the group"));
-        m.wind.advance_group(kernel, states, step as f64 * dt, dt, body.map(|b| &b.p_W), body.map(|b| &b.v_W), winds);
+    }
+    if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
+        let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
+        for (l, st) in group.iter_mut().enumerate() {
+            if active[l] {
+                states[l] = Some(&mut st.wind);
+            }
+        }
+        m.wind.advance_group(
+            kernel,
+            states,
+            step as f64 * dt,
+            dt,
+            [&p_W[0], &p_W[1], &p_W[2], &p_W[3]],
+            [&v_W[0], &v_W[1], &v_W[2], &v_W[3]],
+            winds,
+        );
     } else {
-        for ((st, w), a) in group.iter_mut().zip(winds.iter_mut()).zip(active) {
+        for (l, ((st, w), a)) in group.iter_mut().zip(winds.iter_mut()).zip(active).enumerate() {
             if *a {
                 let t = st.step_index as f64 * dt;
-                m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, w);
+                m.wind.advance_into(&mut st.wind, t, dt, &p_W[l], &v_W[l], w);
             }
         }
     }

@@ -115,6 +115,64 @@ fn unsupported_configs_fall_back_to_scalar() {
     assert_eq!(b.kernel(), Kernel::Scalar);
 }
 
+/// Every vehicle's final body state, controller memory and status after one `step` call of
+/// `steps` on a batch of 8 made by `setup`, as bits.
+fn final_states(
+    cfg: &SimConfig,
+    kernel: Kernel,
+    steps: u64,
+    setup: impl Fn(&mut Batch),
+) -> Vec<(Vec<u64>, gustlab_core::control::ControllerState, Status, u64)> {
+    let mut b = Batch::new(cfg, 8, SEED, 0, 1).unwrap();
+    b.set_kernel(kernel);
+    setup(&mut b);
+    b.step(steps);
+    b.states()
+        .iter()
+        .map(|s| {
+            let body = [s.body.p_W.as_slice(), s.body.v_W.as_slice(), s.body.q_WB.coords.as_slice(), s.body.w_B.as_slice()]
+                .concat()
+                .iter()
+                .chain(&s.body.rotor_w)
+                .map(|x| x.to_bits())
+                .collect::<Vec<_>>();
+            (body, s.controller, s.status, s.energy_j.to_bits())
+        })
+        .collect()
+}
+
+/// The group step keeps a full group's bodies in lanes across its plain steps and writes them
+/// back before anything reads the states: per-vehicle control (the `thesis-pid` controller runs
+/// per vehicle on lane-integrated bodies), and control steps that fall on only some vehicles of
+/// a group (clocks set apart by one step: one vehicle, then the other three, are due, so the
+/// per-vehicle and the lane controller read the states). One long call each; every vehicle equals the scalar path.
+#[test]
+fn held_bodies_are_written_back_before_the_states_are_read() {
+    let mut thesis_pid = config();
+    thesis_pid.control.controller = gustlab_core::config::ControllerKind::ThesisPid;
+    let cases: [(&str, SimConfig, fn(&mut Batch)); 2] = [
+        ("thesis-pid per vehicle", thesis_pid, |_| {}),
+        ("pid, clocks one step apart", config(), |b| {
+            // One vehicle of each group a step ahead: 1 and 3 of its 4 due in turn.
+            for (i, st) in b.states_mut().iter_mut().enumerate() {
+                st.step_index = u64::from(i % LANES == 0);
+            }
+        }),
+    ];
+    for (name, cfg, setup) in cases {
+        let m = gustlab_core::model::VehicleModel::new(&cfg).unwrap();
+        assert!(Kernel::lanes_supported(&m), "{name}: not a lane case");
+        let scalar = final_states(&cfg, Kernel::Scalar, 1500, setup);
+        assert!(scalar.iter().all(|s| s.2 == Status::Ok), "{name}: a vehicle left the sky");
+        for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
+            let lanes = final_states(&cfg, kernel, 1500, setup);
+            for (i, (a, b)) in scalar.iter().zip(&lanes).enumerate() {
+                assert_eq!(a, b, "{name}: vehicle {i}, {kernel:?}");
+            }
+        }
+    }
+}
+
 /// The lane controller keeps a full group's memory in lanes across the periods of one call and
 /// writes it back when a lane stops being due (here: vehicle 6 crashes mid-call) and at the end
 /// of the call. One long `step` call: every vehicle's final body state, controller memory and
