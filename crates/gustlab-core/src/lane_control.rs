@@ -122,7 +122,7 @@ pub fn control_group(
     group: &mut [VehicleState],
     due: [bool; LANES],
     held: &mut HeldMemory,
-    motion: Option<&MotionLanes>,
+    motion: Option<&MotionLanes<'_>>,
 ) {
     let Some(first) = due.iter().position(|d| *d) else {
         return;
@@ -138,7 +138,7 @@ pub fn control_group(
     let v3 = |g: fn(&VehicleState) -> &Vec3| -> [F4; 3] { std::array::from_fn(|i| F4(st.map(|s| g(s)[i]))) };
     // The stored quaternion (the controller normalises it, as the per-vehicle path).
     let (p_W, v_W, q_WB, w_B) = match motion {
-        Some(x) => (x.p_W, x.v_W, x.q_WB, x.w_B),
+        Some(x) => (*x.p_W, *x.v_W, *x.q_WB, *x.w_B),
         None => {
             let q = st.map(|s| s.body.q_WB);
             (

@@ -423,35 +423,42 @@ fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &In
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline(never)] // kept apart from the group loop: inlined there, its registers spill
-unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    use crate::avx4::{recast, recast_ref, Avx4};
+unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64, out: &mut BodyLanes<R>) {
+    use crate::avx4::{recast_mut, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
-    let (x, u): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>) = unsafe { (recast_ref(x), recast_ref(u)) };
-    let next = step_impl(m, x, u, h);
-    // SAFETY: as above.
-    unsafe { recast(&next) }
+    let (x, u, out): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>, &mut BodyOf<Avx4, R>) =
+        unsafe { (recast_ref(x), recast_ref(u), recast_mut(out)) };
+    *out = step_impl(m, x, u, h);
 }
 
 #[inline(never)]
-fn step_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
-    step_impl(m, x, u, h)
+fn step_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64, out: &mut BodyLanes<R>) {
+    *out = step_impl(m, x, u, h);
 }
 
 /// One integrator step (the model's: RK4 or semi-implicit) of a lane group of R-rotor vehicles
-/// (R = the model's rotor count) with `kernel` (a lane kernel; `Scalar` is treated as portable).
-/// `LanesAvx2` is checked against the CPU here, so it is never unsound.
+/// (R = the model's rotor count) with `kernel` (a lane kernel; `Scalar` is treated as portable),
+/// into `out` (written in place: a returned group is copied). `LanesAvx2` is checked against the
+/// CPU here, so it is never unsound.
 #[inline]
-fn integrate<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64) -> BodyLanes<R> {
+fn integrate<const R: usize>(
+    kernel: Kernel,
+    m: &VehicleModel,
+    x: &BodyLanes<R>,
+    u: &InputLanes<R>,
+    h: f64,
+    out: &mut BodyLanes<R>,
+) {
     debug_assert_eq!(m.rotors.n, R);
     #[cfg(target_arch = "x86_64")]
     {
         if kernel == Kernel::LanesAvx2 && avx2_available() {
             // SAFETY: the CPU supports AVX2 (checked just above).
-            return unsafe { step_avx2(m, x, u, h) };
+            return unsafe { step_avx2(m, x, u, h, out) };
         }
     }
     let _ = kernel;
-    step_portable(m, x, u, h)
+    step_portable(m, x, u, h, out)
 }
 
 /// Per lane: whether the step needs nothing of [`vehicle::finish_step`] but the commit (every
@@ -567,6 +574,8 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         // The controller for the vehicles due (at least two; one takes the per-vehicle path).
         let mut controlled = [false; LANES];
         let control_step = group.iter().any(|st| m.is_control_step(st.step_index));
+        // Whether a vehicle's own control this step reads its body (then it must be current).
+        let control_reads_bodies = |group: &[VehicleState]| group.iter().any(|st| vehicle::control_due_reads_body(m, st));
         if lane_control {
             for (c, st) in controlled.iter_mut().zip(group.iter()) {
                 *c = vehicle::controller_due(m, st);
@@ -583,11 +592,13 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
                 if control_step {
                     // Per-vehicle control may run below: give the states their memory back.
                     held.release(group);
-                    bodies.release(group);
+                    if control_reads_bodies(group) {
+                        bodies.release(group);
+                    }
                 }
                 controlled = [false; LANES];
             }
-        } else if control_step {
+        } else if control_step && control_reads_bodies(group) {
             bodies.release(group);
         }
         let mut active = [false; LANES];
@@ -616,22 +627,26 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if active[l] { l } else { first });
         let ul = InputLanes::<R>::held(m, src.map(|i| &group[i]), src.map(|i| &winds[i]));
-        let next = if bodies.is_held() {
-            integrate(kernel, m, &bodies.lanes, &ul, dt)
+        // The step from the held bodies (or the states') into the spare buffer.
+        let held_now = bodies.is_held();
+        let (current, spare) = bodies.buffers();
+        if held_now {
+            integrate(kernel, m, current, &ul, dt, spare);
         } else {
-            integrate(kernel, m, &BodyLanes::<R>::gather(src.map(|i| &group[i].body)), &ul, dt)
-        };
-        let (in_air, power_w) = in_air_and_power(kernel, m, &next, &ul);
+            integrate(kernel, m, &BodyLanes::<R>::gather(src.map(|i| &group[i].body)), &ul, dt, spare);
+        }
+        let (in_air, power_w) = in_air_and_power(kernel, m, spare, &ul);
         if group.len() == LANES && active.iter().all(|a| *a) && in_air.all() {
             // A plain step of the full group: the bodies stay in lanes (written back by release).
             for (l, st) in group.iter_mut().enumerate() {
                 vehicle::commit_step_in_place(st, power_w.lane(l) * dt);
             }
-            bodies.hold(next, group);
+            bodies.hold_spare(group);
             continue;
         }
         // Otherwise every active state gets its body (those not held are current).
         bodies.forget();
+        let next = bodies.spare();
         for (l, st) in group.iter_mut().enumerate() {
             if active[l] {
                 if in_air.lane(l) {
@@ -651,11 +666,11 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
 }
 
 /// The motion part of a full group's bodies held in lanes (for the controller and the wind).
-pub struct MotionLanes {
-    pub p_W: [F4; 3],
-    pub v_W: [F4; 3],
-    pub q_WB: [F4; 4],
-    pub w_B: [F4; 3],
+pub struct MotionLanes<'a> {
+    pub p_W: &'a [F4; 3],
+    pub v_W: &'a [F4; 3],
+    pub q_WB: &'a [F4; 4],
+    pub w_B: &'a [F4; 3],
 }
 
 /// A full group's bodies held in lanes across the plain steps of one call (every vehicle active,
@@ -665,7 +680,10 @@ pub struct MotionLanes {
 /// lane step, the lane controller and the group's wind read them in between. Saves the gather
 /// and the scatter of every step (the same values: the same bits).
 struct HeldBodies<const R: usize> {
-    lanes: BodyLanes<R>,
+    /// Two buffers: the held bodies (`current`) and the next step's (the other), swapped after
+    /// a plain step instead of copied.
+    buffers: [BodyLanes<R>; 2],
+    current: usize,
     held: bool,
 }
 
@@ -673,17 +691,9 @@ impl<const R: usize> HeldBodies<R> {
     #[inline(always)]
     fn new() -> Self {
         let zero = F4::splat(0.0);
-        Self {
-            lanes: BodyLanes {
-                p_W: [zero; 3],
-                v_W: [zero; 3],
-                q_WB: [zero; 4],
-                w_B: [zero; 3],
-                rotor_w: [zero; R],
-                servo_rad: zero,
-            },
-            held: false,
-        }
+        let x =
+            BodyLanes { p_W: [zero; 3], v_W: [zero; 3], q_WB: [zero; 4], w_B: [zero; 3], rotor_w: [zero; R], servo_rad: zero };
+        Self { buffers: [x; 2], current: 0, held: false }
     }
 
     #[inline(always)]
@@ -691,12 +701,29 @@ impl<const R: usize> HeldBodies<R> {
         self.held
     }
 
-    /// Hold `x`, the bodies of the full group `group` after a plain step (its states' bodies
-    /// become stale).
+    /// The current buffer (the held bodies, when held) and the spare one.
     #[inline(always)]
-    fn hold(&mut self, x: BodyLanes<R>, group: &[VehicleState]) {
+    fn buffers(&mut self) -> (&BodyLanes<R>, &mut BodyLanes<R>) {
+        let [a, b] = &mut self.buffers;
+        if self.current == 0 {
+            (a, b)
+        } else {
+            (b, a)
+        }
+    }
+
+    /// The spare buffer (the last step's result).
+    #[inline(always)]
+    fn spare(&self) -> &BodyLanes<R> {
+        &self.buffers[self.current ^ 1]
+    }
+
+    /// Hold the spare buffer: the bodies of the full group `group` after a plain step (its
+    /// states' bodies become stale).
+    #[inline(always)]
+    fn hold_spare(&mut self, group: &[VehicleState]) {
         debug_assert_eq!(group.len(), LANES);
-        self.lanes = x;
+        self.current ^= 1;
         self.held = true;
     }
 
@@ -707,9 +734,9 @@ impl<const R: usize> HeldBodies<R> {
     }
 
     #[inline(always)]
-    fn motion(&self) -> MotionLanes {
-        let x = &self.lanes;
-        MotionLanes { p_W: x.p_W, v_W: x.v_W, q_WB: x.q_WB, w_B: x.w_B }
+    fn motion(&self) -> MotionLanes<'_> {
+        let x = &self.buffers[self.current];
+        MotionLanes { p_W: &x.p_W, v_W: &x.v_W, q_WB: &x.q_WB, w_B: &x.w_B }
     }
 
     /// Write the held bodies back into the group's states (no-op when none are held).
@@ -717,7 +744,7 @@ impl<const R: usize> HeldBodies<R> {
     fn release(&mut self, group: &mut [VehicleState]) {
         if self.held {
             for (l, st) in group.iter_mut().enumerate() {
-                self.lanes.write_lane(l, &mut st.body);
+                self.buffers[self.current].write_lane(l, &mut st.body);
             }
             self.held = false;
         }
@@ -736,7 +763,7 @@ fn group_wind(
     active: &[bool; LANES],
     first: usize,
     winds: &mut [WindSample; LANES],
-    held: Option<&MotionLanes>,
+    held: Option<&MotionLanes<'_>>,
 ) {
     let dt = m.dt_s();
     let step = group[first].step_index;

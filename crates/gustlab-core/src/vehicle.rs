@@ -226,6 +226,16 @@ pub fn controller_due(m: &VehicleModel, st: &VehicleState) -> bool {
     st.status == Status::Ok && m.is_control_step(st.step_index) && matches!(st.inputs.open_loop, OpenLoop::None)
 }
 
+/// Whether [`begin_step_control`] runs a controller on `st` this step that reads its body (the
+/// `pid` or `thesis-pid` controller; open-loop commands do not read it).
+#[inline]
+pub fn control_due_reads_body(m: &VehicleModel, st: &VehicleState) -> bool {
+    st.status == Status::Ok
+        && m.is_control_step(st.step_index)
+        && matches!(st.inputs.open_loop, OpenLoop::None)
+        && m.controller() != ControllerKind::OpenLoop
+}
+
 /// [`begin_step_into`] up to the inputs: a frozen vehicle advances its clock (false: its step is
 /// done); an active one runs its control if due (true). The lane path then samples the group's
 /// wind at once and gathers the inputs from the states (`lanes::InputLanes::held`).

@@ -143,15 +143,26 @@ fn final_states(
 
 /// The group step keeps a full group's bodies in lanes across its plain steps and writes them
 /// back before anything reads the states: per-vehicle control (the `thesis-pid` controller runs
-/// per vehicle on lane-integrated bodies), and control steps that fall on only some vehicles of
+/// per vehicle on lane-integrated bodies; open-loop commands, which do not read them, keep them), and control steps that fall on only some vehicles of
 /// a group (clocks set apart by one step: one vehicle, then the other three, are due, so the
 /// per-vehicle and the lane controller read the states). One long call each; every vehicle equals the scalar path.
 #[test]
 fn held_bodies_are_written_back_before_the_states_are_read() {
     let mut thesis_pid = config();
     thesis_pid.control.controller = gustlab_core::config::ControllerKind::ThesisPid;
-    let cases: [(&str, SimConfig, fn(&mut Batch)); 2] = [
+    let mut open_loop = config();
+    open_loop.control.controller = gustlab_core::config::ControllerKind::OpenLoop;
+    let cases: [(&str, SimConfig, fn(&mut Batch)); 3] = [
         ("thesis-pid per vehicle", thesis_pid, |_| {}),
+        // Open-loop commands (they do not read the body: the bodies stay held over control steps).
+        ("open loop", open_loop, |b| {
+            let hover = b.states()[0].rotor_cmd_rad_s;
+            for i in 0..b.states().len() {
+                let mut rad_s = hover;
+                rad_s[i % 4] *= 1.0 + 0.002 * i as f64;
+                b.set_open_loop(i, OpenLoop::RotorSpeeds { rad_s, servo_rad: 0.0 });
+            }
+        }),
         ("pid, clocks one step apart", config(), |b| {
             // One vehicle of each group a step ahead: 1 and 3 of its 4 due in turn.
             for (i, st) in b.states_mut().iter_mut().enumerate() {
