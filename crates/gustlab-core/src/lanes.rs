@@ -799,6 +799,7 @@ fn group_wind(
                 states[l] = Some(&mut st.wind);
             }
         }
+        let mut air = [crate::math::Vec3::zeros(); LANES];
         m.wind.advance_group(
             kernel,
             states,
@@ -806,8 +807,15 @@ fn group_wind(
             dt,
             [&p_W[0], &p_W[1], &p_W[2], &p_W[3]],
             [&v_W[0], &v_W[1], &v_W[2], &v_W[3]],
-            winds,
+            &mut air,
         );
+        // Physical fidelity (the lane path's): the air velocity is the whole sample (the direct
+        // force and torque stay zero in `winds`).
+        for ((w, a), v) in winds.iter_mut().zip(active).zip(&air) {
+            if *a {
+                w.v_wind_W = *v;
+            }
+        }
     } else {
         for (l, ((st, w), a)) in group.iter_mut().zip(winds.iter_mut()).zip(active).enumerate() {
             if *a {

@@ -63,7 +63,7 @@ fn compare(m: &WindModel, kernel: Kernel, dt_s: f64, steps: u64) {
         let stepped: [bool; LANES] = std::array::from_fn(|l| !(l == 0 && k % 5 == 3));
         let p_W: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).0);
         let v_W: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).1);
-        let mut out = [WindSample { v_wind_W: Vec3::repeat(9.0), ..Default::default() }; LANES];
+        let mut out = [Vec3::repeat(9.0); LANES];
         let mut states: [Option<&mut WindState>; LANES] = std::array::from_fn(|_| None);
         for ((s, st), on) in states.iter_mut().zip(group.iter_mut()).zip(stepped) {
             if on {
@@ -74,9 +74,12 @@ fn compare(m: &WindModel, kernel: Kernel, dt_s: f64, steps: u64) {
         for l in 0..LANES {
             if stepped[l] {
                 let want = m.advance(&mut single[l], t, dt_s, &p_W[l], &v_W[l]);
-                assert_eq!(bits(&out[l]), bits(&want), "{kernel:?} dt {dt_s}: sample of lane {l} at step {k}");
+                // The group gives the air velocity only: physical fidelity has no direct force
+                // or torque.
+                let got = WindSample { v_wind_W: out[l], ..Default::default() };
+                assert_eq!(bits(&got), bits(&want), "{kernel:?} dt {dt_s}: sample of lane {l} at step {k}");
             } else {
-                assert_eq!(out[l].v_wind_W, Vec3::repeat(9.0), "a lane not stepped was written");
+                assert_eq!(out[l], Vec3::repeat(9.0), "a lane not stepped was written");
             }
             assert_eq!(state_bits(&group[l]), state_bits(&single[l]), "{kernel:?} dt {dt_s}: state of lane {l} at step {k}");
         }

@@ -256,10 +256,29 @@ impl WindModel {
         total
     }
 
-    /// [`Self::advance_into`] for the vehicles of a lane group (`states[l]`, `None` for a lane
-    /// not stepped: its sample is left as it is; `p_W`, `v_W` as in `advance_into`) at the same
-    /// step [t_s, t_s + dt_s): the same samples and states, bit for bit (the arithmetic is the
-    /// same per lane and each vehicle draws from its own stream in the same order). The Dryden
+    /// Pass 1's air velocity only (the `v_wind_W` of [`Self::mean_wind`]: the same additions
+    /// from zero), for the lane path.
+    #[inline(always)]
+    fn mean_air(&self, state: &mut WindState, t_s: f64) -> Vec3 {
+        let mut v = Vec3::zeros();
+        for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
+            match (c, s) {
+                (Component::Thesis(m), ComponentState::Thesis(s)) => v += m.advance_air(s, &mut state.rng, t_s),
+                (Component::Constant(m), _) => v += m.velocity(),
+                (Component::Gust(m), _) => v += m.velocity(t_s),
+                _ => {}
+            }
+        }
+        v
+    }
+
+    /// [`Self::advance_into`]'s air velocity (`v_wind_W`, world, m/s) for the vehicles of a
+    /// lane group (`states[l]`, `None` for a lane
+    /// not stepped: its entry is left as it is; `p_W`, `v_W` as in `advance_into`) at the same
+    /// step [t_s, t_s + dt_s): the same air velocities and states, bit for bit (the arithmetic is
+    /// the same per lane and each vehicle draws from its own stream in the same order). The
+    /// direct force and torque are not produced (in physical fidelity, the lane path's, every
+    /// component's are zero). The Dryden
     /// updates of two or more vehicles at one step run 4-wide ([`DrydenWind::update_group`];
     /// `kernel` picks AVX2 or portable), their normals still drawn vehicle by vehicle.
     #[inline(always)] // into the group loop (built with AVX2 there)
@@ -272,16 +291,16 @@ impl WindModel {
         dt_s: f64,
         p_W: [&Vec3; LANES],
         v_W: [&Vec3; LANES],
-        out: &mut [WindSample; LANES],
+        out: &mut [Vec3; LANES],
     ) {
-        // The samples are built here and written to `out` once (reading back fields just
+        // The air velocities are built here and written to `out` once (reading back fields just
         // stored one by one as vectors stalls store forwarding).
-        let mut total = [WindSample::default(); LANES];
+        let mut air = [Vec3::zeros(); LANES];
         let mut v_rel_W = [Vec3::zeros(); LANES];
         for l in 0..LANES {
             if let Some(st) = states[l].as_deref_mut() {
-                total[l] = self.mean_wind(st, t_s);
-                v_rel_W[l] = total[l].v_wind_W - v_W[l];
+                air[l] = self.mean_air(st, t_s);
+                v_rel_W[l] = air[l] - v_W[l];
             }
         }
         let every = self.dryden_update_steps;
@@ -306,16 +325,13 @@ impl WindModel {
                         Some(v) if due[l] => Vec3::new(v[0].lane(l), v[1].lane(l), v[2].lane(l)),
                         _ => model.advance_held(s, rng, dt_s, every, p_W[l], &v_rel_W[l]),
                     };
-                    total[l].v_wind_W += held;
+                    air[l] += held;
                 }
             }
         }
         for l in 0..LANES {
             if states[l].is_some() {
-                // Field by field, as they were stored (a whole-struct copy reads across them).
-                out[l].v_wind_W = total[l].v_wind_W;
-                out[l].force_W = total[l].force_W;
-                out[l].torque_W = total[l].torque_W;
+                out[l] = air[l];
             }
         }
     }

@@ -122,6 +122,24 @@ impl ThesisWind {
     /// Compute any thesis frames whose start time has been reached, then return the held sample.
     #[inline]
     pub fn advance(&self, s: &mut ThesisState, rng: &mut Pcg64Mcg, t_s: f64) -> WindSample {
+        self.catch_up(s, rng, t_s);
+        self.sample(&s.terms)
+    }
+
+    /// [`Self::advance`]'s air velocity only (world, m/s; zero in thesis fidelity), for the lane
+    /// path, which needs nothing else of the sample.
+    #[inline]
+    pub fn advance_air(&self, s: &mut ThesisState, rng: &mut Pcg64Mcg, t_s: f64) -> Vec3 {
+        self.catch_up(s, rng, t_s);
+        match self.fidelity {
+            Fidelity::Physical => Self::air_velocity(&s.terms, self.speed_per_intensity_mps),
+            Fidelity::Thesis => Vec3::zeros(),
+        }
+    }
+
+    /// Compute any thesis frames whose start time has been reached.
+    #[inline(always)]
+    fn catch_up(&self, s: &mut ThesisState, rng: &mut Pcg64Mcg, t_s: f64) {
         let mut n = 0;
         // Frame k starts at k/frame_rate (as a product with the period: the tolerance covers its rounding).
         while (s.next_frame as f64) * self.frame_period_s <= t_s + FRAME_TIME_TOL_S {
@@ -135,7 +153,12 @@ impl ThesisWind {
             s.next_frame += 1;
             n += 1;
         }
-        self.sample(&s.terms)
+    }
+
+    /// Physical fidelity's air velocity of the frame `t`, m/s: d_W · total · speed per intensity.
+    #[inline(always)]
+    fn air_velocity(t: &ThesisTerms, speed_per_intensity_mps: f64) -> Vec3 {
+        Vec3::new(t.dir_W[0], t.dir_W[1], t.dir_W[2]) * (t.total * speed_per_intensity_mps)
     }
 
     /// One pass of Algorithm 1.
@@ -168,7 +191,7 @@ impl ThesisWind {
                 torque_W: Vec3::new(t.torque_W[0], t.torque_W[1], t.torque_W[2]),
             },
             Fidelity::Physical => WindSample {
-                v_wind_W: dir * (t.total * self.speed_per_intensity_mps),
+                v_wind_W: Self::air_velocity(t, self.speed_per_intensity_mps),
                 force_W: Vec3::zeros(),
                 torque_W: Vec3::zeros(),
             },
