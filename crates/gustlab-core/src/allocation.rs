@@ -181,13 +181,25 @@ impl Mixer {
     /// gets the same bits.
     #[inline(always)]
     pub fn allocate_unsaturated<R: Real>(&self, thrust_n: R, torque_B: [R; 3]) -> Option<(R::Mask, [R; MAX_ROTORS], R)> {
+        self.allocate_unsaturated_n::<R, MAX_ROTORS>(self.n, thrust_n, torque_B)
+    }
+
+    /// [`Self::allocate_unsaturated`] into `N` ≥ `n` = the rotor count entries (the lane
+    /// controller's N = n is a constant: its loops unroll).
+    #[inline(always)]
+    pub fn allocate_unsaturated_n<R: Real, const N: usize>(
+        &self,
+        n: usize,
+        thrust_n: R,
+        torque_B: [R; 3],
+    ) -> Option<(R::Mask, [R; N], R)> {
+        debug_assert!(n == self.n && n <= N);
         if self.servo.is_some() {
             return None;
         }
         let s = R::splat;
         let zero = s(0.0);
-        let n = self.n;
-        let mut u = [zero; MAX_ROTORS];
+        let mut u = [zero; N];
         let mut fits = R::Mask::splat(true);
         for j in 0..n {
             // B₃⁺·(0, τ_x, τ_y) (without the term in the zero), then the collective along a_T
@@ -204,7 +216,7 @@ impl Mixer {
             yaw_1 = yaw_1 + s(self.effectiveness[3][j]) * u[j];
         }
         let d_yaw = torque_B[2] - yaw_1;
-        let mut u_y = [zero; MAX_ROTORS];
+        let mut u_y = [zero; N];
         let mut s_y = s(1.0);
         for j in 0..n {
             let p = &self.pinv[j];
@@ -216,7 +228,7 @@ impl Mixer {
             let room = ((bound - u[j]) / d).max(zero);
             s_y = R::select(d.gt(s(1e-15)) | d.lt(s(-1e-15)), s_y.min(room), s_y);
         }
-        let mut thrust = [zero; MAX_ROTORS];
+        let mut thrust = [zero; N];
         for j in 0..n {
             thrust[j] = (u[j] + s_y * u_y[j]).clamp_like_f64(self.thrust_min_n, self.thrust_max_n);
         }

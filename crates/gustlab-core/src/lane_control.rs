@@ -12,7 +12,6 @@
 //! discarded. Covered: controller `pid`, physical fidelity, no yaw servo (the mixer's unsaturated
 //! path has no servo actuator).
 
-use crate::airframe::MAX_ROTORS;
 use crate::config::{ControllerKind, Fidelity};
 use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
 use crate::control::Command;
@@ -32,45 +31,46 @@ pub fn supported(m: &VehicleModel) -> bool {
 /// `repr(C)` layout).
 #[derive(Clone, Copy)]
 #[repr(C)]
-struct Output<L: Real> {
+struct Output<L: Real, const R: usize> {
     thrust_n: L,
     torque_B: [L; 3],
     /// Where the mixer's first stage is unsaturated (`rotor_cmd_rad_s` valid).
     fits: L::Mask,
     /// The rotor speed commands of those thrusts, rad/s (as [`vehicle::set_rotor_thrusts`]).
-    rotor_cmd_rad_s: [L; MAX_ROTORS],
+    rotor_cmd_rad_s: [L; R],
 }
 
+/// One control period of R-rotor vehicles (R = the model's rotor count: the loops unroll).
 #[inline(always)]
-fn period<L: Real>(m: &VehicleModel, mem: &mut CascadedMem<L>, x: &InputsOf<L>) -> Output<L> {
+fn period<L: Real, const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<L>, x: &InputsOf<L>) -> Output<L, R> {
     let (thrust_n, torque_B) = control_of(&m.pid_constants, &m.cfg.control, &m.plant, mem, x);
-    let (fits, rotor_thrust_n, _) = m.mixer.allocate_unsaturated(thrust_n, torque_B).unwrap_or((
+    let (fits, rotor_thrust_n, _) = m.mixer.allocate_unsaturated_n::<L, R>(R, thrust_n, torque_B).unwrap_or((
         L::Mask::splat(false),
-        [L::splat(0.0); MAX_ROTORS],
+        [L::splat(0.0); R],
         L::splat(0.0),
     ));
     // vehicle::set_rotor_thrusts lane-wise.
-    let mut rotor_cmd_rad_s = [L::splat(0.0); MAX_ROTORS];
-    for (c, t) in rotor_cmd_rad_s.iter_mut().zip(&rotor_thrust_n).take(m.airframe.n) {
-        *c = vehicle::rotor_speed_for_thrust(m, *t);
+    let mut rotor_cmd_rad_s = [L::splat(0.0); R];
+    for k in 0..R {
+        rotor_cmd_rad_s[k] = vehicle::rotor_speed_for_thrust(m, rotor_thrust_n[k]);
     }
     Output { thrust_n, torque_B, fits, rotor_cmd_rad_s }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn period_avx2(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4> {
+unsafe fn period_avx2<const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4, R> {
     use crate::avx4::{recast, recast_mut, recast_ref, Avx4};
     // SAFETY: CascadedMem, InputsOf and Output are repr(C) over their lane type; F4/M4 and
     // Avx4/AvxMask share a layout.
     let (mem, x): (&mut CascadedMem<Avx4>, &InputsOf<Avx4>) = unsafe { (recast_mut(mem), recast_ref(x)) };
-    let out = period(m, mem, x);
+    let out = period::<Avx4, R>(m, mem, x);
     // SAFETY: as above.
     unsafe { recast(&out) }
 }
 
 #[inline(never)]
-fn period_portable(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4> {
+fn period_portable<const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4, R> {
     period(m, mem, x)
 }
 
@@ -108,7 +108,8 @@ impl HeldMemory {
     }
 }
 
-/// Run the controller and the mixer for the vehicles of `group` marked `due` (each
+/// Run the controller and the mixer for the R-rotor vehicles (R = the model's rotor count) of
+/// `group` marked `due` (each
 /// [`vehicle::controller_due`]; at least one), as the per-vehicle path would, and hold their
 /// rotor commands. `kernel` picks the AVX2 or the portable build. When the group is full and every
 /// lane is due, the controller memory stays in `held` (the caller releases it before anything
@@ -116,7 +117,7 @@ impl HeldMemory {
 /// group's bodies as the caller holds them in lanes (every lane due; the states' bodies are then
 /// stale), else `None` (read from the states).
 #[inline(always)] // into the group loop (built with AVX2 there)
-pub fn control_group(
+pub fn control_group<const R: usize>(
     kernel: Kernel,
     m: &VehicleModel,
     group: &mut [VehicleState],
@@ -177,14 +178,14 @@ pub fn control_group(
     #[cfg(target_arch = "x86_64")]
     let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
         // SAFETY: the CPU supports AVX2 (checked just above).
-        unsafe { period_avx2(m, mem, &x) }
+        unsafe { period_avx2::<R>(m, mem, &x) }
     } else {
-        period_portable(m, mem, &x)
+        period_portable::<R>(m, mem, &x)
     };
     #[cfg(not(target_arch = "x86_64"))]
     let out = {
         let _ = kernel;
-        period_portable(m, mem, &x)
+        period_portable::<R>(m, mem, &x)
     };
 
     for (l, st) in group.iter_mut().enumerate() {
@@ -195,7 +196,7 @@ pub fn control_group(
             mem.write_lane(l, &mut st.controller.pid);
         }
         if out.fits.lane(l) {
-            for (c, w) in st.rotor_cmd_rad_s.iter_mut().zip(&out.rotor_cmd_rad_s).take(m.airframe.n) {
+            for (c, w) in st.rotor_cmd_rad_s.iter_mut().zip(&out.rotor_cmd_rad_s) {
                 *c = w.lane(l);
             }
             st.servo_cmd_rad = 0.0;

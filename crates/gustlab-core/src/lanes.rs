@@ -583,11 +583,11 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             let due = controlled.iter().filter(|c| **c).count();
             if due == LANES && bodies.is_held() {
                 let motion = bodies.motion();
-                crate::lane_control::control_group(kernel, m, group, controlled, &mut held, Some(&motion));
+                crate::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, Some(&motion));
             } else if due >= 2 {
                 // Per-vehicle control may run below for the others: the states need their bodies.
                 bodies.release(group);
-                crate::lane_control::control_group(kernel, m, group, controlled, &mut held, None);
+                crate::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, None);
             } else {
                 if control_step {
                     // Per-vehicle control may run below: give the states their memory back.
