@@ -422,7 +422,7 @@ fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &In
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-#[inline(never)] // kept apart from the group loop: inlined there, its registers spill
+#[inline(never)] // a function apart: inlined into the group loop, or with the in-air check, it ran slower
 unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64, out: &mut BodyLanes<R>) {
     use crate::avx4::{recast_mut, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
@@ -755,6 +755,7 @@ impl<const R: usize> HeldBodies<R> {
 /// step, into `winds` (and each vehicle's `wind_v_W`): all at once
 /// ([`crate::wind::WindModel::advance_group`], the same samples as per vehicle). Vehicles at
 /// different steps (only possible if a caller set their states apart) take it one by one.
+/// `held`: the group's motion when its bodies are held in lanes (the states' are stale).
 #[inline(always)]
 fn group_wind(
     kernel: Kernel,

@@ -152,7 +152,8 @@ fn held_bodies_are_written_back_before_the_states_are_read() {
     thesis_pid.control.controller = gustlab_core::config::ControllerKind::ThesisPid;
     let mut open_loop = config();
     open_loop.control.controller = gustlab_core::config::ControllerKind::OpenLoop;
-    let cases: [(&str, SimConfig, fn(&mut Batch)); 3] = [
+    type Case = (&'static str, SimConfig, fn(&mut Batch));
+    let cases: [Case; 3] = [
         ("thesis-pid per vehicle", thesis_pid, |_| {}),
         // Open-loop commands (they do not read the body: the bodies stay held over control steps).
         ("open loop", open_loop, |b| {
@@ -191,30 +192,16 @@ fn held_bodies_are_written_back_before_the_states_are_read() {
 #[test]
 fn held_controller_memory_is_written_back() {
     let cfg = config();
-    let final_states = |kernel: Kernel, steps: u64| {
-        let mut b = Batch::new(&cfg, 8, SEED, 0, 1).unwrap();
-        b.set_kernel(kernel);
-        // Upside down at 1 m: it falls and crashes after some periods of full-group control.
+    // Upside down at 1 m: it falls and crashes after some periods of full-group control.
+    let setup = |b: &mut Batch| {
         b.states_mut()[6].body.p_W = Vec3::new(0.0, 0.0, 1.0);
         b.states_mut()[6].body.q_WB = gustlab_core::math::quat_from_rpy(150f64.to_radians(), 0.0, 0.0).into_inner();
-        b.step(steps);
-        b.states()
-            .iter()
-            .map(|s| {
-                let body = [s.body.p_W.as_slice(), s.body.v_W.as_slice(), s.body.q_WB.coords.as_slice(), s.body.w_B.as_slice()]
-                    .concat()
-                    .iter()
-                    .map(|x| x.to_bits())
-                    .collect::<Vec<_>>();
-                (body, s.controller, s.status)
-            })
-            .collect::<Vec<_>>()
     };
-    assert_eq!(final_states(Kernel::Scalar, 100)[6].2, Status::Ok, "vehicle 6 crashed too early for the test");
-    let scalar = final_states(Kernel::Scalar, 2000);
+    assert_eq!(final_states(&cfg, Kernel::Scalar, 100, setup)[6].2, Status::Ok, "vehicle 6 crashed too early for the test");
+    let scalar = final_states(&cfg, Kernel::Scalar, 2000, setup);
     assert_eq!(scalar[6].2, Status::Crashed, "vehicle 6 did not crash");
     for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
-        let lanes = final_states(kernel, 2000);
+        let lanes = final_states(&cfg, kernel, 2000, setup);
         for (i, (a, b)) in scalar.iter().zip(&lanes).enumerate() {
             assert_eq!(a, b, "vehicle {i}, {kernel:?}");
         }
