@@ -225,7 +225,8 @@ impl<const R: usize> InputLanes<R> {
     /// commands in force, the rotor health (as [`vehicle::held_inputs`]) and the wind samples
     /// `wind`, built in registers straight from the states.
     #[inline(always)]
-    pub fn held(m: &VehicleModel, st: [&VehicleState; LANES], wind: [&WindSample; LANES]) -> Self {
+    /// `air_W`: the group's air velocity already in lanes (the held wind), else from `wind`.
+    pub fn held(m: &VehicleModel, st: [&VehicleState; LANES], wind: [&WindSample; LANES], air_W: Option<&[F4; 3]>) -> Self {
         let rotor_health = if m.cfg.failures.is_empty() {
             [F4::splat(1.0); R]
         } else {
@@ -235,7 +236,10 @@ impl<const R: usize> InputLanes<R> {
         Self {
             rotor_cmd_rad_s: std::array::from_fn(|k| F4(st.map(|s| s.rotor_cmd_rad_s[k]))),
             rotor_health,
-            v_wind_W: std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
+            v_wind_W: match air_W {
+                Some(a) => *a,
+                None => std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
+            },
         }
     }
 
@@ -570,6 +574,8 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     let mut held = crate::lane_control::HeldMemory::default();
     // The group's bodies, held in lanes while every step is a plain one.
     let mut bodies = HeldBodies::<R>::new();
+    // The group's Dryden turbulence, held in lanes while the bodies are.
+    let mut wind = crate::wind::HeldWind::default();
     for _ in 0..steps {
         // The controller for the vehicles due (at least two; one takes the per-vehicle path).
         let mut controlled = [false; LANES];
@@ -615,7 +621,20 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             // not plain, which drops them; kept so that another way to stop stays correct.)
             bodies.release(group);
         }
-        group_wind(kernel, m, group, &active, first, &mut winds, bodies.is_held().then(|| bodies.motion()).as_ref());
+        // With the bodies held (a full group, all active) and the clocks together, the wind too.
+        let step = group[0].step_index;
+        let air_W = match group {
+            [a, b, c, d] if bodies.is_held() && !m.wind.is_calm() && [&b, &c, &d].iter().all(|s| s.step_index == step) => {
+                let x = bodies.motion();
+                let states = [&mut a.wind, &mut b.wind, &mut c.wind, &mut d.wind];
+                m.wind.advance_group_held(kernel, &mut wind, states, step as f64 * dt, dt, x.p_W, x.v_W)
+            }
+            _ => None,
+        };
+        if air_W.is_none() {
+            release_wind(m, &mut wind, group);
+            group_wind(kernel, m, group, &active, first, &mut winds, bodies.is_held().then(|| bodies.motion()).as_ref());
+        }
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
             // same operations (bit-identical, tested) at a quarter of the work.
@@ -626,7 +645,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             continue;
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if active[l] { l } else { first });
-        let ul = InputLanes::<R>::held(m, src.map(|i| &group[i]), src.map(|i| &winds[i]));
+        let ul = InputLanes::<R>::held(m, src.map(|i| &group[i]), src.map(|i| &winds[i]), air_W.as_ref());
         // The step from the held bodies (or the states') into the spare buffer.
         let held_now = bodies.is_held();
         let (current, spare) = bodies.buffers();
@@ -647,6 +666,12 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         // Otherwise every active state gets its body (those not held are current).
         bodies.forget();
         let next = bodies.spare();
+        if let Some(a) = &air_W {
+            // The per-vehicle path below reads the samples.
+            for (l, w) in winds.iter_mut().enumerate() {
+                w.v_wind_W = crate::math::Vec3::new(a[0].lane(l), a[1].lane(l), a[2].lane(l));
+            }
+        }
         for (l, st) in group.iter_mut().enumerate() {
             if active[l] {
                 if in_air.lane(l) {
@@ -663,6 +688,19 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     }
     held.release(group);
     bodies.release(group);
+    release_wind(m, &mut wind, group);
+}
+
+/// Write a group's held wind back into its states (no-op when none is held).
+#[inline(always)]
+fn release_wind(m: &VehicleModel, wind: &mut crate::wind::HeldWind, group: &mut [VehicleState]) {
+    if let (true, [a, b, c, d]) = (wind.is_held(), group) {
+        wind.release(
+            &m.wind,
+            [&mut a.wind, &mut b.wind, &mut c.wind, &mut d.wind],
+            [&mut a.wind_v_W, &mut b.wind_v_W, &mut c.wind_v_W, &mut d.wind_v_W],
+        );
+    }
 }
 
 /// The motion part of a full group's bodies held in lanes (for the controller and the wind).

@@ -115,14 +115,15 @@ fn unsupported_configs_fall_back_to_scalar() {
     assert_eq!(b.kernel(), Kernel::Scalar);
 }
 
-/// Every vehicle's final body state, controller memory and status after one `step` call of
-/// `steps` on a batch of 8 made by `setup`, as bits.
+/// Every vehicle's final body state, controller memory, status, energy and wind state (last
+/// sample, Dryden filters) after one `step` call of `steps` on a batch of 8 made by `setup`, as
+/// bits.
 fn final_states(
     cfg: &SimConfig,
     kernel: Kernel,
     steps: u64,
     setup: impl Fn(&mut Batch),
-) -> Vec<(Vec<u64>, gustlab_core::control::ControllerState, Status, u64)> {
+) -> Vec<(Vec<u64>, gustlab_core::control::ControllerState, Status, u64, String)> {
     let mut b = Batch::new(cfg, 8, SEED, 0, 1).unwrap();
     b.set_kernel(kernel);
     setup(&mut b);
@@ -136,7 +137,9 @@ fn final_states(
                 .chain(&s.body.rotor_w)
                 .map(|x| x.to_bits())
                 .collect::<Vec<_>>();
-            (body, s.controller, s.status, s.energy_j.to_bits())
+            // The wind the states carry: the last sample and the Dryden filter states (index 1).
+            let wind = format!("{:?} {:?}", s.wind_v_W.map(f64::to_bits), s.wind.dryden_state(1));
+            (body, s.controller, s.status, s.energy_j.to_bits(), wind)
         })
         .collect()
 }

@@ -11,7 +11,8 @@ use common::table1_wind;
 use gustlab_core::config::{Fidelity, WindComponentConfig};
 use gustlab_core::lanes::{Kernel, LANES};
 use gustlab_core::math::Vec3;
-use gustlab_core::wind::{WindModel, WindSample, WindState};
+use gustlab_core::real::{Real, F4};
+use gustlab_core::wind::{HeldWind, WindModel, WindSample, WindState};
 
 fn dryden(altitude_m: f64, w20: f64) -> WindComponentConfig {
     WindComponentConfig::Dryden { wind_speed_20ft_mps: w20, direction_deg: 30.0, altitude_m, min_airspeed_mps: 1.0 }
@@ -107,4 +108,94 @@ fn the_turbulence_is_not_constant_in_the_comparison() {
     let a = m.advance(&mut s, 0.0, 1e-3, &p, &v).v_wind_W;
     let b = m.advance(&mut s, 1e-3, 1e-3, &p, &v).v_wind_W;
     assert_ne!(a, b);
+}
+
+/// One Dryden component (vehicle altitude or fixed) with the thesis and a constant wind: what the
+/// held group path covers.
+fn held_model(update_steps: u64, altitude_m: f64) -> WindModel {
+    let cfg = vec![dryden(altitude_m, 8.0), table1_wind(), WindComponentConfig::Constant { velocity_mps: [1.0, -2.0, 0.5] }];
+    WindModel::new(&cfg, Fidelity::Physical, 60.0).unwrap().with_dryden_update_steps(update_steps)
+}
+
+fn lanes_of(v: &[Vec3; LANES]) -> [F4; 3] {
+    [0, 1, 2].map(|i| F4([v[0][i], v[1][i], v[2][i], v[3][i]]))
+}
+
+/// The held group wind (`WindModel::advance_group_held`, the Dryden turbulence kept in lanes)
+/// gives every lane the per-vehicle air velocity bit for bit at every step, and once released
+/// leaves the states (RNG position, noise coordinates, filters, held sample, countdown) and
+/// the last samples as the per-vehicle path does.
+#[test]
+fn held_group_wind_equals_per_vehicle_wind_bit_for_bit() {
+    for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
+        for (update_steps, altitude_m, dt_s) in [(1, -1.0, 1e-3), (2, -1.0, 1e-3), (3, 40.0, 0.05), (2, -1.0, 0.0)] {
+            let m = held_model(update_steps, altitude_m);
+            let mut group: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
+            let mut single = group.clone();
+            let mut held = HeldWind::default();
+            let mut last = [Vec3::zeros(); LANES];
+            for k in 0..400 {
+                let t = k as f64 * dt_s;
+                let p: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).0);
+                let v: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).1);
+                let [a, b, c, d] = &mut group[..] else { unreachable!() };
+                let air = m
+                    .advance_group_held(kernel, &mut held, [a, b, c, d], t, dt_s, &lanes_of(&p), &lanes_of(&v))
+                    .expect("covered");
+                for l in 0..LANES {
+                    let want = m.advance(&mut single[l], t, dt_s, &p[l], &v[l]);
+                    assert_eq!(want.force_W, Vec3::zeros());
+                    let got = Vec3::new(air[0].lane(l), air[1].lane(l), air[2].lane(l));
+                    assert_eq!(
+                        got.map(f64::to_bits),
+                        want.v_wind_W.map(f64::to_bits),
+                        "{kernel:?} every {update_steps}: lane {l} step {k}"
+                    );
+                    last[l] = want.v_wind_W;
+                }
+            }
+            let mut wind_v_W = [Vec3::repeat(9.0); LANES];
+            let [a, b, c, d] = &mut group[..] else { unreachable!() };
+            let [wa, wb, wc, wd] = &mut wind_v_W;
+            held.release(&m, [a, b, c, d], [wa, wb, wc, wd]);
+            assert!(!held.is_held());
+            for l in 0..LANES {
+                assert_eq!(state_bits(&group[l]), state_bits(&single[l]), "{kernel:?} every {update_steps}: state of lane {l}");
+                assert_eq!(wind_v_W[l], last[l]);
+            }
+        }
+    }
+}
+
+/// What the held path does not cover it declines (`None`, nothing advanced): two Dryden
+/// components, a state of another model, Dryden updates out of step within the group.
+#[test]
+fn held_group_wind_declines_what_it_does_not_cover() {
+    let zero = [F4::splat(0.0); 3];
+    let try_held = |m: &WindModel, group: &mut Vec<WindState>| {
+        let before: Vec<String> = group.iter().map(state_bits).collect();
+        let mut held = HeldWind::default();
+        let [a, b, c, d] = &mut group[..] else { unreachable!() };
+        let out = m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero);
+        assert_eq!(group.iter().map(state_bits).collect::<Vec<_>>(), before, "a declined call advanced a state");
+        (out.is_some(), held.is_held())
+    };
+    let two = model(1);
+    let mut g: Vec<WindState> = (0..LANES as u64).map(|i| two.init_state(7, i)).collect();
+    assert_eq!(try_held(&two, &mut g), (false, false), "two Dryden components");
+    let m = held_model(2, -1.0);
+    let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
+    g[2] = WindModel::new(&[table1_wind()], Fidelity::Physical, 60.0).unwrap().init_state(7, 2);
+    assert_eq!(try_held(&m, &mut g), (false, false), "a state of another model");
+    let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
+    let (p, v) = motion(1, 0);
+    m.advance(&mut g[1], 0.0, 1e-3, &p, &v); // its countdown now differs
+    assert_eq!(try_held(&m, &mut g), (false, false), "updates out of step");
+    let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
+    let covered = {
+        let mut held = HeldWind::default();
+        let [a, b, c, d] = &mut g[..] else { unreachable!() };
+        m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero).is_some() && held.is_held()
+    };
+    assert!(covered, "the covered case is taken");
 }

@@ -427,18 +427,7 @@ impl DrydenWind {
             let k = |k: usize| lane(&src, |l| normals[l][k]);
             [k(0), k(1), k(2), k(3), k(4)]
         });
-        #[cfg(target_arch = "x86_64")]
-        let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
-            // SAFETY: the CPU supports AVX2 (checked just above).
-            unsafe { update_avx2(self, &mut f, h_m, v_rel, interval_s, n) }
-        } else {
-            update_portable(self, &mut f, h_m, v_rel, interval_s, n)
-        };
-        #[cfg(not(target_arch = "x86_64"))]
-        let out = {
-            let _ = kernel;
-            update_portable(self, &mut f, h_m, v_rel, interval_s, n)
-        };
+        let out = self.update_lanes(kernel, &mut f, h_m, v_rel, interval_s, n);
         for l in 0..LANES {
             if let (true, Some((s, _))) = (due[l], &mut lanes[l]) {
                 (s.x_u, s.x_v, s.x_w) =
@@ -448,6 +437,30 @@ impl DrydenWind {
             }
         }
         out
+    }
+}
+
+impl DrydenWind {
+    /// [`Self::update_of`] for a lane group (`kernel` picks AVX2 or portable).
+    #[inline(always)]
+    pub(crate) fn update_lanes(
+        &self,
+        kernel: Kernel,
+        f: &mut FiltersOf<F4>,
+        h_m: F4,
+        v_rel_W: [F4; 3],
+        dt_s: f64,
+        n: Option<[F4; 5]>,
+    ) -> [F4; 3] {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if kernel == Kernel::LanesAvx2 && avx2_available() {
+                // SAFETY: the CPU supports AVX2 (checked just above).
+                return unsafe { update_avx2(self, f, h_m, v_rel_W, dt_s, n) };
+            }
+        }
+        let _ = kernel;
+        update_portable(self, f, h_m, v_rel_W, dt_s, n)
     }
 }
 

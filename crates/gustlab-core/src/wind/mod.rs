@@ -32,7 +32,7 @@ use crate::config::{Fidelity, SimConfig, WindComponentConfig};
 use crate::error::ConfigError;
 use crate::lanes::Kernel;
 use crate::math::Vec3;
-use crate::real::{Real, LANES};
+use crate::real::{Real, F4, LANES};
 use crate::rng::{vehicle_rng, Stream};
 
 use constant::ConstantWind;
@@ -86,6 +86,10 @@ pub struct WindModel {
     /// Physics steps per Dryden update (≥ 1; 1 = every step). See
     /// `SimulationConfig::wind_update_hz`.
     dryden_update_steps: u64,
+    /// Index of the Dryden component when there is exactly one (the held group path's case).
+    dryden_index: Option<usize>,
+    /// Whether the held group path covers this model (at most one Dryden component).
+    holdable: bool,
 }
 
 /// Per-vehicle wind state (noise coordinates, filter states, RNG). Serialisable.
@@ -111,6 +115,58 @@ impl WindState {
         match self.components.get(index) {
             Some(ComponentState::Dryden(s)) => Some(*s),
             _ => None,
+        }
+    }
+}
+
+/// A full, synchronised lane group's Dryden turbulence held in lanes across the steps of one
+/// call ([`WindModel::advance_group_held`]): the filter states, the held sample and the common
+/// update countdown of the model's Dryden component (the held path covers models with at most
+/// one), and the last step's air velocity. Meanwhile the vehicles' Dryden states and `wind_v_W`
+/// are stale; [`Self::release`] writes them back (the caller does so before any other wind code
+/// or reader runs, and at the end of the call).
+pub struct HeldWind {
+    held: bool,
+    filters: dryden::FiltersOf<F4>,
+    held_v_W: [F4; 3],
+    steps_to_update: u64,
+    /// The last step's air velocity per lane, world, m/s.
+    pub air_W: [F4; 3],
+}
+
+impl Default for HeldWind {
+    fn default() -> Self {
+        let z = F4::splat(0.0);
+        Self { held: false, filters: dryden::FiltersOf { x_u: z, x_v: [z; 2], x_w: [z; 2] }, held_v_W: [z; 3], steps_to_update: 0, air_W: [z; 3] }
+    }
+}
+
+impl HeldWind {
+    /// Whether the group's wind is held (the states' Dryden states and `wind_v_W` are stale).
+    #[inline]
+    pub fn is_held(&self) -> bool {
+        self.held
+    }
+
+    /// Write the held wind back into the vehicles' states (`states[l]` of lane `l`, and
+    /// `wind_v_W[l]`); no-op when nothing is held.
+    #[inline]
+    pub fn release(&mut self, m: &WindModel, states: [&mut WindState; LANES], wind_v_W: [&mut Vec3; LANES]) {
+        if !self.held {
+            return;
+        }
+        self.held = false;
+        let c = m.dryden_index;
+        for (l, (st, w)) in states.into_iter().zip(wind_v_W).enumerate() {
+            *w = Vec3::new(self.air_W[0].lane(l), self.air_W[1].lane(l), self.air_W[2].lane(l));
+            if let Some(c) = c {
+                if let Some(ComponentState::Dryden(s)) = st.components.get_mut(c) {
+                    let f = &self.filters;
+                    (s.x_u, s.x_v, s.x_w) = (f.x_u.lane(l), [f.x_v[0].lane(l), f.x_v[1].lane(l)], [f.x_w[0].lane(l), f.x_w[1].lane(l)]);
+                    s.held_v_W = Vec3::new(self.held_v_W[0].lane(l), self.held_v_W[1].lane(l), self.held_v_W[2].lane(l));
+                    s.steps_to_update = self.steps_to_update;
+                }
+            }
         }
     }
 }
@@ -172,7 +228,14 @@ impl WindModel {
                 }
             });
         }
-        Ok(Self { components, dryden_update_steps: 1 })
+        let dryden: Vec<usize> =
+            components.iter().enumerate().filter(|(_, c)| matches!(c, Component::Dryden(_))).map(|(i, _)| i).collect();
+        let (dryden_index, holdable) = match dryden.as_slice() {
+            [] => (None, true),
+            [i] => (Some(*i), true),
+            _ => (None, false),
+        };
+        Ok(Self { components, dryden_update_steps: 1, dryden_index, holdable })
     }
 
     /// Update the Dryden filters every `steps` physics steps (≥ 1; the default 1 updates them
@@ -270,6 +333,96 @@ impl WindModel {
             }
         }
         v
+    }
+
+    /// [`Self::advance_group`] for a full group of vehicles at the same step, with the Dryden
+    /// turbulence held in lanes (`held`, gathered from the states on the first call): the air
+    /// velocity lanes (world, m/s; also left in `held.air_W`), from the vehicles' positions `p_W`
+    /// and velocities `v_W` as lanes. The same operations per vehicle in the same order, so the
+    /// same bits and states once released. `None` (nothing held, nothing advanced) when the held
+    /// path does not cover the model or the states (more than one Dryden component, a state of
+    /// another model, updates not in step).
+    #[inline(always)] // into the group loop (built with AVX2 there)
+    #[allow(clippy::too_many_arguments)] // as advance_group, with the held lanes
+    pub fn advance_group_held(
+        &self,
+        kernel: Kernel,
+        held: &mut HeldWind,
+        mut states: [&mut WindState; LANES],
+        t_s: f64,
+        dt_s: f64,
+        p_W: &[F4; 3],
+        v_W: &[F4; 3],
+    ) -> Option<[F4; 3]> {
+        if !self.holdable {
+            return None;
+        }
+        let dryden = match self.dryden_index {
+            Some(c) => match &self.components[c] {
+                Component::Dryden(d) => Some((c, d)),
+                _ => None,
+            },
+            None => None,
+        };
+        if !held.held {
+            if let Some((c, _)) = dryden {
+                let mut s = [None; LANES];
+                for (l, st) in states.iter().enumerate() {
+                    match st.components.get(c) {
+                        Some(ComponentState::Dryden(d)) => s[l] = Some(*d),
+                        _ => return None,
+                    }
+                }
+                let s = s.map(|d| d.expect("checked above"));
+                if s.iter().any(|d| d.steps_to_update != s[0].steps_to_update) {
+                    return None;
+                }
+                let f4 = |g: &dyn Fn(&DrydenState) -> f64| F4([g(&s[0]), g(&s[1]), g(&s[2]), g(&s[3])]);
+                held.filters = dryden::FiltersOf {
+                    x_u: f4(&|d| d.x_u),
+                    x_v: [f4(&|d| d.x_v[0]), f4(&|d| d.x_v[1])],
+                    x_w: [f4(&|d| d.x_w[0]), f4(&|d| d.x_w[1])],
+                };
+                held.held_v_W = [f4(&|d| d.held_v_W.x), f4(&|d| d.held_v_W.y), f4(&|d| d.held_v_W.z)];
+                held.steps_to_update = s[0].steps_to_update;
+            }
+            held.held = true;
+        }
+        // Pass 1 per vehicle (its own components and stream), as lanes.
+        let mut mean = [Vec3::zeros(); LANES];
+        for (m, st) in mean.iter_mut().zip(states.iter_mut()) {
+            *m = self.mean_air(st, t_s);
+        }
+        let mean_W = [0, 1, 2].map(|i| F4([mean[0][i], mean[1][i], mean[2][i], mean[3][i]]));
+        let air_W = match dryden {
+            None => mean_W,
+            Some((_, model)) => {
+                if held.steps_to_update == 0 {
+                    // The update (as advance_held → advance): sample, propagate over the interval.
+                    let every = self.dryden_update_steps;
+                    let interval_s = dt_s * every as f64;
+                    let n = DrydenWind::propagates(interval_s).then(|| {
+                        let mut n = [[0.0; 5]; LANES];
+                        for (n, st) in n.iter_mut().zip(states.iter_mut()) {
+                            *n = DrydenWind::draw_normals(&mut st.rng);
+                        }
+                        [0, 1, 2, 3, 4].map(|k| F4([n[0][k], n[1][k], n[2][k], n[3][k]]))
+                    });
+                    let h_m = match model.altitude_m {
+                        Some(h) => F4::splat(h),
+                        None => p_W[2],
+                    };
+                    let v_rel = [mean_W[0] - v_W[0], mean_W[1] - v_W[1], mean_W[2] - v_W[2]];
+                    held.held_v_W = model.update_lanes(kernel, &mut held.filters, h_m, v_rel, interval_s, n);
+                    held.steps_to_update = every.max(1) - 1;
+                } else {
+                    held.steps_to_update -= 1;
+                }
+                [mean_W[0] + held.held_v_W[0], mean_W[1] + held.held_v_W[1], mean_W[2] + held.held_v_W[2]]
+            }
+        };
+        held.air_W = air_W;
+        Some(air_W)
     }
 
     /// [`Self::advance_into`]'s air velocity (`v_wind_W`, world, m/s) for the vehicles of a
