@@ -438,9 +438,7 @@ impl DrydenWind {
         }
         out
     }
-}
 
-impl DrydenWind {
     /// [`Self::update_of`] for a lane group (`kernel` picks AVX2 or portable).
     #[inline(always)]
     pub(crate) fn update_lanes(

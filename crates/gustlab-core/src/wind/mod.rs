@@ -130,8 +130,8 @@ pub struct HeldWind {
     filters: dryden::FiltersOf<F4>,
     held_v_W: [F4; 3],
     steps_to_update: u64,
-    /// The last step's air velocity per lane, world, m/s.
-    pub air_W: [F4; 3],
+    /// The last step's air velocity per lane, world, m/s (the states' `wind_v_W` at release).
+    air_W: [F4; 3],
 }
 
 impl Default for HeldWind {
