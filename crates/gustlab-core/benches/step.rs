@@ -33,13 +33,31 @@ fn single(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(3));
     let variants: [(&str, SimConfig); 7] = [
         ("rk4_full", scenario::config()),
-        ("semi_implicit_full", scenario::config_with(Integrator::SemiImplicit, Wind::Both, ControllerKind::Pid)),
-        ("rk4_no_wind", scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::Pid)),
-        ("rk4_dryden_only", scenario::config_with(Integrator::Rk4, Wind::Dryden, ControllerKind::Pid)),
-        ("rk4_thesis_wind_only", scenario::config_with(Integrator::Rk4, Wind::Thesis, ControllerKind::Pid)),
-        ("rk4_thesis_pid", scenario::config_with(Integrator::Rk4, Wind::Both, ControllerKind::ThesisPid)),
+        (
+            "semi_implicit_full",
+            scenario::config_with(Integrator::SemiImplicit, Wind::Both, ControllerKind::Pid),
+        ),
+        (
+            "rk4_no_wind",
+            scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::Pid),
+        ),
+        (
+            "rk4_dryden_only",
+            scenario::config_with(Integrator::Rk4, Wind::Dryden, ControllerKind::Pid),
+        ),
+        (
+            "rk4_thesis_wind_only",
+            scenario::config_with(Integrator::Rk4, Wind::Thesis, ControllerKind::Pid),
+        ),
+        (
+            "rk4_thesis_pid",
+            scenario::config_with(Integrator::Rk4, Wind::Both, ControllerKind::ThesisPid),
+        ),
         // Open loop at the initial hover commands: the bare dynamics + integrator.
-        ("rk4_no_wind_open_loop", scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::OpenLoop)),
+        (
+            "rk4_no_wind_open_loop",
+            scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::OpenLoop),
+        ),
     ];
     for (name, cfg) in variants.iter() {
         let mut b = Batch::new(cfg, 1, SEED, 0, 1).expect("valid scenario");
@@ -56,14 +74,18 @@ fn batch(c: &mut Criterion) {
     for &(n, steps) in &[(100usize, 200u64), (1_000, 20), (10_000, 5)] {
         let mut b = Batch::new(&cfg, n, SEED, 0, 0).expect("valid scenario");
         g.throughput(Throughput::Elements(n as u64 * steps));
-        g.bench_with_input(BenchmarkId::from_parameter(n), &steps, |bench, &steps| bench.iter(|| b.step(black_box(steps))));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &steps, |bench, &steps| {
+            bench.iter(|| b.step(black_box(steps)))
+        });
     }
     // The same batch of 10 000 with the per-vehicle (scalar) kernel, for comparison with the lanes.
     let (n, steps) = (10_000usize, 5u64);
     let mut b = Batch::new(&cfg, n, SEED, 0, 0).expect("valid scenario");
     b.set_kernel(gustlab_core::lanes::Kernel::Scalar);
     g.throughput(Throughput::Elements(n as u64 * steps));
-    g.bench_with_input(BenchmarkId::new("scalar_kernel", n), &steps, |bench, &steps| bench.iter(|| b.step(black_box(steps))));
+    g.bench_with_input(BenchmarkId::new("scalar_kernel", n), &steps, |bench, &steps| {
+        bench.iter(|| b.step(black_box(steps)))
+    });
     g.finish();
 }
 
@@ -79,7 +101,13 @@ fn parts(c: &mut Criterion) {
     g.bench_function("wind_advance", |bench| {
         bench.iter(|| {
             k += 1;
-            black_box(m.wind.advance(&mut st.wind, k as f64 * dt, dt, black_box(&st.body.p_W), black_box(&st.body.v_W)))
+            black_box(m.wind.advance(
+                &mut st.wind,
+                k as f64 * dt,
+                dt,
+                black_box(&st.body.p_W),
+                black_box(&st.body.v_W),
+            ))
         })
     });
 
@@ -88,7 +116,14 @@ fn parts(c: &mut Criterion) {
     g.bench_function("pid_control_and_mix", |bench| {
         bench.iter(|| {
             let obs = vehicle::observe(&m, black_box(&st));
-            let cmd = control::control(&m.cfg.control, &m.plant, &mut st.controller, &obs, &st.inputs.setpoint, &st.inputs.manual);
+            let cmd = control::control(
+                &m.cfg.control,
+                &m.plant,
+                &mut st.controller,
+                &obs,
+                &st.inputs.setpoint,
+                &st.inputs.manual,
+            );
             vehicle::apply_command(&m, &mut st, cmd);
             black_box(st.rotor_cmd_rad_s[0])
         })

@@ -23,7 +23,11 @@ fn cpu_times_ns() -> std::collections::HashMap<String, u64> {
     if let Ok(dir) = std::fs::read_dir("/proc/self/task") {
         for e in dir.flatten() {
             if let Ok(s) = std::fs::read_to_string(e.path().join("schedstat")) {
-                let ns = s.split_whitespace().next().and_then(|x| x.parse::<u64>().ok()).unwrap_or(0);
+                let ns = s
+                    .split_whitespace()
+                    .next()
+                    .and_then(|x| x.parse::<u64>().ok())
+                    .unwrap_or(0);
                 out.insert(e.file_name().to_string_lossy().into_owned(), ns);
             }
         }
@@ -38,7 +42,10 @@ fn cpu_since_s(before: &std::collections::HashMap<String, u64>) -> f64 {
     if now.is_empty() {
         return f64::NAN;
     }
-    now.iter().map(|(tid, ns)| ns - before.get(tid).copied().unwrap_or(0).min(*ns)).sum::<u64>() as f64 * 1e-9
+    now.iter()
+        .map(|(tid, ns)| ns - before.get(tid).copied().unwrap_or(0).min(*ns))
+        .sum::<u64>() as f64
+        * 1e-9
 }
 
 /// (best wall-clock vehicle-steps/s, best CPU ns per vehicle-step) over `reps` runs of `steps`
@@ -55,7 +62,10 @@ fn rate(cfg: &SimConfig, n: usize, steps: u64, threads: usize, reps: usize) -> (
         best = best.max(work / s);
         best_cpu_ns = best_cpu_ns.min(c * 1e9 / work);
     }
-    assert!(b.states().iter().all(|s| s.status == gustlab_core::state::Status::Ok), "a vehicle left the sky");
+    assert!(
+        b.states().iter().all(|s| s.status == gustlab_core::state::Status::Ok),
+        "a vehicle left the sky"
+    );
     (best, best_cpu_ns)
 }
 
@@ -100,7 +110,11 @@ fn digest_configs() -> Vec<(&'static str, SimConfig)> {
     tri.initial.position_m = [0.0, 0.0, 0.5];
     tri.control.setpoint_position_m = [1.0, -1.0, 0.0];
     tri.control.setpoint_yaw_deg = 30.0;
-    tri.failures = vec![gustlab_core::config::MotorFailureConfig { rotor: 2, time_s: 1.5, thrust_fraction: 0.9 }];
+    tri.failures = vec![gustlab_core::config::MotorFailureConfig {
+        rotor: 2,
+        time_s: 1.5,
+        thrust_fraction: 0.9,
+    }];
     let mut hexa = scenario::config();
     hexa.airframe.rotors = 6;
     hexa.aero.drag_linear = [0.01, 0.02, 0.03];
@@ -110,7 +124,10 @@ fn digest_configs() -> Vec<(&'static str, SimConfig)> {
     thesis.fidelity = gustlab_core::config::Fidelity::Thesis;
     vec![
         ("scenario rk4", scenario::config()),
-        ("scenario semi-implicit", scenario::config_with(Integrator::SemiImplicit, Wind::Both, ControllerKind::Pid)),
+        (
+            "scenario semi-implicit",
+            scenario::config_with(Integrator::SemiImplicit, Wind::Both, ControllerKind::Pid),
+        ),
         ("tri servo drag ground-effect failure", tri),
         ("hexa tilted start", hexa),
         ("thesis fidelity", thesis),
@@ -129,16 +146,29 @@ fn main() {
         // Only one batch size (for `perf stat`): `--batch N [steps]`.
         let n: usize = args.get(i + 1).and_then(|s| s.parse().ok()).expect("--batch N [steps]");
         let steps: u64 = args.get(i + 2).and_then(|s| s.parse().ok()).unwrap_or(200);
-        let threads: usize = std::env::var("GUSTLAB_THREADS").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+        let threads: usize = std::env::var("GUSTLAB_THREADS")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0);
         // `--wind none|dryden|thesis|both` (default both: the scenario) to see what the wind costs.
-        let wind = match args.iter().position(|a| a == "--wind").and_then(|j| args.get(j + 1)).map(String::as_str) {
+        let wind = match args
+            .iter()
+            .position(|a| a == "--wind")
+            .and_then(|j| args.get(j + 1))
+            .map(String::as_str)
+        {
             Some("none") => Wind::None,
             Some("dryden") => Wind::Dryden,
             Some("thesis") => Wind::Thesis,
             _ => Wind::Both,
         };
         let mut cfg = scenario::config_with(Integrator::Rk4, wind, ControllerKind::Pid);
-        if let Some(r) = args.iter().position(|a| a == "--rotors").and_then(|j| args.get(j + 1)).and_then(|s| s.parse().ok()) {
+        if let Some(r) = args
+            .iter()
+            .position(|a| a == "--rotors")
+            .and_then(|j| args.get(j + 1))
+            .and_then(|s| s.parse().ok())
+        {
             cfg.airframe.rotors = r;
         }
         if args.iter().any(|a| a == "--open-loop-2ms") {
@@ -155,29 +185,60 @@ fn main() {
         return;
     }
     let quick = std::env::args().any(|a| a == "--quick");
-    let threads: usize = std::env::var("GUSTLAB_THREADS").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+    let threads: usize = std::env::var("GUSTLAB_THREADS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     let reps = if quick { 2 } else { 5 };
     let k = if quick { 4 } else { 1 };
     let cfg = scenario::config();
 
     println!("scenario: physical quad, RK4 dt=1 ms, pid 500 Hz, Dryden + thesis wind, hover at 15 m");
-    println!("threads: {} (0 = all cores; machine has {})", threads, std::thread::available_parallelism().map_or(1, |n| n.get()));
+    println!(
+        "threads: {} (0 = all cores; machine has {})",
+        threads,
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
     println!("(wall = best wall-clock rate; cpu = best CPU time per step summed over threads)");
     let (single, cpu) = rate(&cfg, 1, 100_000 / k, threads, reps);
-    println!("single vehicle              {:>14.0} steps/s          cpu {:>6.0} ns/step", single, cpu);
+    println!(
+        "single vehicle              {:>14.0} steps/s          cpu {:>6.0} ns/step",
+        single, cpu
+    );
     for &(n, steps) in &[(100usize, 2_000u64), (1_000, 400), (10_000, 60)] {
         let (r, cpu) = rate(&cfg, n, (steps / k as u64).max(10), threads, reps);
-        println!("N = {:>6}                  {:>14.0} vehicle-steps/s  cpu {:>6.0} ns/vehicle-step", n, r, cpu);
+        println!(
+            "N = {:>6}                  {:>14.0} vehicle-steps/s  cpu {:>6.0} ns/vehicle-step",
+            n, r, cpu
+        );
     }
     if !quick {
         println!("single vehicle, variants:");
         let variants: [(&str, SimConfig); 6] = [
-            ("semi-implicit", scenario::config_with(Integrator::SemiImplicit, Wind::Both, ControllerKind::Pid)),
-            ("RK4, no wind", scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::Pid)),
-            ("RK4, Dryden only", scenario::config_with(Integrator::Rk4, Wind::Dryden, ControllerKind::Pid)),
-            ("RK4, thesis wind only", scenario::config_with(Integrator::Rk4, Wind::Thesis, ControllerKind::Pid)),
-            ("RK4, no wind, open loop", scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::OpenLoop)),
-            ("RK4, thesis-pid", scenario::config_with(Integrator::Rk4, Wind::Both, ControllerKind::ThesisPid)),
+            (
+                "semi-implicit",
+                scenario::config_with(Integrator::SemiImplicit, Wind::Both, ControllerKind::Pid),
+            ),
+            (
+                "RK4, no wind",
+                scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::Pid),
+            ),
+            (
+                "RK4, Dryden only",
+                scenario::config_with(Integrator::Rk4, Wind::Dryden, ControllerKind::Pid),
+            ),
+            (
+                "RK4, thesis wind only",
+                scenario::config_with(Integrator::Rk4, Wind::Thesis, ControllerKind::Pid),
+            ),
+            (
+                "RK4, no wind, open loop",
+                scenario::config_with(Integrator::Rk4, Wind::None, ControllerKind::OpenLoop),
+            ),
+            (
+                "RK4, thesis-pid",
+                scenario::config_with(Integrator::Rk4, Wind::Both, ControllerKind::ThesisPid),
+            ),
         ];
         for (name, c) in variants.iter() {
             let (r, cpu) = rate(c, 1, 100_000, threads, reps);

@@ -85,7 +85,10 @@ impl Airframe {
     pub fn new(cfg: &AirframeConfig) -> Result<Self, ConfigError> {
         let n = cfg.rotors;
         if !(3..=MAX_ROTORS).contains(&n) {
-            return Err(ConfigError::new("airframe.rotors", format!("got {n}; allowed 3 ..= {MAX_ROTORS}")));
+            return Err(ConfigError::new(
+                "airframe.rotors",
+                format!("got {n}; allowed 3 ..= {MAX_ROTORS}"),
+            ));
         }
         let tilt = cfg.tilt_deg.to_radians();
         let cant = cfg.cant_deg.to_radians();
@@ -111,7 +114,11 @@ impl Airframe {
         }
 
         // Inertia about the centre of mass.
-        let z_core = if core_mass > 0.0 { -(n as f64) * arm_mass * h / core_mass } else { 0.0 };
+        let z_core = if core_mass > 0.0 {
+            -(n as f64) * arm_mass * h / core_mass
+        } else {
+            0.0
+        };
         let [a, b, c] = cfg.body_size_m;
         let mz = cfg.center_mass_kg;
         let mut inertia = Mat3::from_diagonal(&Vec3::new(
@@ -134,9 +141,9 @@ impl Airframe {
             }
         }
         let inertia_diagonal = (0..3).all(|i| (0..3).all(|j| i == j || inertia[(i, j)] == 0.0));
-        let inertia_inv_B = inertia
-            .try_inverse()
-            .ok_or_else(|| ConfigError::new("airframe", "the inertia matrix is singular; check the masses and sizes"))?;
+        let inertia_inv_B = inertia.try_inverse().ok_or_else(|| {
+            ConfigError::new("airframe", "the inertia matrix is singular; check the masses and sizes")
+        })?;
 
         let servo = if cfg.yaw_servo.enabled {
             // The servo turns the motor mount about the arm; with a tilted rotor the hinge is the
@@ -198,7 +205,11 @@ mod tests {
     use super::*;
 
     fn cfg(n: usize, tilt: f64) -> AirframeConfig {
-        AirframeConfig { rotors: n, tilt_deg: tilt, ..AirframeConfig::default() }
+        AirframeConfig {
+            rotors: n,
+            tilt_deg: tilt,
+            ..AirframeConfig::default()
+        }
     }
 
     #[test]
@@ -212,7 +223,11 @@ mod tests {
     #[test]
     fn constant_total_mass_holds_500_g() {
         for n in 3..=8 {
-            let c = AirframeConfig { rotors: n, mass_mode: MassMode::ConstantTotal, ..AirframeConfig::default() };
+            let c = AirframeConfig {
+                rotors: n,
+                mass_mode: MassMode::ConstantTotal,
+                ..AirframeConfig::default()
+            };
             let af = Airframe::new(&c).unwrap();
             assert!((af.mass_kg - 0.5).abs() < 1e-12, "n={n} m={}", af.mass_kg);
         }
@@ -240,7 +255,11 @@ mod tests {
 
     #[test]
     fn rotor_height_keeps_centre_of_mass_at_origin() {
-        let c = AirframeConfig { rotor_height_m: 0.05, payload_kg: 0.1, ..AirframeConfig::default() };
+        let c = AirframeConfig {
+            rotor_height_m: 0.05,
+            payload_kg: 0.1,
+            ..AirframeConfig::default()
+        };
         let af = Airframe::new(&c).unwrap();
         let core = c.center_mass_kg + c.payload_kg;
         let z_core = -(4.0 * af.arm_mass_kg * 0.05) / core;

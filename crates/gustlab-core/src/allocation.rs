@@ -100,7 +100,9 @@ impl Mixer {
             ));
         }
         let bbt = &bm * bm.transpose();
-        let inv = bbt.try_inverse().ok_or_else(|| ConfigError::new("airframe", "effectiveness matrix is singular"))?;
+        let inv = bbt
+            .try_inverse()
+            .ok_or_else(|| ConfigError::new("airframe", "effectiveness matrix is singular"))?;
         let pm = bm.transpose() * inv;
         let mut pinv = [[0.0; 4]; MAX_ACTUATORS];
         for (r, row) in pinv.iter_mut().enumerate().take(m) {
@@ -119,8 +121,17 @@ impl Mixer {
                 *v = pm3[(r, c)];
             }
         }
-        let mut mixer =
-            Self { m, n, effectiveness: b, pinv, pinv3, a_t: [0.0; MAX_ACTUATORS], thrust_min_n, thrust_max_n, servo };
+        let mut mixer = Self {
+            m,
+            n,
+            effectiveness: b,
+            pinv,
+            pinv3,
+            a_t: [0.0; MAX_ACTUATORS],
+            thrust_min_n,
+            thrust_max_n,
+            servo,
+        };
         mixer.a_t = mixer.column3([1.0, 0.0, 0.0]);
         Ok(mixer)
     }
@@ -180,7 +191,11 @@ impl Mixer {
     /// only (`None` otherwise). The same operations as `allocate`, which uses it: the lane kernel
     /// gets the same bits.
     #[inline(always)]
-    pub fn allocate_unsaturated<R: Real>(&self, thrust_n: R, torque_B: [R; 3]) -> Option<(R::Mask, [R; MAX_ROTORS], R)> {
+    pub fn allocate_unsaturated<R: Real>(
+        &self,
+        thrust_n: R,
+        torque_B: [R; 3],
+    ) -> Option<(R::Mask, [R; MAX_ROTORS], R)> {
         self.allocate_unsaturated_n::<R, MAX_ROTORS>(self.n, thrust_n, torque_B)
     }
 
@@ -237,8 +252,15 @@ impl Mixer {
 
     /// Allocate a request: collective thrust along body z (N) and body torques (N·m).
     pub fn allocate(&self, thrust_n: f64, torque_B: &Vec3) -> Allocation {
-        if let Some((true, thrust_n, yaw_scale)) = self.allocate_unsaturated(thrust_n, [torque_B.x, torque_B.y, torque_B.z]) {
-            return Allocation { thrust_n, servo_rad: 0.0, attitude_scale: 1.0, yaw_scale };
+        if let Some((true, thrust_n, yaw_scale)) =
+            self.allocate_unsaturated(thrust_n, [torque_B.x, torque_B.y, torque_B.z])
+        {
+            return Allocation {
+                thrust_n,
+                servo_rad: 0.0,
+                attitude_scale: 1.0,
+                yaw_scale,
+            };
         }
         let a_t = self.a_t;
         let u_rp = self.column3([0.0, torque_B.x, torque_B.y]);
@@ -251,7 +273,11 @@ impl Mixer {
             v >= self.thrust_min_n && v <= self.thrust_max_n
         });
         let mut s_rp = 1.0;
-        let (mut lo, mut hi) = if fits { (thrust_n, thrust_n) } else { self.collective_interval(&a_t, &u_rp, 1.0) };
+        let (mut lo, mut hi) = if fits {
+            (thrust_n, thrust_n)
+        } else {
+            self.collective_interval(&a_t, &u_rp, 1.0)
+        };
         if lo > hi {
             let (mut a, mut b) = (0.0, 1.0);
             for _ in 0..40 {
@@ -297,7 +323,12 @@ impl Mixer {
             u[j] += s_y * u_y[j];
         }
 
-        let mut out = Allocation { thrust_n: [0.0; MAX_ROTORS], servo_rad: 0.0, attitude_scale: s_rp, yaw_scale: s_y };
+        let mut out = Allocation {
+            thrust_n: [0.0; MAX_ROTORS],
+            servo_rad: 0.0,
+            attitude_scale: s_rp,
+            yaw_scale: s_y,
+        };
         for k in 0..self.n {
             out.thrust_n[k] = u[k].clamp(self.thrust_min_n, self.thrust_max_n);
         }

@@ -279,7 +279,12 @@ pub(crate) unsafe fn recast<T: Copy, U: Copy>(x: &T) -> U {
 /// As [`recast`]; `U`'s alignment must not exceed `T`'s (both are 32 for the lane types).
 #[inline(always)]
 pub(crate) unsafe fn recast_ref<T, U>(x: &T) -> &U {
-    const { assert!(std::mem::size_of::<T>() == std::mem::size_of::<U>() && std::mem::align_of::<U>() <= std::mem::align_of::<T>()) };
+    const {
+        assert!(
+            std::mem::size_of::<T>() == std::mem::size_of::<U>()
+                && std::mem::align_of::<U>() <= std::mem::align_of::<T>()
+        )
+    };
     &*(x as *const T as *const U)
 }
 
@@ -289,7 +294,12 @@ pub(crate) unsafe fn recast_ref<T, U>(x: &T) -> &U {
 /// As [`recast_ref`].
 #[inline(always)]
 pub(crate) unsafe fn recast_mut<T, U>(x: &mut T) -> &mut U {
-    const { assert!(std::mem::size_of::<T>() == std::mem::size_of::<U>() && std::mem::align_of::<U>() <= std::mem::align_of::<T>()) };
+    const {
+        assert!(
+            std::mem::size_of::<T>() == std::mem::size_of::<U>()
+                && std::mem::align_of::<U>() <= std::mem::align_of::<T>()
+        )
+    };
     &mut *(x as *mut T as *mut U)
 }
 
@@ -298,8 +308,20 @@ mod tests {
     use super::*;
     use crate::real::avx2_available;
 
-    const SPECIAL: [f64; 12] =
-        [0.0, -0.0, 1.0, -1.5, 1e-310, -1e-310, f64::MAX, f64::MIN, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 3.25];
+    const SPECIAL: [f64; 12] = [
+        0.0,
+        -0.0,
+        1.0,
+        -1.5,
+        1e-310,
+        -1e-310,
+        f64::MAX,
+        f64::MIN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        3.25,
+    ];
 
     #[target_feature(enable = "avx2")]
     unsafe fn check_pairs() {
@@ -320,7 +342,12 @@ mod tests {
                 ];
                 for (want, got, op) in pairs {
                     for l in 0..LANES {
-                        assert!(same(want.0[l], got.lane(l)), "{a:e} {op} {b:e}: F4 {} vs Avx4 {}", want.0[l], got.lane(l));
+                        assert!(
+                            same(want.0[l], got.lane(l)),
+                            "{a:e} {op} {b:e}: F4 {} vs Avx4 {}",
+                            want.0[l],
+                            got.lane(l)
+                        );
                     }
                 }
                 for (w, g, op) in [

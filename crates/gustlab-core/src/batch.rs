@@ -30,18 +30,33 @@ pub struct Batch {
 impl Batch {
     /// `n` vehicles with run indices `first_run_index .. first_run_index + n`; `threads` = 0 uses
     /// every core.
-    pub fn new(cfg: &SimConfig, n: usize, seed: u64, first_run_index: u64, threads: usize) -> Result<Self, ConfigError> {
+    pub fn new(
+        cfg: &SimConfig,
+        n: usize,
+        seed: u64,
+        first_run_index: u64,
+        threads: usize,
+    ) -> Result<Self, ConfigError> {
         if n == 0 {
             return Err(ConfigError::new("n", "got 0; a batch needs at least one vehicle"));
         }
         let model = VehicleModel::new(cfg)?;
-        let states = (0..n as u64).map(|i| vehicle::initial_state(&model, seed, first_run_index + i)).collect();
+        let states = (0..n as u64)
+            .map(|i| vehicle::initial_state(&model, seed, first_run_index + i))
+            .collect();
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .map_err(|e| ConfigError::new("threads", format!("cannot start {threads} threads: {e}")))?;
         let kernel = Kernel::best(&model);
-        Ok(Self { model, states, seed, first_run_index, pool, kernel })
+        Ok(Self {
+            model,
+            states,
+            seed,
+            first_run_index,
+            pool,
+            kernel,
+        })
     }
 
     pub fn model(&self) -> &VehicleModel {
@@ -98,10 +113,14 @@ impl Batch {
         let states = &mut self.states;
         let kernel = self.kernel;
         self.pool.install(|| match kernel {
-            Kernel::Scalar => states.par_iter_mut().with_min_len(8).for_each(|st| vehicle::step_n(m, st, steps)),
-            _ => {
-                states.par_chunks_mut(LANES).with_min_len(8 / LANES).for_each(|group| lanes::step_group(kernel, m, group, steps))
-            }
+            Kernel::Scalar => states
+                .par_iter_mut()
+                .with_min_len(8)
+                .for_each(|st| vehicle::step_n(m, st, steps)),
+            _ => states
+                .par_chunks_mut(LANES)
+                .with_min_len(8 / LANES)
+                .for_each(|group| lanes::step_group(kernel, m, group, steps)),
         });
     }
 
@@ -117,14 +136,21 @@ impl Batch {
         let states = &mut self.states;
         let kernel = self.kernel;
         self.pool.install(|| match kernel {
-            Kernel::Scalar => states.par_iter_mut().zip(buf.par_chunks_mut(samples * w)).with_min_len(8).for_each(|(st, out)| {
-                for s in 0..samples {
-                    vehicle::step_n(m, st, steps_per_sample);
-                    telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
-                }
-            }),
-            _ => states.par_chunks_mut(LANES).zip(buf.par_chunks_mut(LANES * samples * w)).with_min_len(8 / LANES).for_each(
-                |(group, out)| {
+            Kernel::Scalar => states
+                .par_iter_mut()
+                .zip(buf.par_chunks_mut(samples * w))
+                .with_min_len(8)
+                .for_each(|(st, out)| {
+                    for s in 0..samples {
+                        vehicle::step_n(m, st, steps_per_sample);
+                        telemetry::write_sample(m, st, layout, &mut out[s * w..(s + 1) * w]);
+                    }
+                }),
+            _ => states
+                .par_chunks_mut(LANES)
+                .zip(buf.par_chunks_mut(LANES * samples * w))
+                .with_min_len(8 / LANES)
+                .for_each(|(group, out)| {
                     for s in 0..samples {
                         lanes::step_group(kernel, m, group, steps_per_sample);
                         for (j, st) in group.iter().enumerate() {
@@ -132,8 +158,7 @@ impl Batch {
                             telemetry::write_sample(m, st, layout, &mut out[o..o + w]);
                         }
                     }
-                },
-            ),
+                }),
         });
         buf
     }

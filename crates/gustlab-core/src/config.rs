@@ -68,7 +68,12 @@ pub struct YawServoConfig {
 
 impl Default for YawServoConfig {
     fn default() -> Self {
-        Self { enabled: false, rotor: 1, max_angle_deg: 30.0, time_constant_s: 0.02 }
+        Self {
+            enabled: false,
+            rotor: 1,
+            max_angle_deg: 30.0,
+            time_constant_s: 0.02,
+        }
     }
 }
 
@@ -295,7 +300,11 @@ pub struct PidGains {
 
 impl Default for PidGains {
     fn default() -> Self {
-        Self { kp: 0.0, ki: 0.0, kd: 0.0 }
+        Self {
+            kp: 0.0,
+            ki: 0.0,
+            kd: 0.0,
+        }
     }
 }
 
@@ -483,7 +492,11 @@ pub struct GroundConfig {
 
 impl Default for GroundConfig {
     fn default() -> Self {
-        Self { enabled: true, crash_speed_mps: 3.0, crash_tilt_deg: 60.0 }
+        Self {
+            enabled: true,
+            crash_speed_mps: 3.0,
+            crash_tilt_deg: 60.0,
+        }
     }
 }
 
@@ -520,14 +533,23 @@ pub struct SimulationConfig {
 
 impl Default for SimulationConfig {
     fn default() -> Self {
-        Self { dt_s: 0.001, integrator: Integrator::Rk4, gravity_mps2: 9.81, wind_update_hz: 0.0 }
+        Self {
+            dt_s: 0.001,
+            integrator: Integrator::Rk4,
+            gravity_mps2: 9.81,
+            wind_update_hz: 0.0,
+        }
     }
 }
 
 impl SimulationConfig {
     /// Physics steps per Dryden update (`wind_update_hz`, 0 → `control_rate_hz`); ≥ 1.
     pub fn wind_update_steps(&self, control_rate_hz: f64) -> u64 {
-        let hz = if self.wind_update_hz == 0.0 { control_rate_hz } else { self.wind_update_hz };
+        let hz = if self.wind_update_hz == 0.0 {
+            control_rate_hz
+        } else {
+            self.wind_update_hz
+        };
         (1.0 / (self.dt_s * hz)).round().max(1.0) as u64
     }
 }

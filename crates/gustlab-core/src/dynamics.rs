@@ -121,7 +121,11 @@ fn rotation_rates(m: &VehicleModel, x: &BodyState, tau_B: Vec3) -> (Quaternion<f
     let af = &m.airframe;
     let w: [f64; 3] = x.w_B.into();
     let jw = Vec3::from(inertia_times_of(&af.inertia_B, af.inertia_diagonal, w));
-    let wdot = inertia_times_of(&af.inertia_inv_B, af.inertia_diagonal, (tau_B - x.w_B.cross(&jw)).into());
+    let wdot = inertia_times_of(
+        &af.inertia_inv_B,
+        af.inertia_diagonal,
+        (tau_B - x.w_B.cross(&jw)).into(),
+    );
     (quat_rate(&x.q_WB, &x.w_B), Vec3::from(wdot))
 }
 
@@ -182,7 +186,14 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
         Some(s) => (u.servo_cmd_rad - x.servo_rad) / s.time_constant_s,
         None => 0.0,
     };
-    BodyState { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: servo_rate }
+    BodyState {
+        p_W: x.v_W,
+        v_W: a_W,
+        q_WB: qdot,
+        w_B: wdot,
+        rotor_w,
+        servo_rad: servo_rate,
+    }
 }
 
 fn derivative_thesis(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
@@ -243,12 +254,16 @@ mod reference {
         for k in 0..af.n {
             let omega = x.rotor_w[k].max(0.0);
             let axis = af.axis_with_servo(k, x.servo_rad);
-            let rotor_z_W = if rc.ground_effect { x.p_W.z + (q * af.p_rotor_B[k]).z } else { 0.0 };
+            let rotor_z_W = if rc.ground_effect {
+                x.p_W.z + (q * af.p_rotor_B[k]).z
+            } else {
+                0.0
+            };
             let thrust = rotor_thrust_n(m, omega, u.rotor_health[k], rotor_z_W);
             let f_k = axis * thrust;
             f_B += f_k;
-            tau_B +=
-                af.p_rotor_B[k].cross(&f_k) - axis * (af.spin[k] * u.rotor_health[k] * rc.torque_coefficient * omega * omega);
+            tau_B += af.p_rotor_B[k].cross(&f_k)
+                - axis * (af.spin[k] * u.rotor_health[k] * rc.torque_coefficient * omega * omega);
             if rc.drag_coefficient > 0.0 {
                 let v_perp = v_rel_B - axis * v_rel_B.dot(&axis);
                 let h = v_perp * (-rc.drag_coefficient * omega);
@@ -262,12 +277,25 @@ mod reference {
             f_B[i] -= aero.drag_linear[i] * vi + aero.drag_quadratic[i] * vi.abs() * vi;
             tau_B[i] -= aero.angular_damping[i] * x.w_B[i];
         }
-        let (a_W, qdot, wdot) = rates(m, x, f_B, u.wind.force_W, tau_B + q.inverse_transform_vector(&u.wind.torque_W));
+        let (a_W, qdot, wdot) = rates(
+            m,
+            x,
+            f_B,
+            u.wind.force_W,
+            tau_B + q.inverse_transform_vector(&u.wind.torque_W),
+        );
         let servo_rate = match &af.servo {
             Some(s) => (u.servo_cmd_rad - x.servo_rad) / s.time_constant_s,
             None => 0.0,
         };
-        BodyState { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: servo_rate }
+        BodyState {
+            p_W: x.v_W,
+            v_W: a_W,
+            q_WB: qdot,
+            w_B: wdot,
+            rotor_w,
+            servo_rad: servo_rate,
+        }
     }
 
     fn thesis(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
@@ -282,8 +310,13 @@ mod reference {
             tau_B += af.p_rotor_B[k].cross(&f_k);
         }
         let damping_W = (x.v_W - u.wind.v_wind_W) * (-tm.linear_damping_per_s * af.mass_kg);
-        let (a_W, qdot, wdot) =
-            rates(m, x, f_B, u.wind.force_W + damping_W, tau_B + q.inverse_transform_vector(&u.wind.torque_W));
+        let (a_W, qdot, wdot) = rates(
+            m,
+            x,
+            f_B,
+            u.wind.force_W + damping_W,
+            tau_B + q.inverse_transform_vector(&u.wind.torque_W),
+        );
         BodyState {
             p_W: x.v_W,
             v_W: a_W,
@@ -357,7 +390,10 @@ mod tests {
                             torque_W: Vec3::new(0.01, -0.02, 0.003 * t),
                         }
                     } else {
-                        WindSample { v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t), ..Default::default() }
+                        WindSample {
+                            v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t),
+                            ..Default::default()
+                        }
                     },
                     thesis_thrust_per_rotor_n: 1.5 + 0.1 * t,
                     thesis_torque_units_B: Vec3::new(3.0, -2.0, 1.0),

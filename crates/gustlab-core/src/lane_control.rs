@@ -44,17 +44,21 @@ struct Output<L: Real, const R: usize> {
 #[inline(always)]
 fn period<L: Real, const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<L>, x: &InputsOf<L>) -> Output<L, R> {
     let (thrust_n, torque_B) = control_of(&m.pid_constants, &m.cfg.control, &m.plant, mem, x);
-    let (fits, rotor_thrust_n, _) = m.mixer.allocate_unsaturated_n::<L, R>(R, thrust_n, torque_B).unwrap_or((
-        L::Mask::splat(false),
-        [L::splat(0.0); R],
-        L::splat(0.0),
-    ));
+    let (fits, rotor_thrust_n, _) = m
+        .mixer
+        .allocate_unsaturated_n::<L, R>(R, thrust_n, torque_B)
+        .unwrap_or((L::Mask::splat(false), [L::splat(0.0); R], L::splat(0.0)));
     // vehicle::set_rotor_thrusts lane-wise.
     let mut rotor_cmd_rad_s = [L::splat(0.0); R];
     for k in 0..R {
         rotor_cmd_rad_s[k] = vehicle::rotor_speed_for_thrust(m, rotor_thrust_n[k]);
     }
-    Output { thrust_n, torque_B, fits, rotor_cmd_rad_s }
+    Output {
+        thrust_n,
+        torque_B,
+        fits,
+        rotor_cmd_rad_s,
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -85,7 +89,10 @@ pub struct HeldMemory {
 
 impl Default for HeldMemory {
     fn default() -> Self {
-        Self { mem: CascadedMem::gather([&Default::default(); LANES]), held: false }
+        Self {
+            mem: CascadedMem::gather([&Default::default(); LANES]),
+            held: false,
+        }
     }
 }
 
@@ -132,7 +139,10 @@ pub fn control_group<const R: usize>(
     if !all {
         held.release(group);
     }
-    debug_assert!(motion.is_none() || all, "held motion only for a full group, every lane due");
+    debug_assert!(
+        motion.is_none() || all,
+        "held motion only for a full group, every lane due"
+    );
     let src: [usize; LANES] = std::array::from_fn(|l| if l < group.len() && due[l] { l } else { first });
     let st: [&VehicleState; LANES] = src.map(|i| &group[i]);
     let f = |g: fn(&VehicleState) -> f64| F4(st.map(g));
@@ -145,7 +155,12 @@ pub fn control_group<const R: usize>(
             (
                 v3(|s| &s.body.p_W),
                 v3(|s| &s.body.v_W),
-                [F4(q.map(|q| q.w)), F4(q.map(|q| q.i)), F4(q.map(|q| q.j)), F4(q.map(|q| q.k))],
+                [
+                    F4(q.map(|q| q.w)),
+                    F4(q.map(|q| q.i)),
+                    F4(q.map(|q| q.j)),
+                    F4(q.map(|q| q.k)),
+                ],
                 v3(|s| &s.body.w_B),
             )
         }
@@ -202,7 +217,14 @@ pub fn control_group<const R: usize>(
             st.servo_cmd_rad = 0.0;
         } else {
             let [tx, ty, tz] = out.torque_B.map(|t| t.lane(l));
-            vehicle::apply_command(m, st, Command::Wrench { thrust_n: out.thrust_n.lane(l), torque_B: Vec3::new(tx, ty, tz) });
+            vehicle::apply_command(
+                m,
+                st,
+                Command::Wrench {
+                    thrust_n: out.thrust_n.lane(l),
+                    torque_B: Vec3::new(tx, ty, tz),
+                },
+            );
         }
     }
 }

@@ -69,7 +69,9 @@ pub enum Kernel {
 impl Kernel {
     /// Whether the lane path can integrate this model.
     pub fn lanes_supported(m: &VehicleModel) -> bool {
-        m.cfg.fidelity == Fidelity::Physical && m.rotors.servo_rotor.is_none() && LANE_ROTOR_COUNTS.contains(&m.rotors.n)
+        m.cfg.fidelity == Fidelity::Physical
+            && m.rotors.servo_rotor.is_none()
+            && LANE_ROTOR_COUNTS.contains(&m.rotors.n)
     }
 
     /// The fastest kernel for this model on this CPU.
@@ -98,7 +100,11 @@ type V3<L = F4> = [L; 3];
 
 #[inline(always)]
 fn cross<L: Real>(a: &V3<L>, b: &V3<L>) -> V3<L> {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// Lane group of body states (same fields, units and frames as [`BodyState`]); quaternion
@@ -142,7 +148,12 @@ impl<const R: usize> BodyLanes<R> {
         Self {
             p_W: v3(&x, |b| &b.p_W),
             v_W: v3(&x, |b| &b.v_W),
-            q_WB: [F4(x.map(|b| b.q_WB.w)), F4(x.map(|b| b.q_WB.i)), F4(x.map(|b| b.q_WB.j)), F4(x.map(|b| b.q_WB.k))],
+            q_WB: [
+                F4(x.map(|b| b.q_WB.w)),
+                F4(x.map(|b| b.q_WB.i)),
+                F4(x.map(|b| b.q_WB.j)),
+                F4(x.map(|b| b.q_WB.k)),
+            ],
             w_B: v3(&x, |b| &b.w_B),
             rotor_w: std::array::from_fn(|k| F4(x.map(|b| b.rotor_w[k]))),
             servo_rad: F4(x.map(|b| b.servo_rad)),
@@ -155,7 +166,12 @@ impl<const R: usize> BodyLanes<R> {
         let mut x = BodyState {
             p_W: crate::math::Vec3::new(self.p_W[0].0[l], self.p_W[1].0[l], self.p_W[2].0[l]),
             v_W: crate::math::Vec3::new(self.v_W[0].0[l], self.v_W[1].0[l], self.v_W[2].0[l]),
-            q_WB: crate::math::Quaternion::new(self.q_WB[0].0[l], self.q_WB[1].0[l], self.q_WB[2].0[l], self.q_WB[3].0[l]),
+            q_WB: crate::math::Quaternion::new(
+                self.q_WB[0].0[l],
+                self.q_WB[1].0[l],
+                self.q_WB[2].0[l],
+                self.q_WB[3].0[l],
+            ),
             w_B: crate::math::Vec3::new(self.w_B[0].0[l], self.w_B[1].0[l], self.w_B[2].0[l]),
             rotor_w: base.rotor_w,
             servo_rad: self.servo_rad.0[l],
@@ -174,7 +190,12 @@ impl<const R: usize> BodyLanes<R> {
             x.v_W[i] = self.v_W[i].0[l];
             x.w_B[i] = self.w_B[i].0[l];
         }
-        x.q_WB = crate::math::Quaternion::new(self.q_WB[0].0[l], self.q_WB[1].0[l], self.q_WB[2].0[l], self.q_WB[3].0[l]);
+        x.q_WB = crate::math::Quaternion::new(
+            self.q_WB[0].0[l],
+            self.q_WB[1].0[l],
+            self.q_WB[2].0[l],
+            self.q_WB[3].0[l],
+        );
         for k in 0..R {
             x.rotor_w[k] = self.rotor_w[k].0[l];
         }
@@ -226,7 +247,12 @@ impl<const R: usize> InputLanes<R> {
     /// `wind`, built in registers straight from the states.
     #[inline(always)]
     /// `air_W`: the group's air velocity already in lanes (the held wind), else from `wind`.
-    pub fn held(m: &VehicleModel, st: [&VehicleState; LANES], wind: [&WindSample; LANES], air_W: Option<&[F4; 3]>) -> Self {
+    pub fn held(
+        m: &VehicleModel,
+        st: [&VehicleState; LANES],
+        wind: [&WindSample; LANES],
+        air_W: Option<&[F4; 3]>,
+    ) -> Self {
         let rotor_health = if m.cfg.failures.is_empty() {
             [F4::splat(1.0); R]
         } else {
@@ -292,9 +318,16 @@ fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &I
     let (xx, xy, xz) = (qx * xs, qx * ys, qx * zs);
     let (yy, yz, zz) = (qy * ys, qy * zs, qz * zs);
     let one = s(1.0);
-    let r: [V3<L>; 3] =
-        [[one - (yy + zz), xy - wz, xz + wy], [xy + wz, one - (xx + zz), yz - wx], [xz - wy, yz + wx, one - (xx + yy)]];
-    let dv = [x.v_W[0] - u.v_wind_W[0], x.v_W[1] - u.v_wind_W[1], x.v_W[2] - u.v_wind_W[2]];
+    let r: [V3<L>; 3] = [
+        [one - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, one - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, one - (xx + yy)],
+    ];
+    let dv = [
+        x.v_W[0] - u.v_wind_W[0],
+        x.v_W[1] - u.v_wind_W[1],
+        x.v_W[2] - u.v_wind_W[2],
+    ];
     let v_rel_B = mat_tr_vec(&r, &dv);
 
     let mut f_B = [zero; 3];
@@ -316,7 +349,11 @@ fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &I
         }
         let reaction = s(rs.spin_k_m[k]) * health * omega * omega;
         let axis = [s(rs.axis_B[k].x), s(rs.axis_B[k].y), s(rs.axis_B[k].z)];
-        let arm = [s(rs.p_cross_axis_B[k].x), s(rs.p_cross_axis_B[k].y), s(rs.p_cross_axis_B[k].z)];
+        let arm = [
+            s(rs.p_cross_axis_B[k].x),
+            s(rs.p_cross_axis_B[k].y),
+            s(rs.p_cross_axis_B[k].z),
+        ];
         if rs.axes_along_z {
             // Axis (0, 0, 1), moment arm (p_y, −p_x, 0): the terms in the zeros left out.
             f_B[2] = f_B[2] + thrust;
@@ -333,7 +370,11 @@ fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &I
         }
         if rs.rotor_drag {
             let along = v_rel_B[0] * axis[0] + v_rel_B[1] * axis[1] + v_rel_B[2] * axis[2];
-            let v_perp = [v_rel_B[0] - axis[0] * along, v_rel_B[1] - axis[1] * along, v_rel_B[2] - axis[2] * along];
+            let v_perp = [
+                v_rel_B[0] - axis[0] * along,
+                v_rel_B[1] - axis[1] * along,
+                v_rel_B[2] - axis[2] * along,
+            ];
             let c = s(-rs.drag_coefficient) * omega;
             let h = [v_perp[0] * c, v_perp[1] * c, v_perp[2] * c];
             for i in 0..3 {
@@ -357,13 +398,27 @@ fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &I
     let rf = mat_vec(&r, &f_B);
     let inv_mass = s(m.inv_mass_per_kg);
     // The wind acts through the air velocity only (no direct force or torque in physical fidelity).
-    let a_W = [rf[0] * inv_mass + s(m.g_W.x), rf[1] * inv_mass + s(m.g_W.y), rf[2] * inv_mass + s(m.g_W.z)];
+    let a_W = [
+        rf[0] * inv_mass + s(m.g_W.x),
+        rf[1] * inv_mass + s(m.g_W.y),
+        rf[2] * inv_mass + s(m.g_W.z),
+    ];
     let jw = inertia_times_of(&af.inertia_B, af.inertia_diagonal, x.w_B);
     let wxjw = cross(&x.w_B, &jw);
-    let wdot =
-        inertia_times_of(&af.inertia_inv_B, af.inertia_diagonal, [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]]);
+    let wdot = inertia_times_of(
+        &af.inertia_inv_B,
+        af.inertia_diagonal,
+        [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]],
+    );
     let qdot = quat_rate_of(x.q_WB, x.w_B);
-    BodyOf { p_W: x.v_W, v_W: a_W, q_WB: qdot, w_B: wdot, rotor_w, servo_rad: zero }
+    BodyOf {
+        p_W: x.v_W,
+        v_W: a_W,
+        q_WB: qdot,
+        w_B: wdot,
+        rotor_w,
+        servo_rad: zero,
+    }
 }
 
 /// One RK4 step of `h` s and the quaternion renormalisation, as `integrate::integrate`.
@@ -386,7 +441,12 @@ fn rk4_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &Inp
 /// `integrate::integrate`: velocities, body rates and rotor speeds from the derivative at the
 /// start, then position and attitude ([`crate::attitude_step`]) with the new velocities.
 #[inline(always)]
-fn semi_implicit_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
+fn semi_implicit_impl<L: Real, const R: usize>(
+    m: &VehicleModel,
+    x: &BodyOf<L, R>,
+    u: &InputsOf<L, R>,
+    h: f64,
+) -> BodyOf<L, R> {
     let hs = L::splat(h);
     let d = derivative(m, x, u);
     let v_W = add_times_each(&x.v_W, &d.v_W, hs);
@@ -396,7 +456,14 @@ fn semi_implicit_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R
     let p_W = add_times_each(&x.p_W, &v_W, hs);
     let dq = crate::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
     let q_WB = crate::attitude_step::quat_mul(x.q_WB, dq);
-    let mut next = BodyOf { p_W, v_W, q_WB, w_B, rotor_w, servo_rad };
+    let mut next = BodyOf {
+        p_W,
+        v_W,
+        q_WB,
+        w_B,
+        rotor_w,
+        servo_rad,
+    };
     normalise_quaternion(&mut next);
     next
 }
@@ -427,7 +494,13 @@ fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &In
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 #[inline(never)] // a function apart: inlined into the group loop, or with the in-air check, it ran slower
-unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64, out: &mut BodyLanes<R>) {
+unsafe fn step_avx2<const R: usize>(
+    m: &VehicleModel,
+    x: &BodyLanes<R>,
+    u: &InputLanes<R>,
+    h: f64,
+    out: &mut BodyLanes<R>,
+) {
     use crate::avx4::{recast_mut, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
     let (x, u, out): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>, &mut BodyOf<Avx4, R>) =
@@ -436,7 +509,13 @@ unsafe fn step_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &Inpu
 }
 
 #[inline(never)]
-fn step_portable<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>, h: f64, out: &mut BodyLanes<R>) {
+fn step_portable<const R: usize>(
+    m: &VehicleModel,
+    x: &BodyLanes<R>,
+    u: &InputLanes<R>,
+    h: f64,
+    out: &mut BodyLanes<R>,
+) {
     *out = step_impl(m, x, u, h);
 }
 
@@ -512,7 +591,10 @@ fn in_air_and_power_of<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, 
     if m.cfg.ground.enabled {
         ok = ok & x.p_W[2].gt(L::splat(0.0));
     }
-    (ok, vehicle::shaft_power_w(&x.rotor_w, health, m.cfg.rotor.torque_coefficient))
+    (
+        ok,
+        vehicle::shaft_power_w(&x.rotor_w, health, m.cfg.rotor.torque_coefficient),
+    )
 }
 
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
@@ -539,7 +621,9 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], 
         7 => step_group_dispatch::<7>(kernel, m, group, steps),
         8 => step_group_dispatch::<8>(kernel, m, group, steps),
         // Not reached (Kernel::lanes_supported); stay correct anyway.
-        _ => group.iter_mut().for_each(|st| (0..steps).for_each(|_| vehicle::step(m, st))),
+        _ => group
+            .iter_mut()
+            .for_each(|st| (0..steps).for_each(|_| vehicle::step(m, st))),
     }
 }
 
@@ -581,7 +665,8 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         let mut controlled = [false; LANES];
         let control_step = group.iter().any(|st| m.is_control_step(st.step_index));
         // Whether a vehicle's own control this step reads its body (then it must be current).
-        let control_reads_bodies = |group: &[VehicleState]| group.iter().any(|st| vehicle::control_due_reads_body(m, st));
+        let control_reads_bodies =
+            |group: &[VehicleState]| group.iter().any(|st| vehicle::control_due_reads_body(m, st));
         if lane_control {
             for (c, st) in controlled.iter_mut().zip(group.iter()) {
                 *c = vehicle::controller_due(m, st);
@@ -624,16 +709,27 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         // With the bodies held (a full group, all active) and the clocks together, the wind too.
         let step = group[0].step_index;
         let air_W = match group {
-            [a, b, c, d] if bodies.is_held() && !m.wind.is_calm() && [&b, &c, &d].iter().all(|s| s.step_index == step) => {
+            [a, b, c, d]
+                if bodies.is_held() && !m.wind.is_calm() && [&b, &c, &d].iter().all(|s| s.step_index == step) =>
+            {
                 let x = bodies.motion();
                 let states = [&mut a.wind, &mut b.wind, &mut c.wind, &mut d.wind];
-                m.wind.advance_group_held(kernel, &mut wind, states, step as f64 * dt, dt, x.p_W, x.v_W)
+                m.wind
+                    .advance_group_held(kernel, &mut wind, states, step as f64 * dt, dt, x.p_W, x.v_W)
             }
             _ => None,
         };
         if air_W.is_none() {
             release_wind(m, &mut wind, group);
-            group_wind(kernel, m, group, &active, first, &mut winds, bodies.is_held().then(|| bodies.motion()).as_ref());
+            group_wind(
+                kernel,
+                m,
+                group,
+                &active,
+                first,
+                &mut winds,
+                bodies.is_held().then(|| bodies.motion()).as_ref(),
+            );
         }
         if active.iter().filter(|a| **a).count() == 1 {
             // One active vehicle (a batch of one, or the rest frozen): the scalar kernel does the
@@ -652,7 +748,14 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
         if held_now {
             integrate(kernel, m, current, &ul, dt, spare);
         } else {
-            integrate(kernel, m, &BodyLanes::<R>::gather(src.map(|i| &group[i].body)), &ul, dt, spare);
+            integrate(
+                kernel,
+                m,
+                &BodyLanes::<R>::gather(src.map(|i| &group[i].body)),
+                &ul,
+                dt,
+                spare,
+            );
         }
         let (in_air, power_w) = in_air_and_power(kernel, m, spare, &ul);
         if group.len() == LANES && active.iter().all(|a| *a) && in_air.all() {
@@ -729,9 +832,19 @@ impl<const R: usize> HeldBodies<R> {
     #[inline(always)]
     fn new() -> Self {
         let zero = F4::splat(0.0);
-        let x =
-            BodyLanes { p_W: [zero; 3], v_W: [zero; 3], q_WB: [zero; 4], w_B: [zero; 3], rotor_w: [zero; R], servo_rad: zero };
-        Self { buffers: [x; 2], current: 0, held: false }
+        let x = BodyLanes {
+            p_W: [zero; 3],
+            v_W: [zero; 3],
+            q_WB: [zero; 4],
+            w_B: [zero; 3],
+            rotor_w: [zero; R],
+            servo_rad: zero,
+        };
+        Self {
+            buffers: [x; 2],
+            current: 0,
+            held: false,
+        }
     }
 
     #[inline(always)]
@@ -774,7 +887,12 @@ impl<const R: usize> HeldBodies<R> {
     #[inline(always)]
     fn motion(&self) -> MotionLanes<'_> {
         let x = &self.buffers[self.current];
-        MotionLanes { p_W: &x.p_W, v_W: &x.v_W, q_WB: &x.q_WB, w_B: &x.w_B }
+        MotionLanes {
+            p_W: &x.p_W,
+            v_W: &x.v_W,
+            q_WB: &x.q_WB,
+            w_B: &x.w_B,
+        }
     }
 
     /// Write the held bodies back into the group's states (no-op when none are held).
@@ -875,7 +993,12 @@ fn group_wind(
 #[cfg(test)]
 pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
     fn one<const R: usize>(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        derivative(m, &BodyLanes::<R>::gather([x; LANES]), &InputLanes::<R>::gather([u; LANES], [&u.wind; LANES])).get(0, x)
+        derivative(
+            m,
+            &BodyLanes::<R>::gather([x; LANES]),
+            &InputLanes::<R>::gather([u; LANES], [&u.wind; LANES]),
+        )
+        .get(0, x)
     }
     match m.rotors.n {
         3 => one::<3>(m, x, u),

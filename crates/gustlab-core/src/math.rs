@@ -44,9 +44,15 @@ pub fn rotation_matrix(q: &Quaternion<f64>) -> Mat3 {
     let (xx, xy, xz) = (x * xs, x * ys, x * zs);
     let (yy, yz, zz) = (y * ys, y * zs, z * zs);
     Mat3::new(
-        1.0 - (yy + zz), xy - wz, xz + wy, //
-        xy + wz, 1.0 - (xx + zz), yz - wx, //
-        xz - wy, yz + wx, 1.0 - (xx + yy),
+        1.0 - (yy + zz),
+        xy - wz,
+        xz + wy, //
+        xy + wz,
+        1.0 - (xx + zz),
+        yz - wx, //
+        xz - wy,
+        yz + wx,
+        1.0 - (xx + yy),
     )
 }
 
@@ -56,7 +62,11 @@ mod tests {
 
     #[test]
     fn rotation_matrix_matches_the_normalised_quaternion() {
-        for q in [Quaternion::new(1.0, 0.0, 0.0, 0.0), Quaternion::new(0.3, -1.2, 0.7, 2.0), Quaternion::new(-0.1, 0.2, -0.3, 0.05)] {
+        for q in [
+            Quaternion::new(1.0, 0.0, 0.0, 0.0),
+            Quaternion::new(0.3, -1.2, 0.7, 2.0),
+            Quaternion::new(-0.1, 0.2, -0.3, 0.05),
+        ] {
             let r = rotation_matrix(&q);
             let want = Quat::new_normalize(q).to_rotation_matrix().into_inner();
             assert!((r - want).abs().max() < 1e-15, "{q:?}");

@@ -49,13 +49,22 @@ impl VehicleModel {
         let r = &cfg.rotor;
         let thrust_min_n = r.thrust_coefficient * r.speed_min_rad_s.powi(2);
         let thrust_max_n = r.thrust_coefficient * r.speed_max_rad_s.powi(2);
-        let mixer = Mixer::new(&airframe, r.thrust_coefficient, r.torque_coefficient, thrust_min_n, thrust_max_n)?;
+        let mixer = Mixer::new(
+            &airframe,
+            r.thrust_coefficient,
+            r.torque_coefficient,
+            thrust_min_n,
+            thrust_max_n,
+        )?;
         let wind = WindModel::new(&cfg.wind, cfg.fidelity, cfg.thesis_model.frame_rate_hz)?
             .with_dryden_update_steps(cfg.simulation.wind_update_steps(cfg.control.rate_hz));
         let n = airframe.n;
         let axis_z_sum: f64 = airframe.axis_B.iter().take(n).map(|a| a.z).sum();
         if axis_z_sum <= 1e-6 {
-            return Err(ConfigError::new("airframe.tilt_deg", "the rotor axes produce no upward thrust"));
+            return Err(ConfigError::new(
+                "airframe.tilt_deg",
+                "the rotor axes produce no upward thrust",
+            ));
         }
         let g = cfg.simulation.gravity_mps2;
         let weight_n = airframe.mass_kg * g;
@@ -76,7 +85,10 @@ impl VehicleModel {
         if cfg.fidelity == Fidelity::Thesis && hover_thrust_n > cfg.thesis_model.thrust_max_n {
             return Err(ConfigError::new(
                 "thesis_model.thrust_max_n",
-                format!("got {}; hover needs {:.3} N per rotor", cfg.thesis_model.thrust_max_n, hover_thrust_n),
+                format!(
+                    "got {}; hover needs {:.3} N per rotor",
+                    cfg.thesis_model.thrust_max_n, hover_thrust_n
+                ),
             ));
         }
         let hover_speed_rad_s = (hover_thrust_n / r.thrust_coefficient).sqrt();

@@ -137,7 +137,13 @@ impl Mask for M4 {
 
 /// `f64` or [`F4`]: the arithmetic generic kernels are written in (see the module rules).
 pub trait Real:
-    Copy + std::fmt::Debug + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
+    Copy
+    + std::fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     type Mask: Mask;
     /// Number of lanes (1 for `f64`).
@@ -295,7 +301,12 @@ impl Real for F4 {
     fn select(m: M4, a: F4, b: F4) -> F4 {
         let (m, a, b) = (m.0, a.0, b.0);
         let pick = |m: u64, a: f64, b: f64| f64::from_bits((m & a.to_bits()) | (!m & b.to_bits()));
-        F4([pick(m[0], a[0], b[0]), pick(m[1], a[1], b[1]), pick(m[2], a[2], b[2]), pick(m[3], a[3], b[3])])
+        F4([
+            pick(m[0], a[0], b[0]),
+            pick(m[1], a[1], b[1]),
+            pick(m[2], a[2], b[2]),
+            pick(m[3], a[3], b[3]),
+        ])
     }
     compare4!(lt, <);
     compare4!(le, <=);

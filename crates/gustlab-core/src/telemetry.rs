@@ -18,7 +18,24 @@ pub enum Layout {
 pub fn channel_names(m: &VehicleModel, layout: Layout) -> Vec<String> {
     let mut c: Vec<String> = vec!["t_s".into()];
     if layout == Layout::Full {
-        for s in ["x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "qw", "qx", "qy", "qz", "roll_rad", "pitch_rad", "yaw_rad", "wx_rad_s", "wy_rad_s", "wz_rad_s"] {
+        for s in [
+            "x_m",
+            "y_m",
+            "z_m",
+            "vx_mps",
+            "vy_mps",
+            "vz_mps",
+            "qw",
+            "qx",
+            "qy",
+            "qz",
+            "roll_rad",
+            "pitch_rad",
+            "yaw_rad",
+            "wx_rad_s",
+            "wy_rad_s",
+            "wz_rad_s",
+        ] {
             c.push(s.into());
         }
         let n = m.airframe.n;

@@ -176,7 +176,10 @@ mod tests {
             assert!(ulps(got, want) <= 4.0, "atan({x}) = {got}, libm {want}");
             let v = x / 20.0; // [−1, 1]
             let (got, want) = (asin_with_cos_of(v, ((1.0 - v) * (1.0 + v)).sqrt()), v.asin());
-            assert!(ulps(got, want) <= 4.0 || (got - want).abs() < 1e-15, "asin({v}) = {got}, libm {want}");
+            assert!(
+                ulps(got, want) <= 4.0 || (got - want).abs() < 1e-15,
+                "asin({v}) = {got}, libm {want}"
+            );
         }
         for x in [1e300, -1e300, f64::INFINITY, f64::NEG_INFINITY] {
             assert!(ulps(atan_of(x), x.atan()) <= 1.0);

@@ -60,7 +60,10 @@ impl SimConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         let a = &self.airframe;
         if !(3..=12).contains(&a.rotors) {
-            return Err(ConfigError::new("airframe.rotors", format!("got {}; allowed 3 ..= 12", a.rotors)));
+            return Err(ConfigError::new(
+                "airframe.rotors",
+                format!("got {}; allowed 3 ..= 12", a.rotors),
+            ));
         }
         positive("airframe.arm_length_m", a.arm_length_m)?;
         in_range("airframe.tilt_deg", a.tilt_deg, -60.0, 60.0)?;
@@ -73,7 +76,10 @@ impl SimConfig {
                 ));
             }
             if let Some(bad) = s.iter().find(|d| **d != 1 && **d != -1) {
-                return Err(ConfigError::new("airframe.spin", format!("got {bad}; each entry must be +1 (ccw) or -1 (cw)")));
+                return Err(ConfigError::new(
+                    "airframe.spin",
+                    format!("got {bad}; each entry must be +1 (ccw) or -1 (cw)"),
+                ));
             }
         }
         in_range("airframe.rotor_height_m", a.rotor_height_m, -1.0, 1.0)?;
@@ -83,7 +89,10 @@ impl SimConfig {
         if a.mass_mode == MassMode::ConstantTotal && a.total_mass_kg <= a.center_mass_kg {
             return Err(ConfigError::new(
                 "airframe.total_mass_kg",
-                format!("got {}; must exceed airframe.center_mass_kg ({}) in constant_total mode", a.total_mass_kg, a.center_mass_kg),
+                format!(
+                    "got {}; must exceed airframe.center_mass_kg ({}) in constant_total mode",
+                    a.total_mass_kg, a.center_mass_kg
+                ),
             ));
         }
         non_negative("airframe.payload_kg", a.payload_kg)?;
@@ -93,7 +102,10 @@ impl SimConfig {
         let servo = &a.yaw_servo;
         if servo.enabled {
             if servo.rotor < 1 || servo.rotor > a.rotors {
-                return Err(ConfigError::new("airframe.yaw_servo.rotor", format!("got {}; allowed 1 ..= {}", servo.rotor, a.rotors)));
+                return Err(ConfigError::new(
+                    "airframe.yaw_servo.rotor",
+                    format!("got {}; allowed 1 ..= {}", servo.rotor, a.rotors),
+                ));
             }
             in_range("airframe.yaw_servo.max_angle_deg", servo.max_angle_deg, 1.0, 60.0)?;
             positive("airframe.yaw_servo.time_constant_s", servo.time_constant_s)?;
@@ -113,7 +125,10 @@ impl SimConfig {
         if r.speed_max_rad_s <= r.speed_min_rad_s {
             return Err(ConfigError::new(
                 "rotor.speed_max_rad_s",
-                format!("got {}; must exceed rotor.speed_min_rad_s ({})", r.speed_max_rad_s, r.speed_min_rad_s),
+                format!(
+                    "got {}; must exceed rotor.speed_min_rad_s ({})",
+                    r.speed_max_rad_s, r.speed_min_rad_s
+                ),
             ));
         }
         positive("rotor.prop_radius_m", r.prop_radius_m)?;
@@ -146,7 +161,11 @@ impl SimConfig {
         if !ratio.is_finite() || ratio < 0.999 || (ratio - ratio.round()).abs() > 1e-6 {
             return Err(ConfigError::new(
                 "control.rate_hz",
-                format!("got {}; must divide the physics rate 1/simulation.dt_s = {} Hz evenly", c.rate_hz, 1.0 / sim.dt_s),
+                format!(
+                    "got {}; must divide the physics rate 1/simulation.dt_s = {} Hz evenly",
+                    c.rate_hz,
+                    1.0 / sim.dt_s
+                ),
             ));
         }
         if sim.wind_update_hz != 0.0 {
@@ -181,19 +200,32 @@ impl SimConfig {
         positive("control.pid.derivative_cutoff_hz", p.derivative_cutoff_hz)?;
         positive("control.pid.max_horizontal_accel_mps2", p.max_horizontal_accel_mps2)?;
         positive("control.pid.max_rate_rad_s", p.max_rate_rad_s)?;
-        in_range("control.pid.integral_limit_fraction", p.integral_limit_fraction, 0.0, 1.0)?;
+        in_range(
+            "control.pid.integral_limit_fraction",
+            p.integral_limit_fraction,
+            0.0,
+            1.0,
+        )?;
         positive("control.pid.max_angular_accel_rad_s2", p.max_angular_accel_rad_s2)?;
         positive("control.pid.max_horizontal_speed_mps", p.max_horizontal_speed_mps)?;
         positive("control.pid.max_vertical_speed_mps", p.max_vertical_speed_mps)?;
         let tp = &c.thesis_pid;
-        for (name, g) in [("attitude", &tp.attitude), ("altitude", &tp.altitude), ("position", &tp.position), ("yaw", &tp.yaw)] {
+        for (name, g) in [
+            ("attitude", &tp.attitude),
+            ("altitude", &tp.altitude),
+            ("position", &tp.position),
+            ("yaw", &tp.yaw),
+        ] {
             gains(&format!("control.thesis_pid.{name}"), g)?;
         }
 
         let ini = &self.initial;
         all_finite("initial.position_m", &ini.position_m)?;
         if self.ground.enabled && ini.position_m[2] < 0.0 {
-            return Err(ConfigError::new("initial.position_m[2]", format!("got {}; must be >= 0 (above the ground)", ini.position_m[2])));
+            return Err(ConfigError::new(
+                "initial.position_m[2]",
+                format!("got {}; must be >= 0 (above the ground)", ini.position_m[2]),
+            ));
         }
         all_finite("initial.velocity_mps", &ini.velocity_mps)?;
         all_finite("initial.attitude_deg", &ini.attitude_deg)?;
@@ -204,7 +236,10 @@ impl SimConfig {
 
         for (i, f) in self.failures.iter().enumerate() {
             if f.rotor < 1 || f.rotor > a.rotors {
-                return Err(ConfigError::new(format!("failures[{i}].rotor"), format!("got {}; allowed 1 ..= {}", f.rotor, a.rotors)));
+                return Err(ConfigError::new(
+                    format!("failures[{i}].rotor"),
+                    format!("got {}; allowed 1 ..= {}", f.rotor, a.rotors),
+                ));
             }
             non_negative(&format!("failures[{i}].time_s"), f.time_s)?;
             in_range(&format!("failures[{i}].thrust_fraction"), f.thrust_fraction, 0.0, 1.0)?;
@@ -225,9 +260,24 @@ impl SimConfig {
             } => {
                 finite(&format!("{path}.direction_deg"), *direction_deg)?;
                 in_range(&format!("{path}.intensity"), *intensity, 0.0, 100.0)?;
-                in_range(&format!("{path}.direction_fluctuation"), *direction_fluctuation, 0.0, 1000.0)?;
-                in_range(&format!("{path}.intensity_fluctuation"), *intensity_fluctuation, 0.0, 1000.0)?;
-                in_range(&format!("{path}.speed_per_intensity_mps"), *speed_per_intensity_mps, 0.0, 100.0)?;
+                in_range(
+                    &format!("{path}.direction_fluctuation"),
+                    *direction_fluctuation,
+                    0.0,
+                    1000.0,
+                )?;
+                in_range(
+                    &format!("{path}.intensity_fluctuation"),
+                    *intensity_fluctuation,
+                    0.0,
+                    1000.0,
+                )?;
+                in_range(
+                    &format!("{path}.speed_per_intensity_mps"),
+                    *speed_per_intensity_mps,
+                    0.0,
+                    100.0,
+                )?;
                 in_range(&format!("{path}.noise_rate_per_s"), *noise_rate_per_s, 0.0, 1000.0)
             }
             WindComponentConfig::Constant { velocity_mps } => {
@@ -235,13 +285,24 @@ impl SimConfig {
                 let speed = velocity_mps.iter().map(|x| x * x).sum::<f64>().sqrt();
                 in_range(&format!("{path}.velocity_mps (speed)"), speed, 0.0, 100.0)
             }
-            WindComponentConfig::Gust { amplitude_mps, direction_deg, start_s, rise_time_s, .. } => {
+            WindComponentConfig::Gust {
+                amplitude_mps,
+                direction_deg,
+                start_s,
+                rise_time_s,
+                ..
+            } => {
                 in_range(&format!("{path}.amplitude_mps"), *amplitude_mps, 0.0, 100.0)?;
                 finite(&format!("{path}.direction_deg"), *direction_deg)?;
                 non_negative(&format!("{path}.start_s"), *start_s)?;
                 positive(&format!("{path}.rise_time_s"), *rise_time_s)
             }
-            WindComponentConfig::Dryden { wind_speed_20ft_mps, direction_deg, altitude_m, min_airspeed_mps } => {
+            WindComponentConfig::Dryden {
+                wind_speed_20ft_mps,
+                direction_deg,
+                altitude_m,
+                min_airspeed_mps,
+            } => {
                 in_range(&format!("{path}.wind_speed_20ft_mps"), *wind_speed_20ft_mps, 0.0, 50.0)?;
                 finite(&format!("{path}.direction_deg"), *direction_deg)?;
                 in_range(&format!("{path}.altitude_m"), *altitude_m, -1.0, 304.8)?;

@@ -23,7 +23,11 @@ pub fn initial_state(m: &VehicleModel, seed: u64, run_index: u64) -> VehicleStat
     let [r, p, y] = ini.attitude_deg;
     let q = quat_from_rpy(r.to_radians(), p.to_radians(), y.to_radians());
     let n = m.airframe.n;
-    let start_speed = if ini.rotors_at_hover { m.hover_speed_rad_s } else { m.cfg.rotor.speed_min_rad_s };
+    let start_speed = if ini.rotors_at_hover {
+        m.hover_speed_rad_s
+    } else {
+        m.cfg.rotor.speed_min_rad_s
+    };
     let mut rotor_w = [0.0; MAX_ROTORS];
     rotor_w[..n].fill(start_speed);
     let body = BodyState {
@@ -51,7 +55,10 @@ pub fn initial_state(m: &VehicleModel, seed: u64, run_index: u64) -> VehicleStat
         wind: m.wind.init_state(seed, run_index),
         controller: control::ControllerState::default(),
         inputs: VehicleInputs {
-            setpoint: Setpoint { p_W: Vec3::from(c.setpoint_position_m), yaw_rad: c.setpoint_yaw_deg.to_radians() },
+            setpoint: Setpoint {
+                p_W: Vec3::from(c.setpoint_position_m),
+                yaw_rad: c.setpoint_yaw_deg.to_radians(),
+            },
             manual: ManualInput::default(),
             open_loop: OpenLoop::None,
         },
@@ -65,21 +72,36 @@ pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
         Fidelity::Physical => {
             let (thrust, torque) = match cmd {
                 Command::Wrench { thrust_n, torque_B } => (thrust_n, torque_B),
-                Command::Thesis { thrust_per_rotor_n, torque_units_B } => {
-                    (thrust_per_rotor_n * m.axis_z_sum, torque_units_B * tm.torque_per_unit_nm)
-                }
+                Command::Thesis {
+                    thrust_per_rotor_n,
+                    torque_units_B,
+                } => (
+                    thrust_per_rotor_n * m.axis_z_sum,
+                    torque_units_B * tm.torque_per_unit_nm,
+                ),
             };
             let thrust = if thrust.is_finite() { thrust } else { 0.0 };
-            let torque = if torque.iter().all(|x| x.is_finite()) { torque } else { Vec3::zeros() };
+            let torque = if torque.iter().all(|x| x.is_finite()) {
+                torque
+            } else {
+                Vec3::zeros()
+            };
             let alloc = m.mixer.allocate(thrust, &torque);
             set_rotor_thrusts(m, st, &alloc.thrust_n, alloc.servo_rad);
         }
         Fidelity::Thesis => {
             let (f_t, tau_u) = match cmd {
-                Command::Thesis { thrust_per_rotor_n, torque_units_B } => (thrust_per_rotor_n, torque_units_B),
+                Command::Thesis {
+                    thrust_per_rotor_n,
+                    torque_units_B,
+                } => (thrust_per_rotor_n, torque_units_B),
                 Command::Wrench { thrust_n, torque_B } => (thrust_n / m.axis_z_sum, torque_B / tm.torque_per_unit_nm),
             };
-            st.thesis_thrust_per_rotor_n = if f_t.is_finite() { f_t.clamp(0.0, tm.thrust_max_n) } else { 0.0 };
+            st.thesis_thrust_per_rotor_n = if f_t.is_finite() {
+                f_t.clamp(0.0, tm.thrust_max_n)
+            } else {
+                0.0
+            };
             let lim = tm.torque_input_max;
             st.thesis_torque_units_B = tau_u.map(|x| if x.is_finite() { x.clamp(-lim, lim) } else { 0.0 });
         }
@@ -123,11 +145,19 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
         OpenLoop::RotorSpeeds { rad_s, servo_rad } => {
             let rc = &m.cfg.rotor;
             for k in 0..m.airframe.n {
-                let w = if rad_s[k].is_finite() { rad_s[k] } else { rc.speed_min_rad_s };
+                let w = if rad_s[k].is_finite() {
+                    rad_s[k]
+                } else {
+                    rc.speed_min_rad_s
+                };
                 st.rotor_cmd_rad_s[k] = w.clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
             }
             let lim = m.airframe.servo.map_or(0.0, |s| s.max_angle_rad);
-            st.servo_cmd_rad = if servo_rad.is_finite() { servo_rad.clamp(-lim, lim) } else { 0.0 };
+            st.servo_cmd_rad = if servo_rad.is_finite() {
+                servo_rad.clamp(-lim, lim)
+            } else {
+                0.0
+            };
             if m.cfg.fidelity == Fidelity::Thesis {
                 // The thesis model has one common thrust: use the mean of the commanded thrusts.
                 let n = m.airframe.n;
@@ -153,8 +183,14 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
                 apply_command(m, st, cmd);
             } else if m.controller() != ControllerKind::OpenLoop {
                 let obs = observe(m, st);
-                let cmd =
-                    control::control(&m.cfg.control, &m.plant, &mut st.controller, &obs, &st.inputs.setpoint, &st.inputs.manual);
+                let cmd = control::control(
+                    &m.cfg.control,
+                    &m.plant,
+                    &mut st.controller,
+                    &obs,
+                    &st.inputs.setpoint,
+                    &st.inputs.manual,
+                );
                 apply_command(m, st, cmd);
             }
         }
@@ -257,7 +293,8 @@ pub fn begin_step_control(m: &VehicleModel, st: &mut VehicleState) -> bool {
 fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
     let dt = m.dt_s();
     let t = st.step_index as f64 * dt;
-    m.wind.advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, &mut u.wind);
+    m.wind
+        .advance_into(&mut st.wind, t, dt, &st.body.p_W, &st.body.v_W, &mut u.wind);
     st.wind_v_W = u.wind.v_wind_W;
     hold_commands(m, st, u);
 }
@@ -266,7 +303,10 @@ fn hold_inputs(m: &VehicleModel, st: &mut VehicleState, u: &mut StepInputs) {
 /// samples a group's wind at once).
 #[inline]
 pub fn held_inputs(m: &VehicleModel, st: &VehicleState, wind: &crate::wind::WindSample) -> StepInputs {
-    let mut u = StepInputs { wind: *wind, ..StepInputs::default() };
+    let mut u = StepInputs {
+        wind: *wind,
+        ..StepInputs::default()
+    };
     hold_commands(m, st, &mut u);
     u
 }
@@ -380,7 +420,8 @@ pub fn power_w(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> f64 {
         Fidelity::Physical => shaft_power_w::<f64>(&x.rotor_w[..n], &u.rotor_health[..n], rc.torque_coefficient),
         Fidelity::Thesis => {
             let area = std::f64::consts::PI * rc.prop_radius_m.powi(2);
-            let per = (u.thesis_thrust_per_rotor_n.max(0.0)).powf(1.5) / (2.0 * m.cfg.aero.air_density_kg_m3 * area).sqrt();
+            let per =
+                (u.thesis_thrust_per_rotor_n.max(0.0)).powf(1.5) / (2.0 * m.cfg.aero.air_density_kg_m3 * area).sqrt();
             (0..n).map(|k| u.rotor_health[k] * per).sum()
         }
     }
@@ -410,5 +451,9 @@ pub fn rotor_thrusts_n(m: &VehicleModel, st: &VehicleState) -> [f64; MAX_ROTORS]
 pub fn measures(st: &VehicleState) -> [f64; 3] {
     let b = &st.body;
     let sp = &st.inputs.setpoint.p_W;
-    [b.w_B.x.abs() + b.w_B.y.abs(), (b.p_W.z - sp.z).abs(), (b.p_W.x - sp.x).abs() + (b.p_W.y - sp.y).abs()]
+    [
+        b.w_B.x.abs() + b.w_B.y.abs(),
+        (b.p_W.z - sp.z).abs(),
+        (b.p_W.x - sp.x).abs() + (b.p_W.y - sp.y).abs(),
+    ]
 }

@@ -44,7 +44,11 @@ fn check_geometry(n: usize, tilt: f64, cant: f64, cases: u32) {
     let rp = 0.05 * hover_per_rotor * l;
     let yaw = 0.05 * hover_per_rotor * cfg.rotor.torque_coefficient / cfg.rotor.thrust_coefficient * n as f64;
     let strategy = (0.8..1.2f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64);
-    let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
+    let mut runner = TestRunner::new(Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    });
     runner
         .run(&strategy, |(tf, rx, ry, rz)| {
             let req = [tf * weight, rx * rp, ry * rp, rz * yaw];
@@ -61,11 +65,23 @@ fn check_geometry(n: usize, tilt: f64, cant: f64, cases: u32) {
                 let unit = if i == 0 { 1.0 } else { 1.0 / l };
                 prop_assert!(
                     ((got[i] - req[i]) * unit).abs() <= 1e-9 * scale,
-                    "n={} tilt={} cant={} component {}: B·u = {:e}, requested {:e}", n, tilt, cant, i, got[i], req[i]
+                    "n={} tilt={} cant={} component {}: B·u = {:e}, requested {:e}",
+                    n,
+                    tilt,
+                    cant,
+                    i,
+                    got[i],
+                    req[i]
                 );
                 prop_assert!(
                     ((geo[i] - req[i]) * unit).abs() <= 1e-9 * scale,
-                    "n={} tilt={} cant={} component {}: geometry gives {:e}, requested {:e}", n, tilt, cant, i, geo[i], req[i]
+                    "n={} tilt={} cant={} component {}: geometry gives {:e}, requested {:e}",
+                    n,
+                    tilt,
+                    cant,
+                    i,
+                    geo[i],
+                    req[i]
                 );
             }
             for k in 0..n {
@@ -113,6 +129,9 @@ fn tricopter_balances_its_reaction_torque_with_the_servo() {
         let a = m.mixer.allocate(m.airframe.mass_kg * 9.81, &Vec3::zeros());
         assert!(a.servo_rad.abs() > 1e-3, "tilt={tilt}: servo at {}", a.servo_rad);
         let w = wrench_from_geometry(&m, &a.thrust_n, a.servo_rad);
-        assert!(w[3].abs() < 1e-12 && w[1].abs() < 1e-12 && w[2].abs() < 1e-12, "tilt={tilt}: {w:?}");
+        assert!(
+            w[3].abs() < 1e-12 && w[1].abs() < 1e-12 && w[2].abs() < 1e-12,
+            "tilt={tilt}: {w:?}"
+        );
     }
 }

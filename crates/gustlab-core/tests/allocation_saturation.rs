@@ -22,7 +22,10 @@ fn delivered(m: &VehicleModel, a: &Allocation) -> [f64; 4] {
 fn assert_in_bounds(m: &VehicleModel, a: &Allocation) {
     for k in 0..m.airframe.n {
         let t = a.thrust_n[k];
-        assert!(t.is_finite() && t >= m.thrust_min_n && t <= m.thrust_max_n, "rotor {k}: {t} N");
+        assert!(
+            t.is_finite() && t >= m.thrust_min_n && t <= m.thrust_max_n,
+            "rotor {k}: {t} N"
+        );
     }
 }
 
@@ -39,13 +42,33 @@ fn huge_yaw_with_moderate_roll_keeps_roll_and_thrust_and_scales_yaw() {
         let w = delivered(&m, &a);
         assert_in_bounds(&m, &a);
         assert_eq!(a.attitude_scale, 1.0);
-        assert!(a.yaw_scale > 0.0 && a.yaw_scale < 1.0, "n={n}: yaw_scale {}", a.yaw_scale);
-        assert!((w[1] - roll).abs() < EXACT && w[2].abs() < EXACT, "n={n}: roll/pitch {w:?}");
-        assert!((w[0] - weight).abs() < EXACT * weight, "n={n}: thrust {} vs {weight}", w[0]);
-        assert!((w[3] - a.yaw_scale * 50.0).abs() < EXACT, "n={n}: yaw {} vs {}", w[3], a.yaw_scale * 50.0);
+        assert!(
+            a.yaw_scale > 0.0 && a.yaw_scale < 1.0,
+            "n={n}: yaw_scale {}",
+            a.yaw_scale
+        );
+        assert!(
+            (w[1] - roll).abs() < EXACT && w[2].abs() < EXACT,
+            "n={n}: roll/pitch {w:?}"
+        );
+        assert!(
+            (w[0] - weight).abs() < EXACT * weight,
+            "n={n}: thrust {} vs {weight}",
+            w[0]
+        );
+        assert!(
+            (w[3] - a.yaw_scale * 50.0).abs() < EXACT,
+            "n={n}: yaw {} vs {}",
+            w[3],
+            a.yaw_scale * 50.0
+        );
         // The largest fraction: some rotor sits on a bound.
         let on_bound = (0..n).any(|k| a.thrust_n[k] <= m.thrust_min_n + 1e-9 || a.thrust_n[k] >= m.thrust_max_n - 1e-9);
-        assert!(on_bound, "n={n}: yaw scaled although no rotor is at a limit: {:?}", a.thrust_n);
+        assert!(
+            on_bound,
+            "n={n}: yaw scaled although no rotor is at a limit: {:?}",
+            a.thrust_n
+        );
     }
 }
 
@@ -59,7 +82,10 @@ fn roll_that_fits_only_with_less_thrust_keeps_roll_and_lowers_the_collective() {
     let w = delivered(&m, &a);
     assert_in_bounds(&m, &a);
     assert_eq!(a.attitude_scale, 1.0);
-    assert!((w[1] - roll).abs() < EXACT && w[2].abs() < EXACT && w[3].abs() < EXACT, "{w:?}");
+    assert!(
+        (w[1] - roll).abs() < EXACT && w[2].abs() < EXACT && w[3].abs() < EXACT,
+        "{w:?}"
+    );
     assert!(w[0] < thrust - 1.0, "collective not lowered: {} of {thrust}", w[0]);
     // Lowered as little as possible: the most loaded rotor is exactly at T_max.
     let top = a.thrust_n[..4].iter().cloned().fold(f64::MIN, f64::max);
@@ -78,15 +104,25 @@ fn impossible_roll_is_scaled_and_rotors_stay_in_bounds() {
         let a = m.mixer.allocate(weight, &req);
         let w = delivered(&m, &a);
         assert_in_bounds(&m, &a);
-        assert!(a.attitude_scale > 0.0 && a.attitude_scale < 1.0, "n={n}: {}", a.attitude_scale);
+        assert!(
+            a.attitude_scale > 0.0 && a.attitude_scale < 1.0,
+            "n={n}: {}",
+            a.attitude_scale
+        );
         // Direction kept: delivered (τx, τy) = s·request.
         let s = a.attitude_scale;
-        assert!((w[1] - s * req.x).abs() < 1e-6 && (w[2] - s * req.y).abs() < 1e-6, "n={n}: {w:?} vs s={s}");
+        assert!(
+            (w[1] - s * req.x).abs() < 1e-6 && (w[2] - s * req.y).abs() < 1e-6,
+            "n={n}: {w:?} vs s={s}"
+        );
         // Largest feasible scale (40-step bisection ⇒ within 1e-12 of it): at that scale the
         // rotors pin the collective, so scaling up 1 % must be infeasible — check that a request
         // 1 % larger than the delivered torque is itself scaled.
         let bigger = m.mixer.allocate(weight, &(Vec3::new(w[1], w[2], 0.0) * 1.01));
-        assert!(bigger.attitude_scale < 1.0, "n={n}: delivered torque was not the maximum");
+        assert!(
+            bigger.attitude_scale < 1.0,
+            "n={n}: delivered torque was not the maximum"
+        );
     }
 }
 
@@ -98,7 +134,11 @@ fn impossible_roll_on_the_quad_delivers_its_full_roll_authority() {
     // τx,max = L·(T_max − T_min) = 0.15·8.1 N·m, with rotor 2 at T_max and rotor 4 at 0.
     let max_roll = 0.15 * m.thrust_max_n;
     assert!((w[1] - max_roll).abs() < 1e-9, "{} vs {max_roll}", w[1]);
-    assert!((a.thrust_n[1] - m.thrust_max_n).abs() < 1e-9 && a.thrust_n[3].abs() < 1e-9, "{:?}", a.thrust_n);
+    assert!(
+        (a.thrust_n[1] - m.thrust_max_n).abs() < 1e-9 && a.thrust_n[3].abs() < 1e-9,
+        "{:?}",
+        a.thrust_n
+    );
 }
 
 #[test]
@@ -154,11 +194,22 @@ fn a_layout_that_cannot_hover_yaw_neutral_keeps_thrust_and_gives_up_yaw() {
         if n == 3 {
             // The servo clamps its lateral thrust, which also has a vertical part when canted;
             // the thrust and roll/pitch stay within 1 % (measured).
-            assert!((w[0] - weight).abs() < 0.01 * weight, "n=3: thrust {} vs {weight}", w[0]);
+            assert!(
+                (w[0] - weight).abs() < 0.01 * weight,
+                "n=3: thrust {} vs {weight}",
+                w[0]
+            );
             assert!((w[1] - 0.05).abs() < 5e-3 && (w[2] + 0.03).abs() < 5e-3, "n=3: {w:?}");
         } else {
-            assert!((w[0] - weight).abs() < EXACT * weight, "n={n}: thrust {} vs {weight}", w[0]);
-            assert!((w[1] - 0.05).abs() < EXACT && (w[2] + 0.03).abs() < EXACT, "n={n}: {w:?}");
+            assert!(
+                (w[0] - weight).abs() < EXACT * weight,
+                "n={n}: thrust {} vs {weight}",
+                w[0]
+            );
+            assert!(
+                (w[1] - 0.05).abs() < EXACT && (w[2] + 0.03).abs() < EXACT,
+                "n={n}: {w:?}"
+            );
         }
     }
 }
@@ -174,20 +225,40 @@ fn check_request(mixer: &Mixer, m: &VehicleModel, req: (f64, f64, f64, f64)) -> 
     let a = mixer.allocate(t, &Vec3::new(x, y, z));
     for k in 0..m.airframe.n {
         let tk = a.thrust_n[k];
-        prop_assert!(tk.is_finite() && tk >= m.thrust_min_n && tk <= m.thrust_max_n, "rotor {} = {} for {:?}", k, tk, req);
+        prop_assert!(
+            tk.is_finite() && tk >= m.thrust_min_n && tk <= m.thrust_max_n,
+            "rotor {} = {} for {:?}",
+            k,
+            tk,
+            req
+        );
     }
     if let Some(s) = &m.airframe.servo {
-        prop_assert!(a.servo_rad.is_finite() && a.servo_rad.abs() <= s.max_angle_rad + 1e-12, "servo {} for {:?}", a.servo_rad, req);
+        prop_assert!(
+            a.servo_rad.is_finite() && a.servo_rad.abs() <= s.max_angle_rad + 1e-12,
+            "servo {} for {:?}",
+            a.servo_rad,
+            req
+        );
     }
-    prop_assert!((0.0..=1.0).contains(&a.attitude_scale) && (0.0..=1.0).contains(&a.yaw_scale), "{:?}", a);
+    prop_assert!(
+        (0.0..=1.0).contains(&a.attitude_scale) && (0.0..=1.0).contains(&a.yaw_scale),
+        "{:?}",
+        a
+    );
     // Priority: whatever else happens, a roll/pitch request that could be met (scale 1) is met
     // exactly, and a scaled one keeps its direction. (The tricopter is left out: its servo rotor's
     // thrust is hypot(axial, lateral), which the yaw stage does not bound; see the report.)
     if m.airframe.servo.is_none() {
         let w = mixer.wrench_of(&mixer.actuators_of(&a));
         let tol = 1e-9 * (1.0 + x.abs() + y.abs());
-        prop_assert!((w[1] - a.attitude_scale * x).abs() <= tol && (w[2] - a.attitude_scale * y).abs() <= tol,
-            "roll/pitch {:?} vs request {:?} scaled {}", (w[1], w[2]), (x, y), a.attitude_scale);
+        prop_assert!(
+            (w[1] - a.attitude_scale * x).abs() <= tol && (w[2] - a.attitude_scale * y).abs() <= tol,
+            "roll/pitch {:?} vs request {:?} scaled {}",
+            (w[1], w[2]),
+            (x, y),
+            a.attitude_scale
+        );
     }
     Ok(())
 }

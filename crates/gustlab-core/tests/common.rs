@@ -36,7 +36,10 @@ pub struct Trace {
 
 impl Trace {
     pub fn col(&self, name: &str) -> usize {
-        self.names.iter().position(|c| c == name).unwrap_or_else(|| panic!("no channel {name}"))
+        self.names
+            .iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("no channel {name}"))
     }
     /// Value of channel `c` of vehicle `v` at sample `s`.
     pub fn at(&self, v: usize, s: usize, c: usize) -> f64 {
@@ -50,7 +53,15 @@ impl Trace {
 
 /// Record `seconds` of flight of `n` vehicles (run indices first..first+n), one sample every
 /// `steps_per_sample` physics steps.
-pub fn record(cfg: &SimConfig, n: usize, seed: u64, first: u64, threads: usize, seconds: f64, steps_per_sample: u64) -> Trace {
+pub fn record(
+    cfg: &SimConfig,
+    n: usize,
+    seed: u64,
+    first: u64,
+    threads: usize,
+    seconds: f64,
+    steps_per_sample: u64,
+) -> Trace {
     let mut b = Batch::new(cfg, n, seed, first, threads).expect("valid config");
     record_batch(&mut b, seconds, steps_per_sample)
 }
@@ -62,7 +73,12 @@ pub fn record_batch(b: &mut Batch, seconds: f64, steps_per_sample: u64) -> Trace
     let width = telemetry::width(b.model(), Layout::Full);
     assert_eq!(names.len(), width);
     let data = b.record(samples, steps_per_sample, Layout::Full);
-    Trace { names, width, samples, data }
+    Trace {
+        names,
+        width,
+        samples,
+        data,
+    }
 }
 
 /// Tilt of the body z axis from vertical, degrees, from the (w, x, y, z) quaternion.
@@ -90,8 +106,15 @@ pub struct Hold {
 }
 
 pub fn hold(tr: &Trace, v: usize, sp: [f64; 3], from_s: f64, settle_band_m: f64) -> Hold {
-    let (t, x, y, z, qx, qy, st) =
-        (tr.col("t_s"), tr.col("x_m"), tr.col("y_m"), tr.col("z_m"), tr.col("qx"), tr.col("qy"), tr.col("status"));
+    let (t, x, y, z, qx, qy, st) = (
+        tr.col("t_s"),
+        tr.col("x_m"),
+        tr.col("y_m"),
+        tr.col("z_m"),
+        tr.col("qx"),
+        tr.col("qy"),
+        tr.col("status"),
+    );
     let mut h = Hold {
         max_pos_err_m: 0.0,
         rms_pos_err_m: 0.0,

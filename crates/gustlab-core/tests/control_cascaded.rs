@@ -3,13 +3,16 @@
 
 mod ideal_plant;
 
-use ideal_plant::*;
 use gustlab_core::config::ControlConfig;
 use gustlab_core::control::{control, Command, ControllerState, ManualInput, Setpoint};
 use gustlab_core::math::{quat_from_rpy, Vec3};
+use ideal_plant::*;
 
 fn hold_sp() -> Setpoint {
-    Setpoint { p_W: Vec3::new(0.0, 0.0, 15.0), yaw_rad: 0.0 }
+    Setpoint {
+        p_W: Vec3::new(0.0, 0.0, 15.0),
+        yaw_rad: 0.0,
+    }
 }
 
 #[test]
@@ -18,7 +21,15 @@ fn takes_off_and_holds_0_0_15_for_3_to_8_rotors() {
     let sp = hold_sp();
     for n in 3..=8 {
         let plant = thesis_like_plant(n);
-        let s = run(&cfg, &plant, Body::at_rest(Vec3::zeros()), &sp, &ManualInput::default(), Vec3::zeros(), 15.0);
+        let s = run(
+            &cfg,
+            &plant,
+            Body::at_rest(Vec3::zeros()),
+            &sp,
+            &ManualInput::default(),
+            Vec3::zeros(),
+            15.0,
+        );
         let (e, tilt) = hold_errors(&s, &sp.p_W, 10.0);
         let t5 = settling_time(&s, &sp.p_W, 0.05);
         let overshoot = s.iter().map(|x| x.body.p_W.z).fold(f64::MIN, f64::max) - 15.0;
@@ -32,13 +43,22 @@ fn takes_off_and_holds_0_0_15_for_3_to_8_rotors() {
 fn recovers_from_initial_20_degree_tilt() {
     let cfg = ControlConfig::default();
     let sp = hold_sp();
-    for (n, rpy) in [(4, (20.0, 0.0, 0.0)), (6, (0.0, -20.0, 0.0)), (3, (14.0, 14.0, 30.0)), (8, (-20.0, 5.0, -60.0))] {
+    for (n, rpy) in [
+        (4, (20.0, 0.0, 0.0)),
+        (6, (0.0, -20.0, 0.0)),
+        (3, (14.0, 14.0, 30.0)),
+        (8, (-20.0, 5.0, -60.0)),
+    ] {
         let plant = thesis_like_plant(n);
         let mut b = Body::at_rest(sp.p_W);
         b.q_WB = quat_from_rpy(f64::to_radians(rpy.0), f64::to_radians(rpy.1), f64::to_radians(rpy.2));
         let s = run(&cfg, &plant, b, &sp, &ManualInput::default(), Vec3::zeros(), 15.0);
         // Time until tilt stays below 1°.
-        let t_level = s.iter().filter(|x| x.body.tilt_deg() >= 1.0).map(|x| x.t_s).fold(0.0, f64::max);
+        let t_level = s
+            .iter()
+            .filter(|x| x.body.tilt_deg() >= 1.0)
+            .map(|x| x.t_s)
+            .fold(0.0, f64::max);
         let (e, tilt) = hold_errors(&s, &sp.p_W, 10.0);
         let yaw_end = s.last().unwrap().body.q_WB.euler_angles().2.to_degrees();
         println!("n={n} start rpy={rpy:?}°: tilt < 1° from {t_level:.2} s; after 10 s |p − sp| ≤ {e:.2e} m, tilt ≤ {tilt:.2e}°, final yaw {yaw_end:.2e}°");
@@ -50,7 +70,11 @@ fn recovers_from_initial_20_degree_tilt() {
 
 #[test]
 fn rate_mode_with_centred_sticks_drives_body_rates_to_zero() {
-    let cfg = ControlConfig { keep_attitude: false, keep_position: false, ..ControlConfig::default() };
+    let cfg = ControlConfig {
+        keep_attitude: false,
+        keep_position: false,
+        ..ControlConfig::default()
+    };
     let sp = hold_sp();
     let plant = thesis_like_plant(4);
     let mut b = Body::at_rest(sp.p_W);
@@ -62,7 +86,11 @@ fn rate_mode_with_centred_sticks_drives_body_rates_to_zero() {
     // the integrator's slow pole (≈ ki/kp = 0.2 /s) removes the remainder.
     println!(
         "rate mode: |w_B| = {:.3} rad/s at 0, {:.2e} at 0.2 s, {:.2e} at 1 s, {:.2e} at 10 s, {:.2e} at 20 s",
-        w_at(0.0), w_at(0.2), w_at(1.0), w_at(10.0), s.last().unwrap().body.w_B.norm()
+        w_at(0.0),
+        w_at(0.2),
+        w_at(1.0),
+        w_at(10.0),
+        s.last().unwrap().body.w_B.norm()
     );
     assert!(w_at(1.0) < 0.05 * w_at(0.0));
     assert!(w_at(10.0) < 5e-3);
@@ -76,7 +104,15 @@ fn constant_horizontal_disturbance_is_rejected_by_the_integrator() {
     // A steady push of 1 m/s² · m along (1, −1)/√2 (1.4 m/s² of acceleration would be 8° of tilt).
     let f_W = Vec3::new(1.0, -1.0, 0.0).normalize() * plant.mass_kg * 1.0;
     let cfg = ControlConfig::default();
-    let s = run(&cfg, &plant, Body::at_rest(sp.p_W), &sp, &ManualInput::default(), f_W, 120.0);
+    let s = run(
+        &cfg,
+        &plant,
+        Body::at_rest(sp.p_W),
+        &sp,
+        &ManualInput::default(),
+        f_W,
+        120.0,
+    );
     let peak = s.iter().map(|x| (x.body.p_W - sp.p_W).norm()).fold(0.0, f64::max);
     let t5 = settling_time(&s, &sp.p_W, 0.05);
     let (e, _) = hold_errors(&s, &sp.p_W, 100.0);
@@ -85,12 +121,27 @@ fn constant_horizontal_disturbance_is_rejected_by_the_integrator() {
     let mut no_i = ControlConfig::default();
     let offset = 1.0 / no_i.pid.position.kp;
     no_i.pid.position.ki = 0.0;
-    let s0 = run(&no_i, &plant, Body::at_rest(sp.p_W), &sp, &ManualInput::default(), f_W, 30.0);
+    let s0 = run(
+        &no_i,
+        &plant,
+        Body::at_rest(sp.p_W),
+        &sp,
+        &ManualInput::default(),
+        f_W,
+        30.0,
+    );
     let (e0, _) = hold_errors(&s0, &sp.p_W, 25.0);
-    let e0_min = s0.iter().filter(|x| x.t_s >= 25.0).map(|x| (x.body.p_W - sp.p_W).norm()).fold(f64::MAX, f64::min);
+    let e0_min = s0
+        .iter()
+        .filter(|x| x.t_s >= 25.0)
+        .map(|x| (x.body.p_W - sp.p_W).norm())
+        .fold(f64::MAX, f64::min);
     println!("disturbance 1 m/s²: peak error {peak:.3} m, within 5 cm from {t5:.1} s, error over 100..120 s ≤ {e:.2e} m; without ki: {e0_min:.3}..{e0:.3} m");
     assert!(e < 0.05, "steady-state error {e} m");
-    assert!(e0_min > 0.9 * offset, "without the integrator the offset a/kp = {offset:.3} m should remain");
+    assert!(
+        e0_min > 0.9 * offset,
+        "without the integrator the offset a/kp = {offset:.3} m should remain"
+    );
 }
 
 fn wrench(cmd: Command) -> (f64, Vec3) {
@@ -107,7 +158,14 @@ fn one_step(p: Vec3, yaw_rad: f64) -> (f64, Vec3) {
     let mut b = Body::at_rest(p);
     b.q_WB = quat_from_rpy(0.0, 0.0, yaw_rad);
     let mut st = ControllerState::default();
-    wrench(control(&cfg, &plant, &mut st, &b.obs(0.0), &hold_sp(), &ManualInput::default()))
+    wrench(control(
+        &cfg,
+        &plant,
+        &mut st,
+        &b.obs(0.0),
+        &hold_sp(),
+        &ManualInput::default(),
+    ))
 }
 
 #[test]
@@ -141,7 +199,15 @@ fn position_loop_tilt_is_limited_to_25_degrees() {
     let sp = hold_sp();
     let plant = thesis_like_plant(4);
     // 100 m away: the tilt must saturate at 25° (plus a small transient overshoot of the inner loops).
-    let s = run(&cfg, &plant, Body::at_rest(Vec3::new(100.0, -100.0, 15.0)), &sp, &ManualInput::default(), Vec3::zeros(), 6.0);
+    let s = run(
+        &cfg,
+        &plant,
+        Body::at_rest(Vec3::new(100.0, -100.0, 15.0)),
+        &sp,
+        &ManualInput::default(),
+        Vec3::zeros(),
+        6.0,
+    );
     let max_tilt = s.iter().map(|x| x.body.tilt_deg()).fold(0.0, f64::max);
     println!("100 m x/y offset: max tilt {max_tilt:.2}° (limit 25°)");
     assert!(max_tilt < 26.0 && max_tilt > 24.0);
@@ -159,13 +225,19 @@ fn yaw_stick_moves_the_heading_set_point() {
     for k in 0..8000 {
         let t = k as f64 * PHYS_DT;
         if k % 2 == 0 {
-            let manual = ManualInput { yaw_rate: if t < 1.0 { 1.0 } else { 0.0 }, ..Default::default() };
+            let manual = ManualInput {
+                yaw_rate: if t < 1.0 { 1.0 } else { 0.0 },
+                ..Default::default()
+            };
             (f, tq) = wrench(control(&cfg, &plant, &mut st, &b.obs(t), &sp, &manual));
         }
         physics_step(&mut b, &plant, f, tq, Vec3::zeros());
     }
     let yaw = b.q_WB.euler_angles().2.to_degrees();
-    println!("yaw stick 1 s at full deflection: heading {yaw:.3}° (expect ≈ 90°), held-set-point {:.3}°", st.pid.yaw_stick_rad.to_degrees());
+    println!(
+        "yaw stick 1 s at full deflection: heading {yaw:.3}° (expect ≈ 90°), held-set-point {:.3}°",
+        st.pid.yaw_stick_rad.to_degrees()
+    );
     assert!((st.pid.yaw_stick_rad.to_degrees() - 90.0).abs() < 0.2);
     assert!((yaw - 90.0).abs() < 1.0);
 }
@@ -182,7 +254,16 @@ fn holds_with_a_wrong_mass_and_inertia_model() {
         let mut believed = truth;
         believed.mass_kg *= 0.85;
         believed.inertia_diag_kg_m2 *= 0.7;
-        let s = run_mismatched(&cfg, &believed, &truth, Body::at_rest(Vec3::zeros()), &sp, &ManualInput::default(), Vec3::zeros(), 40.0);
+        let s = run_mismatched(
+            &cfg,
+            &believed,
+            &truth,
+            Body::at_rest(Vec3::zeros()),
+            &sp,
+            &ManualInput::default(),
+            Vec3::zeros(),
+            40.0,
+        );
         let (e10, _) = hold_errors(&s, &sp.p_W, 10.0);
         let (e30, tilt) = hold_errors(&s, &sp.p_W, 30.0);
         let t5 = settling_time(&s, &sp.p_W, 0.05);

@@ -41,7 +41,9 @@ fn fly(cfg: &SimConfig, vehicles: usize, seconds: f64) -> (Trace, Vec<Hold>) {
 fn equilibrium_tilt_deg(cfg: &SimConfig) -> f64 {
     let m = VehicleModel::new(cfg).unwrap();
     let a = m.mixer.allocate(m.airframe.mass_kg * 9.81, &Vec3::zeros());
-    let f: Vec3 = (0..m.airframe.n).map(|k| m.airframe.axis_with_servo(k, a.servo_rad) * a.thrust_n[k]).sum();
+    let f: Vec3 = (0..m.airframe.n)
+        .map(|k| m.airframe.axis_with_servo(k, a.servo_rad) * a.thrust_n[k])
+        .sum();
     f.xy().norm().atan2(f.z).to_degrees()
 }
 
@@ -49,7 +51,11 @@ fn assert_thrust_margin(cfg: &SimConfig) {
     let m = VehicleModel::new(cfg).unwrap();
     let hover = m.airframe.mass_kg * 9.81 / m.axis_z_sum;
     // At least 2× hover thrust per rotor, so attitude control keeps authority during the climb.
-    assert!(m.thrust_max_n > 2.0 * hover, "T_max {} N vs hover {hover} N", m.thrust_max_n);
+    assert!(
+        m.thrust_max_n > 2.0 * hover,
+        "T_max {} N vs hover {hover} N",
+        m.thrust_max_n
+    );
 }
 
 #[test]
@@ -68,7 +74,11 @@ fn holds_position_without_wind_for_3_to_8_rotors() {
             // A tricopter cannot hover level: the tail servo balances the odd reaction torque with
             // a sideways thrust, so it must lean by the equilibrium tilt (≈ 2°); it must find it.
             assert!(tilt_eq > 1.0);
-            assert!((h.max_tilt_deg - tilt_eq).abs() < 0.25, "n=3: tilt {}° vs equilibrium {tilt_eq}°", h.max_tilt_deg);
+            assert!(
+                (h.max_tilt_deg - tilt_eq).abs() < 0.25,
+                "n=3: tilt {}° vs equilibrium {tilt_eq}°",
+                h.max_tilt_deg
+            );
         } else {
             assert!(h.max_tilt_deg < 1.0, "n={n}: tilt {}°", h.max_tilt_deg);
         }
@@ -85,13 +95,21 @@ fn holds_position_with_tilted_rotors() {
         let tilt_eq = equilibrium_tilt_deg(&cfg);
         eprintln!("calm n={n} tilt={tilt}: {h:?}, equilibrium tilt {tilt_eq:.3}°");
         assert!(h.finite && h.worst_status == 0.0, "n={n} tilt={tilt}: {h:?}");
-        assert!(h.max_pos_err_m < 0.05, "n={n} tilt={tilt}: position error {} m", h.max_pos_err_m);
+        assert!(
+            h.max_pos_err_m < 0.05,
+            "n={n} tilt={tilt}: position error {} m",
+            h.max_pos_err_m
+        );
         assert!(h.max_tilt_deg < 1.0, "n={n} tilt={tilt}: tilt {}°", h.max_tilt_deg);
         if n % 2 == 1 {
             // Odd n with tilted rotors: level is not an equilibrium (see physics_hover.rs); holding
             // position means leaning by the equilibrium tilt (≈ 0.25° here).
             assert!(tilt_eq > 0.1, "tilt_eq {tilt_eq}");
-            assert!((h.max_tilt_deg - tilt_eq).abs() < 0.1, "tilt {}° vs equilibrium {tilt_eq}°", h.max_tilt_deg);
+            assert!(
+                (h.max_tilt_deg - tilt_eq).abs() < 0.1,
+                "tilt {}° vs equilibrium {tilt_eq}°",
+                h.max_tilt_deg
+            );
         }
     }
 }

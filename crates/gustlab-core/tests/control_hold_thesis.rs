@@ -40,7 +40,13 @@ fn thesis_model_takes_off_and_holds_in_table1_wind() {
         let runs = 3;
         // 50 s, one sample per thesis frame (20 ms).
         let tr = record(&config(n), runs, 7, 0, 1, 50.0, 20);
-        let (t, z, da, dl, dp) = (tr.col("t_s"), tr.col("z_m"), tr.col("delta_att_rad_s"), tr.col("delta_alt_m"), tr.col("delta_pos_m"));
+        let (t, z, da, dl, dp) = (
+            tr.col("t_s"),
+            tr.col("z_m"),
+            tr.col("delta_att_rad_s"),
+            tr.col("delta_alt_m"),
+            tr.col("delta_pos_m"),
+        );
         for v in 0..runs {
             let h = hold(&tr, v, SP, 20.0, 3.0);
             let zmax = tr.rows(v).map(|r| r[z]).fold(f64::MIN, f64::max);
@@ -52,11 +58,18 @@ fn thesis_model_takes_off_and_holds_in_table1_wind() {
                  max alt err {:.2} m, max tilt {:.1}°, within 3 m from {:.2} s, peak z {zmax:.2} m",
                 mean(da), mean(dl), mean(dp), h.max_pos_err_m, h.rms_pos_err_m, h.max_alt_err_m, h.max_tilt_deg, h.settle_time_s
             );
-            assert!(h.finite && h.worst_status == 0.0, "n={n} run={v}: crashed or diverged: {h:?}");
+            assert!(
+                h.finite && h.worst_status == 0.0,
+                "n={n} run={v}: crashed or diverged: {h:?}"
+            );
             // Took off and climbed: within 3 m of the set-point from 20 s on (the brief's bound;
             // measured from ≈ 1 s), with the altitude loop's offset measured ≤ 0.45 m.
             assert!(h.settle_time_s < 20.0, "n={n} run={v}: not within 3 m by 20 s");
-            assert!(h.max_alt_err_m < 1.0, "n={n} run={v}: altitude error {} m", h.max_alt_err_m);
+            assert!(
+                h.max_alt_err_m < 1.0,
+                "n={n} run={v}: altitude error {} m",
+                h.max_alt_err_m
+            );
             // Bounded: about 2× the worst measured figures, well short of flying away.
             assert!(h.max_pos_err_m < 6.0, "n={n} run={v}: max error {} m", h.max_pos_err_m);
             assert!(h.rms_pos_err_m < 2.5, "n={n} run={v}: RMS {} m", h.rms_pos_err_m);

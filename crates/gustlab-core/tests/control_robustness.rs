@@ -43,9 +43,10 @@ fn plant() -> ControlPlant {
 fn finite(cmd: &Command) -> bool {
     match *cmd {
         Command::Wrench { thrust_n, torque_B } => thrust_n.is_finite() && torque_B.iter().all(|x| x.is_finite()),
-        Command::Thesis { thrust_per_rotor_n, torque_units_B } => {
-            thrust_per_rotor_n.is_finite() && torque_units_B.iter().all(|x| x.is_finite())
-        }
+        Command::Thesis {
+            thrust_per_rotor_n,
+            torque_units_B,
+        } => thrust_per_rotor_n.is_finite() && torque_units_B.iter().all(|x| x.is_finite()),
     }
 }
 
@@ -70,12 +71,20 @@ fn finite_output_for_extreme_finite_observations() {
     let big = [0.0, 1.0, -1.0, 1e6, -1e6, 1e300, -1e300, f64::MAX, f64::MIN];
     let atts = [
         Quat::identity(),
-        quat_from_rpy(std::f64::consts::PI, 0.0, 0.0), // upside down
+        quat_from_rpy(std::f64::consts::PI, 0.0, 0.0),        // upside down
         quat_from_rpy(0.0, std::f64::consts::FRAC_PI_2, 0.0), // gimbal lock
         quat_from_rpy(0.0, -std::f64::consts::FRAC_PI_2, 1.0),
         quat_from_rpy(3.0, 1.5, -3.1),
     ];
-    let sticks = [ManualInput::default(), ManualInput { thrust: 1e9, roll: -1e9, pitch: 1e300, yaw_rate: f64::MAX }];
+    let sticks = [
+        ManualInput::default(),
+        ManualInput {
+            thrust: 1e9,
+            roll: -1e9,
+            pitch: 1e300,
+            yaw_rate: f64::MAX,
+        },
+    ];
     let mut n = 0;
     for cfg in configs() {
         for &q in &atts {
@@ -92,7 +101,10 @@ fn finite_output_for_extreme_finite_observations() {
                             q_WB: q,
                             w_B: Vec3::new(x * s, -y, y * s),
                         };
-                        let sp = Setpoint { p_W: Vec3::new(-y, x, 15.0), yaw_rad: x };
+                        let sp = Setpoint {
+                            p_W: Vec3::new(-y, x, 15.0),
+                            yaw_rad: x,
+                        };
                         let cmd = control(&cfg, &plant(), &mut st, &obs, &sp, manual);
                         assert!(finite(&cmd), "{cfg:?} {obs:?} -> {cmd:?}");
                         n += 1;
@@ -110,8 +122,16 @@ fn finite_output_for_extreme_finite_observations() {
 fn control_does_not_allocate() {
     let p = plant();
     let cfgs = configs();
-    let sp = Setpoint { p_W: Vec3::new(1.0, -2.0, 15.0), yaw_rad: 0.3 };
-    let manual = ManualInput { thrust: 0.5, roll: 0.1, pitch: -0.2, yaw_rate: 0.3 };
+    let sp = Setpoint {
+        p_W: Vec3::new(1.0, -2.0, 15.0),
+        yaw_rad: 0.3,
+    };
+    let manual = ManualInput {
+        thrust: 0.5,
+        roll: 0.1,
+        pitch: -0.2,
+        yaw_rate: 0.3,
+    };
     let mut st = ControllerState::default();
     let before = ALLOCS.with(|c| c.get());
     for cfg in &cfgs {

@@ -55,16 +55,28 @@ fn plant() -> ControlPlant {
 }
 
 fn thesis_cfg() -> ControlConfig {
-    ControlConfig { controller: ControllerKind::ThesisPid, ..ControlConfig::default() }
+    ControlConfig {
+        controller: ControllerKind::ThesisPid,
+        ..ControlConfig::default()
+    }
 }
 
 fn obs_at(p: Vec3, q: Quat) -> Observation {
-    Observation { t_s: 0.0, p_W: p, v_W: Vec3::zeros(), q_WB: q, w_B: Vec3::zeros() }
+    Observation {
+        t_s: 0.0,
+        p_W: p,
+        v_W: Vec3::zeros(),
+        q_WB: q,
+        w_B: Vec3::zeros(),
+    }
 }
 
 fn thesis(cmd: Command) -> (f64, Vec3) {
     match cmd {
-        Command::Thesis { thrust_per_rotor_n, torque_units_B } => (thrust_per_rotor_n, torque_units_B),
+        Command::Thesis {
+            thrust_per_rotor_n,
+            torque_units_B,
+        } => (thrust_per_rotor_n, torque_units_B),
         other => panic!("{other:?}"),
     }
 }
@@ -75,7 +87,13 @@ fn algorithm_2_matches_a_literal_reimplementation_bit_for_bit() {
     for _ in 0..20 {
         let g = PidGains::new(rng.next(10.0).abs(), rng.next(0.01).abs(), rng.next(100.0).abs());
         let mut ours = ThesisPid::default();
-        let mut lit = Alg2 { kp: g.kp, ki: g.ki, kd: g.kd, integral: 0.0, prev_error: 0.0 };
+        let mut lit = Alg2 {
+            kp: g.kp,
+            ki: g.ki,
+            kd: g.kd,
+            integral: 0.0,
+            prev_error: 0.0,
+        };
         for _ in 0..1000 {
             let (out, r) = (rng.next(50.0), rng.next(50.0));
             let a = ours.control(&g, out, r);
@@ -90,16 +108,32 @@ fn altitude_loop_through_control_is_algorithm_2_bit_for_bit() {
     // Small errors so f_t stays inside [0, 10] N and the clamp does not hide anything.
     let cfg = thesis_cfg();
     let pl = plant();
-    let sp = Setpoint { p_W: Vec3::new(0.0, 0.0, 15.0), yaw_rad: 0.0 };
+    let sp = Setpoint {
+        p_W: Vec3::new(0.0, 0.0, 15.0),
+        yaw_rad: 0.0,
+    };
     let g = cfg.thesis_pid.altitude;
-    let mut lit = Alg2 { kp: g.kp, ki: g.ki, kd: g.kd, integral: 0.0, prev_error: 0.0 };
+    let mut lit = Alg2 {
+        kp: g.kp,
+        ki: g.ki,
+        kd: g.kd,
+        integral: 0.0,
+        prev_error: 0.0,
+    };
     let mut st = ControllerState::default();
     let mut rng = Rng(7);
     let mut z = 15.0;
     let mut checked = 0;
     for _ in 0..500 {
         z += rng.next(0.01);
-        let (f, _) = thesis(control(&cfg, &pl, &mut st, &obs_at(Vec3::new(0.0, 0.0, z), Quat::identity()), &sp, &ManualInput::default()));
+        let (f, _) = thesis(control(
+            &cfg,
+            &pl,
+            &mut st,
+            &obs_at(Vec3::new(0.0, 0.0, z), Quat::identity()),
+            &sp,
+            &ManualInput::default(),
+        ));
         let want = lit.control(z, 15.0);
         if (0.0..=10.0).contains(&want) {
             assert_eq!(f.to_bits(), want.to_bits());
@@ -114,7 +148,10 @@ fn altitude_loop_through_control_is_algorithm_2_bit_for_bit() {
 #[test]
 fn first_frame_derivative_kick_is_present_and_position_output_limited_to_25_deg() {
     let cfg = thesis_cfg();
-    let sp = Setpoint { p_W: Vec3::new(0.0, 0.0, 15.0), yaw_rad: 0.0 };
+    let sp = Setpoint {
+        p_W: Vec3::new(0.0, 0.0, 15.0),
+        yaw_rad: 0.0,
+    };
     let mut st = ThesisPidState::default();
     let o = obs_at(Vec3::new(0.2, 0.0, 15.0), Quat::identity());
     // Frame 1: error −0.2, derivate −0.2 − 0: 5·(−0.2) + 50·(−0.2) = −11° (the kick: 10° of it).
@@ -132,7 +169,13 @@ fn first_frame_derivative_kick_is_present_and_position_output_limited_to_25_deg(
     ] {
         let mut st = ThesisPidState::default();
         for _ in 0..10 {
-            let (r, pi) = attitude_reference_deg(&cfg, &mut st, &obs_at(p, Quat::identity()), &sp, &ManualInput::default());
+            let (r, pi) = attitude_reference_deg(
+                &cfg,
+                &mut st,
+                &obs_at(p, Quat::identity()),
+                &sp,
+                &ManualInput::default(),
+            );
             assert_eq!((r, pi), (roll_want, pitch_want), "at {p:?}");
         }
     }
@@ -142,25 +185,63 @@ fn first_frame_derivative_kick_is_present_and_position_output_limited_to_25_deg(
 fn signs_displaced_x_pitches_back_displaced_y_rolls_back() {
     let cfg = thesis_cfg();
     let pl = plant();
-    let sp = Setpoint { p_W: Vec3::new(0.0, 0.0, 15.0), yaw_rad: 0.0 };
+    let sp = Setpoint {
+        p_W: Vec3::new(0.0, 0.0, 15.0),
+        yaw_rad: 0.0,
+    };
     // +x ⇒ negative pitch reference ⇒ (level vehicle) negative pitch torque; roll untouched.
     let mut st = ControllerState::default();
-    let (_, t) = thesis(control(&cfg, &pl, &mut st, &obs_at(Vec3::new(0.1, 0.0, 15.0), Quat::identity()), &sp, &ManualInput::default()));
+    let (_, t) = thesis(control(
+        &cfg,
+        &pl,
+        &mut st,
+        &obs_at(Vec3::new(0.1, 0.0, 15.0), Quat::identity()),
+        &sp,
+        &ManualInput::default(),
+    ));
     assert!(t.y < 0.0 && t.x == 0.0 && t.z == 0.0, "{t:?}");
     // +y ⇒ positive roll reference ⇒ positive roll torque.
     let mut st = ControllerState::default();
-    let (_, t) = thesis(control(&cfg, &pl, &mut st, &obs_at(Vec3::new(0.0, 0.1, 15.0), Quat::identity()), &sp, &ManualInput::default()));
+    let (_, t) = thesis(control(
+        &cfg,
+        &pl,
+        &mut st,
+        &obs_at(Vec3::new(0.0, 0.1, 15.0), Quat::identity()),
+        &sp,
+        &ManualInput::default(),
+    ));
     assert!(t.x > 0.0 && t.y == 0.0, "{t:?}");
     // Rolled +5° at the set-point ⇒ negative roll torque (back to level).
     let mut st = ControllerState::default();
-    let (_, t) = thesis(control(&cfg, &pl, &mut st, &obs_at(sp.p_W, quat_from_rpy(5f64.to_radians(), 0.0, 0.0)), &sp, &ManualInput::default()));
+    let (_, t) = thesis(control(
+        &cfg,
+        &pl,
+        &mut st,
+        &obs_at(sp.p_W, quat_from_rpy(5f64.to_radians(), 0.0, 0.0)),
+        &sp,
+        &ManualInput::default(),
+    ));
     assert!(t.x < 0.0, "{t:?}");
     // Below the set-point ⇒ positive thrust; far above ⇒ 0 (clamped, never negative).
     let mut st = ControllerState::default();
-    let (f, _) = thesis(control(&cfg, &pl, &mut st, &obs_at(Vec3::new(0.0, 0.0, 14.0), Quat::identity()), &sp, &ManualInput::default()));
+    let (f, _) = thesis(control(
+        &cfg,
+        &pl,
+        &mut st,
+        &obs_at(Vec3::new(0.0, 0.0, 14.0), Quat::identity()),
+        &sp,
+        &ManualInput::default(),
+    ));
     assert_eq!(f, 10.0);
     let mut st = ControllerState::default();
-    let (f, _) = thesis(control(&cfg, &pl, &mut st, &obs_at(Vec3::new(0.0, 0.0, 30.0), Quat::identity()), &sp, &ManualInput::default()));
+    let (f, _) = thesis(control(
+        &cfg,
+        &pl,
+        &mut st,
+        &obs_at(Vec3::new(0.0, 0.0, 30.0), Quat::identity()),
+        &sp,
+        &ManualInput::default(),
+    ));
     assert_eq!(f, 0.0);
 }
 
@@ -171,15 +252,41 @@ fn attitude_torque_is_applied_in_world_axes() {
     let mut cfg = thesis_cfg();
     cfg.keep_position = false;
     let pl = plant();
-    let sp = Setpoint { p_W: Vec3::new(0.0, 0.0, 15.0), yaw_rad: 0.0 };
+    let sp = Setpoint {
+        p_W: Vec3::new(0.0, 0.0, 15.0),
+        yaw_rad: 0.0,
+    };
     let q = quat_from_rpy(5f64.to_radians(), 0.0, std::f64::consts::FRAC_PI_2);
     let mut st = ControllerState::default();
-    let (_, t) = thesis(control(&cfg, &pl, &mut st, &obs_at(sp.p_W, q), &sp, &ManualInput::default()));
+    let (_, t) = thesis(control(
+        &cfg,
+        &pl,
+        &mut st,
+        &obs_at(sp.p_W, q),
+        &sp,
+        &ManualInput::default(),
+    ));
     let (roll, pitch, _) = q.euler_angles();
     let g = cfg.thesis_pid.attitude;
-    let mut ax = Alg2 { kp: g.kp, ki: g.ki, kd: g.kd, integral: 0.0, prev_error: 0.0 };
-    let mut ay = Alg2 { kp: g.kp, ki: g.ki, kd: g.kd, integral: 0.0, prev_error: 0.0 };
-    let tau_W = Vec3::new(ax.control(roll.to_degrees(), 0.0), ay.control(pitch.to_degrees(), 0.0), 0.0);
+    let mut ax = Alg2 {
+        kp: g.kp,
+        ki: g.ki,
+        kd: g.kd,
+        integral: 0.0,
+        prev_error: 0.0,
+    };
+    let mut ay = Alg2 {
+        kp: g.kp,
+        ki: g.ki,
+        kd: g.kd,
+        integral: 0.0,
+        prev_error: 0.0,
+    };
+    let tau_W = Vec3::new(
+        ax.control(roll.to_degrees(), 0.0),
+        ay.control(pitch.to_degrees(), 0.0),
+        0.0,
+    );
     let want = (q.inverse() * tau_W).map(|x| x.clamp(-100.0, 100.0));
     assert!((t - want).norm() < 1e-9, "{t:?} vs {want:?}");
     assert!(t.y > 0.0 && t.x.abs() < 1e-9, "{t:?}"); // world −x torque component ↦ body +y
@@ -189,7 +296,10 @@ fn attitude_torque_is_applied_in_world_axes() {
 fn yaw_is_unregulated_by_default_and_damped_when_configured() {
     let mut cfg = thesis_cfg();
     let pl = plant();
-    let sp = Setpoint { p_W: Vec3::new(0.0, 0.0, 15.0), yaw_rad: 0.0 };
+    let sp = Setpoint {
+        p_W: Vec3::new(0.0, 0.0, 15.0),
+        yaw_rad: 0.0,
+    };
     let mut o = obs_at(sp.p_W, Quat::identity());
     o.w_B = Vec3::new(0.0, 0.0, 1.0);
     let mut st = ControllerState::default();
@@ -201,10 +311,17 @@ fn yaw_is_unregulated_by_default_and_damped_when_configured() {
     // 1 rad/s at 50 Hz = 1.1459°/frame ⇒ −1.1459 units.
     assert!((t.z + 1f64.to_degrees() * 0.02).abs() < 1e-12, "{t:?}");
     // Manual yaw stick adds raw_yaw in body axes; torque components are clamped to ±100.
-    let manual = ManualInput { yaw_rate: 1.0, roll: -1.0, ..Default::default() };
+    let manual = ManualInput {
+        yaw_rate: 1.0,
+        roll: -1.0,
+        ..Default::default()
+    };
     let mut st = ControllerState::default();
     let (_, t) = thesis(control(&cfg, &pl, &mut st, &o, &sp, &manual));
-    assert!((t.z - (100.0 - 1.1459155902616465)).abs() < 1e-9 && t.x == -100.0, "{t:?}");
+    assert!(
+        (t.z - (100.0 - 1.1459155902616465)).abs() < 1e-9 && t.x == -100.0,
+        "{t:?}"
+    );
 }
 
 #[test]
@@ -212,8 +329,21 @@ fn manual_thrust_when_altitude_hold_is_off() {
     let mut cfg = thesis_cfg();
     cfg.keep_altitude = false;
     let mut st = ControllerState::default();
-    let manual = ManualInput { thrust: 0.37, ..Default::default() };
-    let sp = Setpoint { p_W: Vec3::zeros(), yaw_rad: 0.0 };
-    let (f, _) = thesis(control(&cfg, &plant(), &mut st, &obs_at(Vec3::zeros(), Quat::identity()), &sp, &manual));
+    let manual = ManualInput {
+        thrust: 0.37,
+        ..Default::default()
+    };
+    let sp = Setpoint {
+        p_W: Vec3::zeros(),
+        yaw_rad: 0.0,
+    };
+    let (f, _) = thesis(control(
+        &cfg,
+        &plant(),
+        &mut st,
+        &obs_at(Vec3::zeros(), Quat::identity()),
+        &sp,
+        &manual,
+    ));
     assert!((f - 3.7).abs() < 1e-12);
 }

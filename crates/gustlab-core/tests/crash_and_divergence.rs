@@ -66,7 +66,10 @@ fn absurd_but_valid_initial_states_never_produce_nan() {
             cfg.initial.attitude_deg = rpy;
             cfg.wind = vec![table1_wind()];
             let tr = record(&cfg, 1, 3, 0, 1, 10.0, 10);
-            assert!(all_finite(&tr), "w={w:?} v={v:?} rpy={rpy:?} {controller:?}: non-finite telemetry");
+            assert!(
+                all_finite(&tr),
+                "w={w:?} v={v:?} rpy={rpy:?} {controller:?}: non-finite telemetry"
+            );
             let st = tr.at(0, tr.samples - 1, tr.col("status"));
             eprintln!("w={w:?} v={v:?} rpy={rpy:?} {controller:?}: final status {st}");
         }
@@ -83,7 +86,13 @@ fn a_crashing_and_a_diverging_vehicle_leave_the_others_untouched() {
     let mut b = Batch::new(&cfg, n, 11, 0, 2).unwrap();
     // Vehicle 1: rotors off, falls and crashes. Vehicle 4: an absurd spin that trips the
     // divergence guard (|w_B| > 1e4 rad/s) on its first step.
-    b.set_open_loop(1, OpenLoop::RotorSpeeds { rad_s: [0.0; 12], servo_rad: 0.0 });
+    b.set_open_loop(
+        1,
+        OpenLoop::RotorSpeeds {
+            rad_s: [0.0; 12],
+            servo_rad: 0.0,
+        },
+    );
     b.states_mut()[4].body.w_B = Vec3::new(3e4, 0.0, 0.0);
     let tr = record_batch(&mut b, 5.0, 10);
     assert_eq!(b.states()[1].status, Status::Crashed);
@@ -104,14 +113,26 @@ fn hexacopter_survives_losing_rotor_1() {
     cfg.airframe.rotors = 6;
     cfg.initial.position_m = [0.0, 0.0, 15.0];
     cfg.initial.rotors_at_hover = true;
-    cfg.failures = vec![MotorFailureConfig { rotor: 1, time_s: 5.0, thrust_fraction: 0.0 }];
+    cfg.failures = vec![MotorFailureConfig {
+        rotor: 1,
+        time_s: 5.0,
+        thrust_fraction: 0.0,
+    }];
     let tr = record(&cfg, 1, 1, 0, 1, 25.0, 10);
     let sp = [0.0, 0.0, 15.0];
     let after = hold(&tr, 0, sp, 5.0, 0.05);
     let late = hold(&tr, 0, sp, 15.0, 0.05);
     let (t, wz, z) = (tr.col("t_s"), tr.col("wz_rad_s"), tr.col("z_m"));
-    let zmin = tr.rows(0).filter(|r| r[t] >= 5.0).map(|r| r[z]).fold(f64::MAX, f64::min);
-    let max_yaw_rate = tr.rows(0).filter(|r| r[t] >= 15.0).map(|r| r[wz].abs()).fold(0.0, f64::max);
+    let zmin = tr
+        .rows(0)
+        .filter(|r| r[t] >= 5.0)
+        .map(|r| r[z])
+        .fold(f64::MAX, f64::min);
+    let max_yaw_rate = tr
+        .rows(0)
+        .filter(|r| r[t] >= 15.0)
+        .map(|r| r[wz].abs())
+        .fold(0.0, f64::max);
     eprintln!(
         "hexa, rotor 1 off at 5 s: after the failure max |e| {:.3} m, lowest z {zmin:.2} m, max tilt {:.1}°; \
          15..25 s: max |e| {:.3} m, RMS {:.3} m, max tilt {:.1}°, max |yaw rate| {max_yaw_rate:.2} rad/s",
@@ -125,12 +146,27 @@ fn hexacopter_survives_losing_rotor_1() {
     // damping, and the Euler-angle attitude loop lags its reference in the rotating frame.
     assert!(after.finite && after.worst_status == 0.0, "{after:?}");
     assert!(zmin > 12.0, "lost {} m of altitude (measured 1.3 m)", 15.0 - zmin);
-    assert!(after.max_pos_err_m < 3.0, "swung out {} m (measured 1.7 m)", after.max_pos_err_m);
+    assert!(
+        after.max_pos_err_m < 3.0,
+        "swung out {} m (measured 1.7 m)",
+        after.max_pos_err_m
+    );
     // Most of the late error is altitude: the mixer still allocates thrust to the dead rotor, so
     // the collective falls short by ≈ 1/6 and only the altitude integrator (ki = 0.2, a pole at
     // ≈ 0.05 /s) makes it up — slowly: still 0.74 m low at 15..25 s (measured).
-    assert!(late.max_pos_err_m < 1.5, "still {} m off after 10 s (measured 0.8 m)", late.max_pos_err_m);
-    assert!(late.max_alt_err_m < 1.2, "altitude {} m off (measured 0.74 m)", late.max_alt_err_m);
+    assert!(
+        late.max_pos_err_m < 1.5,
+        "still {} m off after 10 s (measured 0.8 m)",
+        late.max_pos_err_m
+    );
+    assert!(
+        late.max_alt_err_m < 1.2,
+        "altitude {} m off (measured 0.74 m)",
+        late.max_alt_err_m
+    );
     // Yaw is sacrificed (documented spin), but bounded by the rate limit.
-    assert!(max_yaw_rate > 0.5 && max_yaw_rate < cfg.control.pid.max_rate_rad_s, "yaw rate {max_yaw_rate} rad/s");
+    assert!(
+        max_yaw_rate > 0.5 && max_yaw_rate < cfg.control.pid.max_rate_rad_s,
+        "yaw rate {max_yaw_rate} rad/s"
+    );
 }

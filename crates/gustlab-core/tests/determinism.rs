@@ -18,7 +18,12 @@ fn config() -> SimConfig {
     c.initial.rotors_at_hover = true;
     c.wind = vec![
         table1_wind(),
-        WindComponentConfig::Dryden { wind_speed_20ft_mps: 8.0, direction_deg: 30.0, altitude_m: -1.0, min_airspeed_mps: 1.0 },
+        WindComponentConfig::Dryden {
+            wind_speed_20ft_mps: 8.0,
+            direction_deg: 30.0,
+            altitude_m: -1.0,
+            min_airspeed_mps: 1.0,
+        },
     ];
     c
 }
@@ -33,7 +38,12 @@ fn assert_same(a: &Trace, va: usize, b: &Trace, vb: usize, what: &str) {
     let (x, y) = (bits(a, va), bits(b, vb));
     if let Some(i) = x.iter().zip(&y).position(|(p, q)| p != q) {
         let (s, c) = (i / a.width, i % a.width);
-        panic!("{what}: first difference at sample {s}, channel {}: {} vs {}", a.names[c], f64::from_bits(x[i]), f64::from_bits(y[i]));
+        panic!(
+            "{what}: first difference at sample {s}, channel {}: {} vs {}",
+            a.names[c],
+            f64::from_bits(x[i]),
+            f64::from_bits(y[i])
+        );
     }
     assert_eq!(x.len(), y.len());
 }
@@ -93,7 +103,13 @@ fn batch_size_not_a_multiple_of_the_lane_width() {
     let batch1 = record(&cfg, 37, SEED, 0, 1, 2.0, 20);
     for k in [0usize, 3, 4, 35, 36] {
         let alone = record(&cfg, 1, SEED, k as u64, 1, 2.0, 20);
-        assert_same(&alone, 0, &batch, k, &format!("run {k} alone vs member of 37 (2 threads)"));
+        assert_same(
+            &alone,
+            0,
+            &batch,
+            k,
+            &format!("run {k} alone vs member of 37 (2 threads)"),
+        );
         assert_same(&batch1, k, &batch, k, &format!("run {k}, 1 vs 2 threads"));
     }
     // Offset batch: runs 5..10 put run 5 in lane 0 instead of lane 1.

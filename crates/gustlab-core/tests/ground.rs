@@ -34,7 +34,12 @@ fn resting_on_the_ground_with_rotors_off_stays_put() {
         assert_eq!(st.status, Status::Ok);
         assert!(st.on_ground);
         // Exactly: gravity is cancelled by the contact every step, nothing else acts.
-        assert_eq!(st.body.p_W.as_slice(), &[2.0, -1.0, 0.0], "n={n}: moved to {:?}", st.body.p_W);
+        assert_eq!(
+            st.body.p_W.as_slice(),
+            &[2.0, -1.0, 0.0],
+            "n={n}: moved to {:?}",
+            st.body.p_W
+        );
         assert_eq!(st.body.v_W.norm(), 0.0);
         assert_eq!(st.body.w_B.norm(), 0.0);
     }
@@ -45,7 +50,9 @@ fn resting_in_wind_does_not_slide() {
     // Friction holds the vehicle (vehicle.rs: resting contact zeroes v and w). A 5 m/s wind gives
     // ≈ 1.3 N of drag against ≈ 6.9 N of weight: a resting multicopter does not slide.
     let mut cfg = rotors_off();
-    cfg.wind = vec![WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }];
+    cfg.wind = vec![WindComponentConfig::Constant {
+        velocity_mps: [5.0, 0.0, 0.0],
+    }];
     let b = run(&cfg, 5.0);
     let st = &b.states()[0];
     assert_eq!(st.status, Status::Ok);
@@ -76,7 +83,12 @@ fn a_gentle_touchdown_is_a_landing_and_a_hard_one_a_crash() {
 
 #[test]
 fn the_crash_speed_threshold_is_the_configured_one() {
-    for (limit, v_down, expect) in [(3.0, 2.9, Status::Ok), (3.0, 3.1, Status::Crashed), (6.0, 5.8, Status::Ok), (6.0, 6.2, Status::Crashed)] {
+    for (limit, v_down, expect) in [
+        (3.0, 2.9, Status::Ok),
+        (3.0, 3.1, Status::Crashed),
+        (6.0, 5.8, Status::Ok),
+        (6.0, 6.2, Status::Crashed),
+    ] {
         let mut cfg = rotors_off();
         cfg.ground.crash_speed_mps = limit;
         // 1 mm above the ground moving down: impact within 1 ms, speed ≈ v_down + 0.01 m/s.
@@ -112,10 +124,16 @@ fn pid_descent_to_the_ground_lands_without_crashing() {
     let (z, vz) = (tr.col("z_m"), tr.col("vz_mps"));
     let fastest = tr.rows(0).map(|r| -r[vz]).fold(0.0, f64::max);
     let st = &b.states()[0];
-    eprintln!("pid descent from 8 m: fastest sink {fastest:.2} m/s, final z {:.4} m, status {:?}", st.body.p_W.z, st.status);
+    eprintln!(
+        "pid descent from 8 m: fastest sink {fastest:.2} m/s, final z {:.4} m, status {:?}",
+        st.body.p_W.z, st.status
+    );
     assert_eq!(st.status, Status::Ok);
     // The altitude loop's leash limits the approach to max_vertical_speed_mps = 3 m/s, and the
     // error shrinks near the ground, so the touchdown is slow.
-    assert!(fastest <= cfg.control.pid.max_vertical_speed_mps + 0.3, "sank at {fastest} m/s");
+    assert!(
+        fastest <= cfg.control.pid.max_vertical_speed_mps + 0.3,
+        "sank at {fastest} m/s"
+    );
     assert!(tr.rows(0).last().unwrap()[z] < 0.05);
 }

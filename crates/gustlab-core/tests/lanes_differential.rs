@@ -26,7 +26,12 @@ fn config() -> SimConfig {
     c.aero.drag_linear = [0.01, 0.02, 0.03];
     c.wind = vec![
         table1_wind(),
-        WindComponentConfig::Dryden { wind_speed_20ft_mps: 8.0, direction_deg: 30.0, altitude_m: -1.0, min_airspeed_mps: 1.0 },
+        WindComponentConfig::Dryden {
+            wind_speed_20ft_mps: 8.0,
+            direction_deg: 30.0,
+            altitude_m: -1.0,
+            min_airspeed_mps: 1.0,
+        },
     ];
     c
 }
@@ -42,24 +47,52 @@ fn run(cfg: &SimConfig, n: usize, kernel: Kernel, threads: usize) -> (Vec<u64>, 
     assert_eq!(b.kernel(), Kernel::supported(b.model(), kernel));
     if n > 3 {
         b.states_mut()[2].body.w_B = Vec3::new(3e4, 0.0, 0.0);
-        b.set_open_loop(3, OpenLoop::RotorSpeeds { rad_s: [0.0; 12], servo_rad: 0.0 });
+        b.set_open_loop(
+            3,
+            OpenLoop::RotorSpeeds {
+                rad_s: [0.0; 12],
+                servo_rad: 0.0,
+            },
+        );
     }
     for i in 0..n {
         let k = i as f64;
-        b.set_setpoint(i, Setpoint { p_W: Vec3::new(1.0 - 0.3 * k, -2.0 + 0.2 * k, 11.0 + 0.1 * k), yaw_rad: 0.2 * k - 1.0 });
+        b.set_setpoint(
+            i,
+            Setpoint {
+                p_W: Vec3::new(1.0 - 0.3 * k, -2.0 + 0.2 * k, 11.0 + 0.1 * k),
+                yaw_rad: 0.2 * k - 1.0,
+            },
+        );
         b.set_manual(
             i,
-            ManualInput { thrust: 0.5 + 0.01 * k, roll: 0.1 * (k - 4.0), pitch: 0.07 * k - 0.3, yaw_rate: 0.05 * k - 0.2 },
+            ManualInput {
+                thrust: 0.5 + 0.01 * k,
+                roll: 0.1 * (k - 4.0),
+                pitch: 0.07 * k - 0.3,
+                yaw_rate: 0.05 * k - 0.2,
+            },
         );
     }
     if n > 5 {
         b.states_mut()[5].body.q_WB = gustlab_core::math::quat_from_rpy(60f64.to_radians(), 0.0, 0.0).into_inner();
-        b.set_manual(5, ManualInput { thrust: 1.0, roll: 1.0, pitch: -1.0, yaw_rate: 1.0 });
+        b.set_manual(
+            5,
+            ManualInput {
+                thrust: 1.0,
+                roll: 1.0,
+                pitch: -1.0,
+                yaw_rate: 1.0,
+            },
+        );
     }
     let dt = b.model().dt_s();
     let per = (0.01 / dt).round() as u64;
     let data = b.record(200, per, Layout::Full);
-    (data.iter().map(|x| x.to_bits()).collect(), b.states().iter().map(|s| s.status).collect())
+    (
+        data.iter().map(|x| x.to_bits()).collect(),
+        b.states().iter().map(|s| s.status).collect(),
+    )
 }
 
 #[test]
@@ -86,7 +119,15 @@ fn lane_kernels_equal_the_scalar_path_bit_for_bit() {
     let mut hepta_canted = config();
     hepta_canted.airframe.rotors = 7;
     hepta_canted.airframe.cant_deg = 3.0;
-    for cfg in [config(), with_effects, sticks, rate_mode, semi_implicit, penta_tilted, hepta_canted] {
+    for cfg in [
+        config(),
+        with_effects,
+        sticks,
+        rate_mode,
+        semi_implicit,
+        penta_tilted,
+        hepta_canted,
+    ] {
         let m = gustlab_core::model::VehicleModel::new(&cfg).unwrap();
         assert!(Kernel::lanes_supported(&m));
         // 1, 2·LANES + 3 (not a multiple of the lane width) and 4·LANES vehicles.
@@ -95,7 +136,11 @@ fn lane_kernels_equal_the_scalar_path_bit_for_bit() {
             if n > 3 {
                 assert_eq!(st_s[2], Status::Diverged, "the frozen-lane case did not happen");
             }
-            for (kernel, threads) in [(Kernel::LanesPortable, 1), (Kernel::LanesAvx2, 1), (Kernel::LanesAvx2, 2)] {
+            for (kernel, threads) in [
+                (Kernel::LanesPortable, 1),
+                (Kernel::LanesAvx2, 1),
+                (Kernel::LanesAvx2, 2),
+            ] {
                 let (lanes, st_l) = run(&cfg, n, kernel, threads);
                 assert_eq!(st_s, st_l);
                 if let Some(i) = scalar.iter().zip(&lanes).position(|(a, b)| a != b) {
@@ -131,12 +176,17 @@ fn final_states(
     b.states()
         .iter()
         .map(|s| {
-            let body = [s.body.p_W.as_slice(), s.body.v_W.as_slice(), s.body.q_WB.coords.as_slice(), s.body.w_B.as_slice()]
-                .concat()
-                .iter()
-                .chain(&s.body.rotor_w)
-                .map(|x| x.to_bits())
-                .collect::<Vec<_>>();
+            let body = [
+                s.body.p_W.as_slice(),
+                s.body.v_W.as_slice(),
+                s.body.q_WB.coords.as_slice(),
+                s.body.w_B.as_slice(),
+            ]
+            .concat()
+            .iter()
+            .chain(&s.body.rotor_w)
+            .map(|x| x.to_bits())
+            .collect::<Vec<_>>();
             // The wind the states carry: the last sample and the Dryden filter states (index 1).
             let wind = format!("{:?} {:?}", s.wind_v_W.map(f64::to_bits), s.wind.dryden_state(1));
             (body, s.controller, s.status, s.energy_j.to_bits(), wind)
@@ -178,7 +228,10 @@ fn held_bodies_are_written_back_before_the_states_are_read() {
         let m = gustlab_core::model::VehicleModel::new(&cfg).unwrap();
         assert!(Kernel::lanes_supported(&m), "{name}: not a lane case");
         let scalar = final_states(&cfg, Kernel::Scalar, 1500, setup);
-        assert!(scalar.iter().all(|s| s.2 == Status::Ok), "{name}: a vehicle left the sky");
+        assert!(
+            scalar.iter().all(|s| s.2 == Status::Ok),
+            "{name}: a vehicle left the sky"
+        );
         for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
             let lanes = final_states(&cfg, kernel, 1500, setup);
             for (i, (a, b)) in scalar.iter().zip(&lanes).enumerate() {
@@ -200,7 +253,11 @@ fn held_controller_memory_is_written_back() {
         b.states_mut()[6].body.p_W = Vec3::new(0.0, 0.0, 1.0);
         b.states_mut()[6].body.q_WB = gustlab_core::math::quat_from_rpy(150f64.to_radians(), 0.0, 0.0).into_inner();
     };
-    assert_eq!(final_states(&cfg, Kernel::Scalar, 100, setup)[6].2, Status::Ok, "vehicle 6 crashed too early for the test");
+    assert_eq!(
+        final_states(&cfg, Kernel::Scalar, 100, setup)[6].2,
+        Status::Ok,
+        "vehicle 6 crashed too early for the test"
+    );
     let scalar = final_states(&cfg, Kernel::Scalar, 2000, setup);
     assert_eq!(scalar[6].2, Status::Crashed, "vehicle 6 did not crash");
     for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {

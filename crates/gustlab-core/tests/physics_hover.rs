@@ -4,8 +4,8 @@
 mod common;
 
 use gustlab_core::batch::Batch;
-use gustlab_core::model::VehicleModel;
 use gustlab_core::math::Vec3;
+use gustlab_core::model::VehicleModel;
 use gustlab_core::state::OpenLoop;
 
 const TILTS: [f64; 6] = [-20.0, 0.0, 10.0, 20.0, 30.0, 40.0];
@@ -22,7 +22,10 @@ fn hover_thrust_sums_to_weight_over_cos_tilt() {
             let u = m.mixer.actuators_of(&a);
             let sum: f64 = u[..n].iter().sum();
             let expected = weight / tilt.to_radians().cos();
-            assert!((sum - expected).abs() < 1e-9 * expected, "n={n} tilt={tilt}: {sum} vs {expected}");
+            assert!(
+                (sum - expected).abs() < 1e-9 * expected,
+                "n={n} tilt={tilt}: {sum} vs {expected}"
+            );
         }
     }
 }
@@ -51,7 +54,13 @@ fn vehicle_at_hover_speeds_stays_put() {
                 rad_s[k] = (a.thrust_n[k] / cfg.rotor.thrust_coefficient).sqrt();
             }
             b.states_mut()[0].body.rotor_w = rad_s;
-            b.set_open_loop(0, OpenLoop::RotorSpeeds { rad_s, servo_rad: a.servo_rad });
+            b.set_open_loop(
+                0,
+                OpenLoop::RotorSpeeds {
+                    rad_s,
+                    servo_rad: a.servo_rad,
+                },
+            );
             b.states_mut()[0].body.servo_rad = a.servo_rad;
             b.step(5000);
             let st = &b.states()[0];

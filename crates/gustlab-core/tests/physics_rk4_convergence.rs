@@ -36,6 +36,12 @@ fn rk4_error_falls_at_fourth_order() {
     let e3 = err(0.001);
     let order12 = (e1 / e2).log2();
     let order23 = (e2 / e3).log2();
-    assert!(order12 > 3.6 && order12 < 4.5, "observed order {order12} (errors {e1:e} {e2:e})");
-    assert!(order23 > 3.6 && order23 < 4.5, "observed order {order23} (errors {e2:e} {e3:e})");
+    assert!(
+        order12 > 3.6 && order12 < 4.5,
+        "observed order {order12} (errors {e1:e} {e2:e})"
+    );
+    assert!(
+        order23 > 3.6 && order23 < 4.5,
+        "observed order {order23} (errors {e2:e} {e3:e})"
+    );
 }

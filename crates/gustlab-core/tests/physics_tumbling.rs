@@ -16,7 +16,13 @@ fn tumbling_conserves_angular_momentum_and_energy() {
     cfg.airframe.arm_mass_kg = 0.01;
     cfg.initial.body_rates_rad_s = [0.05, 4.0, 0.05]; // near the intermediate axis: it flips
     let mut b = Batch::new(&cfg, 1, 1, 0, 1).unwrap();
-    b.set_open_loop(0, OpenLoop::RotorSpeeds { rad_s: [0.0; 12], servo_rad: 0.0 });
+    b.set_open_loop(
+        0,
+        OpenLoop::RotorSpeeds {
+            rad_s: [0.0; 12],
+            servo_rad: 0.0,
+        },
+    );
     let j = b.model().airframe.inertia_B;
     let invariants = |b: &Batch| {
         let s = &b.states()[0].body;
@@ -28,7 +34,11 @@ fn tumbling_conserves_angular_momentum_and_energy() {
     for _ in 0..20 {
         b.step(1000);
         let (l, e) = invariants(&b);
-        assert!((l - l0).norm() < 1e-9 * l0.norm(), "L drift {}", (l - l0).norm() / l0.norm());
+        assert!(
+            (l - l0).norm() < 1e-9 * l0.norm(),
+            "L drift {}",
+            (l - l0).norm() / l0.norm()
+        );
         assert!((e - e0).abs() < 1e-9 * e0, "E drift {}", (e - e0).abs() / e0);
         flipped |= b.states()[0].body.w_B.y < 0.0;
     }

@@ -46,7 +46,12 @@ fn tol(l: f64) -> f64 {
 }
 
 fn dryden_cfg(min_airspeed_mps: f64) -> WindComponentConfig {
-    WindComponentConfig::Dryden { wind_speed_20ft_mps: W20, direction_deg: 30.0, altitude_m: 10.0 * FT_M, min_airspeed_mps }
+    WindComponentConfig::Dryden {
+        wind_speed_20ft_mps: W20,
+        direction_deg: 30.0,
+        altitude_m: 10.0 * FT_M,
+        min_airspeed_mps,
+    }
 }
 
 /// (u, v, w) series in m/s, projected back from v_wind_W on the configured axes.
@@ -69,13 +74,27 @@ fn series_held() -> &'static Series {
 }
 
 fn make_series(every: u64) -> Series {
-    let cfg = [WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }, dryden_cfg(1.0)];
-    let m = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap().with_dryden_update_steps(every);
+    let cfg = [
+        WindComponentConfig::Constant {
+            velocity_mps: [5.0, 0.0, 0.0],
+        },
+        dryden_cfg(1.0),
+    ];
+    let m = WindModel::new(&cfg, Fidelity::Physical, 50.0)
+        .unwrap()
+        .with_dryden_update_steps(every);
     let mut s = m.init_state(2024, 0);
-    let (e_u, e_v) = (Vec3::new(FRAC_PI_6.cos(), FRAC_PI_6.sin(), 0.0), Vec3::new(-FRAC_PI_6.sin(), FRAC_PI_6.cos(), 0.0));
+    let (e_u, e_v) = (
+        Vec3::new(FRAC_PI_6.cos(), FRAC_PI_6.sin(), 0.0),
+        Vec3::new(-FRAC_PI_6.sin(), FRAC_PI_6.cos(), 0.0),
+    );
     let v_W = Vec3::new(-15.0, 0.0, 0.0);
     let p_W = Vec3::new(0.0, 0.0, 50.0); // ignored: altitude is fixed
-    let mut out = Series { u: Vec::with_capacity(STEPS), v: Vec::with_capacity(STEPS), w: Vec::with_capacity(STEPS) };
+    let mut out = Series {
+        u: Vec::with_capacity(STEPS),
+        v: Vec::with_capacity(STEPS),
+        w: Vec::with_capacity(STEPS),
+    };
     for n in 0..STEPS {
         let turb = m.advance(&mut s, n as f64 * DT, DT, &p_W, &v_W).v_wind_W - Vec3::new(5.0, 0.0, 0.0);
         out.u.push(turb.dot(&e_u));
@@ -121,8 +140,15 @@ fn dryden_held_at_half_rate_keeps_sigma_and_autocorrelation() {
 #[test]
 fn dryden_update_every_k_steps_is_the_exact_process_at_k_dt_held() {
     // Updating every 2 steps of dt = the every-step model with step 2·dt, each sample held twice.
-    let cfg = [WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }, dryden_cfg(1.0)];
-    let held = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap().with_dryden_update_steps(2);
+    let cfg = [
+        WindComponentConfig::Constant {
+            velocity_mps: [5.0, 0.0, 0.0],
+        },
+        dryden_cfg(1.0),
+    ];
+    let held = WindModel::new(&cfg, Fidelity::Physical, 50.0)
+        .unwrap()
+        .with_dryden_update_steps(2);
     let coarse = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap();
     let (mut a, mut b) = (held.init_state(5, 3), coarse.init_state(5, 3));
     let (p, v) = (Vec3::new(0.0, 0.0, 20.0), Vec3::new(-3.0, 1.0, 0.0));
@@ -136,14 +162,24 @@ fn dryden_update_every_k_steps_is_the_exact_process_at_k_dt_held() {
 }
 
 fn check_sigma(s: &Series) {
-    for (name, x, want, l) in [("u", &s.u, sigma_uv(), l_uv()), ("v", &s.v, sigma_uv(), l_uv()), ("w", &s.w, sigma_w(), l_w())] {
+    for (name, x, want, l) in [
+        ("u", &s.u, sigma_uv(), l_uv()),
+        ("v", &s.v, sigma_uv(), l_uv()),
+        ("w", &s.w, sigma_w(), l_w()),
+    ] {
         let got = std(x);
         let rel = (got / want - 1.0).abs();
-        eprintln!("σ_{name}: measured {got:.4} m/s, expected {want:.4} m/s, rel err {rel:.4} (tol {:.4})", tol(l));
+        eprintln!(
+            "σ_{name}: measured {got:.4} m/s, expected {want:.4} m/s, rel err {rel:.4} (tol {:.4})",
+            tol(l)
+        );
         assert!(rel < tol(l), "σ_{name}: measured {got}, expected {want}");
         // Zero mean: SE of the mean ≤ σ √(2 L/(V T)).
         let m = mean(x);
-        assert!(m.abs() < 5.0 * want * (2.0 * l / (V * DT * STEPS as f64)).sqrt(), "mean_{name} = {m}");
+        assert!(
+            m.abs() < 5.0 * want * (2.0 * l / (V * DT * STEPS as f64)).sqrt(),
+            "mean_{name} = {m}"
+        );
     }
 }
 
@@ -172,8 +208,14 @@ fn check_autocorrelation(s: &Series, every: usize) {
     }
     for (name, x, k, want, tol) in checks {
         let got = rho(x, k);
-        eprintln!("ρ_{name}(τ = {:.3} s): measured {got:.4}, analytic {want:.4}, tol {tol:.4}", k as f64 * DT);
-        assert!((got - want).abs() < tol, "ρ_{name} at lag {k}: measured {got}, analytic {want}");
+        eprintln!(
+            "ρ_{name}(τ = {:.3} s): measured {got:.4}, analytic {want:.4}, tol {tol:.4}",
+            k as f64 * DT
+        );
+        assert!(
+            (got - want).abs() < tol,
+            "ρ_{name} at lag {k}: measured {got}, analytic {want}"
+        );
     }
 }
 
@@ -182,9 +224,17 @@ fn dryden_airspeed_is_relative_to_mean_wind_with_hover_floor() {
     // Same V = 20 m/s two ways: from |v_mean − v_W| (above) and from the min-airspeed floor at
     // hover with no mean wind. Same RNG draws ⇒ same turbulence (up to the +5/−5 round-off).
     let hover = WindModel::new(&[dryden_cfg(20.0)], Fidelity::Physical, 50.0).unwrap();
-    let moving =
-        WindModel::new(&[WindComponentConfig::Constant { velocity_mps: [5.0, 0.0, 0.0] }, dryden_cfg(1.0)], Fidelity::Physical, 50.0)
-            .unwrap();
+    let moving = WindModel::new(
+        &[
+            WindComponentConfig::Constant {
+                velocity_mps: [5.0, 0.0, 0.0],
+            },
+            dryden_cfg(1.0),
+        ],
+        Fidelity::Physical,
+        50.0,
+    )
+    .unwrap();
     let (mut a, mut b) = (hover.init_state(1, 1), moving.init_state(1, 1));
     let p = Vec3::zeros();
     for n in 0..20_000 {
@@ -202,12 +252,22 @@ fn dryden_airspeed_is_relative_to_mean_wind_with_hover_floor() {
     let h0 = hover.advance(&mut d, 0.0, DT, &p, &Vec3::zeros()).v_wind_W;
     let h1 = hover.advance(&mut d, DT, DT, &p, &Vec3::zeros()).v_wind_W;
     assert_eq!(w0, h0, "same stationary start");
-    assert!((w1 - w0).norm() < (h1 - h0).norm(), "slower airspeed ⇒ smaller change per step");
+    assert!(
+        (w1 - w0).norm() < (h1 - h0).norm(),
+        "slower airspeed ⇒ smaller change per step"
+    );
 }
 
 #[test]
 fn dryden_uses_vehicle_altitude_when_altitude_is_negative() {
-    let cfg = |altitude_m| [WindComponentConfig::Dryden { wind_speed_20ft_mps: W20, direction_deg: 0.0, altitude_m, min_airspeed_mps: 5.0 }];
+    let cfg = |altitude_m| {
+        [WindComponentConfig::Dryden {
+            wind_speed_20ft_mps: W20,
+            direction_deg: 0.0,
+            altitude_m,
+            min_airspeed_mps: 5.0,
+        }]
+    };
     let fixed = WindModel::new(&cfg(100.0), Fidelity::Physical, 50.0).unwrap();
     let vehicle = WindModel::new(&cfg(-1.0), Fidelity::Physical, 50.0).unwrap();
     let (mut a, mut b) = (fixed.init_state(8, 0), vehicle.init_state(8, 0));
@@ -224,7 +284,14 @@ fn dryden_is_deterministic_per_vehicle_and_differs_across_vehicles() {
     let m = WindModel::new(&[dryden_cfg(10.0)], Fidelity::Physical, 50.0).unwrap();
     let run = |idx: u64| -> Vec<u64> {
         let mut s = m.init_state(77, idx);
-        (0..5000).map(|n| m.advance(&mut s, n as f64 * 1e-3, 1e-3, &Vec3::zeros(), &Vec3::zeros()).v_wind_W.x.to_bits()).collect()
+        (0..5000)
+            .map(|n| {
+                m.advance(&mut s, n as f64 * 1e-3, 1e-3, &Vec3::zeros(), &Vec3::zeros())
+                    .v_wind_W
+                    .x
+                    .to_bits()
+            })
+            .collect()
     };
     assert_eq!(run(0), run(0));
     assert_ne!(run(0), run(1));

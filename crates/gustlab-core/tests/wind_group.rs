@@ -15,21 +15,35 @@ use gustlab_core::real::{Real, F4};
 use gustlab_core::wind::{HeldWind, WindModel, WindSample, WindState};
 
 fn dryden(altitude_m: f64, w20: f64) -> WindComponentConfig {
-    WindComponentConfig::Dryden { wind_speed_20ft_mps: w20, direction_deg: 30.0, altitude_m, min_airspeed_mps: 1.0 }
+    WindComponentConfig::Dryden {
+        wind_speed_20ft_mps: w20,
+        direction_deg: 30.0,
+        altitude_m,
+        min_airspeed_mps: 1.0,
+    }
 }
 
 fn model(update_steps: u64) -> WindModel {
     let cfg = vec![
         table1_wind(),
         dryden(-1.0, 8.0),
-        WindComponentConfig::Constant { velocity_mps: [1.0, -2.0, 0.5] },
+        WindComponentConfig::Constant {
+            velocity_mps: [1.0, -2.0, 0.5],
+        },
         dryden(40.0, 3.0),
     ];
-    WindModel::new(&cfg, Fidelity::Physical, 60.0).unwrap().with_dryden_update_steps(update_steps)
+    WindModel::new(&cfg, Fidelity::Physical, 60.0)
+        .unwrap()
+        .with_dryden_update_steps(update_steps)
 }
 
 fn bits(w: &WindSample) -> Vec<u64> {
-    w.v_wind_W.iter().chain(w.force_W.iter()).chain(w.torque_W.iter()).map(|x| x.to_bits()).collect()
+    w.v_wind_W
+        .iter()
+        .chain(w.force_W.iter())
+        .chain(w.torque_W.iter())
+        .map(|x| x.to_bits())
+        .collect()
 }
 
 fn state_bits(s: &WindState) -> String {
@@ -43,7 +57,11 @@ fn motion(l: usize, k: u64) -> (Vec3, Vec3) {
     let t = k as f64;
     let z = [0.5, 15.0, 120.0, 400.0][l] + (0.1 * t).sin();
     let speed = [0.0, 3.0, 40.0, 300.0][l] * (0.05 * t).cos();
-    let v = if l == 2 && k % 17 == 5 { Vec3::new(f64::NAN, 0.0, 0.0) } else { Vec3::new(speed, -0.5 * speed, 0.2 * speed) };
+    let v = if l == 2 && k % 17 == 5 {
+        Vec3::new(f64::NAN, 0.0, 0.0)
+    } else {
+        Vec3::new(speed, -0.5 * speed, 0.2 * speed)
+    };
     (Vec3::new(0.3 * t, -0.1 * t, z), v)
 }
 
@@ -77,12 +95,23 @@ fn compare(m: &WindModel, kernel: Kernel, dt_s: f64, steps: u64) {
                 let want = m.advance(&mut single[l], t, dt_s, &p_W[l], &v_W[l]);
                 // The group gives the air velocity only: physical fidelity has no direct force
                 // or torque.
-                let got = WindSample { v_wind_W: out[l], ..Default::default() };
-                assert_eq!(bits(&got), bits(&want), "{kernel:?} dt {dt_s}: sample of lane {l} at step {k}");
+                let got = WindSample {
+                    v_wind_W: out[l],
+                    ..Default::default()
+                };
+                assert_eq!(
+                    bits(&got),
+                    bits(&want),
+                    "{kernel:?} dt {dt_s}: sample of lane {l} at step {k}"
+                );
             } else {
                 assert_eq!(out[l], Vec3::repeat(9.0), "a lane not stepped was written");
             }
-            assert_eq!(state_bits(&group[l]), state_bits(&single[l]), "{kernel:?} dt {dt_s}: state of lane {l} at step {k}");
+            assert_eq!(
+                state_bits(&group[l]),
+                state_bits(&single[l]),
+                "{kernel:?} dt {dt_s}: state of lane {l} at step {k}"
+            );
         }
     }
 }
@@ -113,8 +142,16 @@ fn the_turbulence_is_not_constant_in_the_comparison() {
 /// One Dryden component (vehicle altitude or fixed) with the thesis and a constant wind: what the
 /// held group path covers.
 fn held_model(update_steps: u64, altitude_m: f64) -> WindModel {
-    let cfg = vec![dryden(altitude_m, 8.0), table1_wind(), WindComponentConfig::Constant { velocity_mps: [1.0, -2.0, 0.5] }];
-    WindModel::new(&cfg, Fidelity::Physical, 60.0).unwrap().with_dryden_update_steps(update_steps)
+    let cfg = vec![
+        dryden(altitude_m, 8.0),
+        table1_wind(),
+        WindComponentConfig::Constant {
+            velocity_mps: [1.0, -2.0, 0.5],
+        },
+    ];
+    WindModel::new(&cfg, Fidelity::Physical, 60.0)
+        .unwrap()
+        .with_dryden_update_steps(update_steps)
 }
 
 fn lanes_of(v: &[Vec3; LANES]) -> [F4; 3] {
@@ -160,7 +197,11 @@ fn held_group_wind_equals_per_vehicle_wind_bit_for_bit() {
             held.release(&m, [a, b, c, d], [wa, wb, wc, wd]);
             assert!(!held.is_held());
             for l in 0..LANES {
-                assert_eq!(state_bits(&group[l]), state_bits(&single[l]), "{kernel:?} every {update_steps}: state of lane {l}");
+                assert_eq!(
+                    state_bits(&group[l]),
+                    state_bits(&single[l]),
+                    "{kernel:?} every {update_steps}: state of lane {l}"
+                );
                 assert_eq!(wind_v_W[l], last[l]);
             }
         }
@@ -177,7 +218,11 @@ fn held_group_wind_declines_what_it_does_not_cover() {
         let mut held = HeldWind::default();
         let [a, b, c, d] = &mut group[..] else { unreachable!() };
         let out = m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero);
-        assert_eq!(group.iter().map(state_bits).collect::<Vec<_>>(), before, "a declined call advanced a state");
+        assert_eq!(
+            group.iter().map(state_bits).collect::<Vec<_>>(),
+            before,
+            "a declined call advanced a state"
+        );
         (out.is_some(), held.is_held())
     };
     let two = model(1);
@@ -185,7 +230,9 @@ fn held_group_wind_declines_what_it_does_not_cover() {
     assert_eq!(try_held(&two, &mut g), (false, false), "two Dryden components");
     let m = held_model(2, -1.0);
     let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
-    g[2] = WindModel::new(&[table1_wind()], Fidelity::Physical, 60.0).unwrap().init_state(7, 2);
+    g[2] = WindModel::new(&[table1_wind()], Fidelity::Physical, 60.0)
+        .unwrap()
+        .init_state(7, 2);
     assert_eq!(try_held(&m, &mut g), (false, false), "a state of another model");
     let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
     let (p, v) = motion(1, 0);
@@ -195,7 +242,9 @@ fn held_group_wind_declines_what_it_does_not_cover() {
     let covered = {
         let mut held = HeldWind::default();
         let [a, b, c, d] = &mut g[..] else { unreachable!() };
-        m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero).is_some() && held.is_held()
+        m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero)
+            .is_some()
+            && held.is_held()
     };
     assert!(covered, "the covered case is taken");
 }

@@ -7,7 +7,13 @@ use gustlab_core::math::Vec3;
 use gustlab_core::wind::WindModel;
 
 fn gust(hold: bool) -> WindModel {
-    let cfg = [WindComponentConfig::Gust { amplitude_mps: 4.0, direction_deg: 90.0, start_s: 1.0, rise_time_s: 0.5, hold }];
+    let cfg = [WindComponentConfig::Gust {
+        amplitude_mps: 4.0,
+        direction_deg: 90.0,
+        start_s: 1.0,
+        rise_time_s: 0.5,
+        hold,
+    }];
     WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap()
 }
 
@@ -42,7 +48,13 @@ fn gust_is_zero_before_start() {
 fn gust_follows_exact_one_minus_cosine_and_holds_peak() {
     let m = gust(true);
     // Closed-form points: t₀ + t_r/3 → A/4, t₀ + t_r/2 → A/2, t₀ + t_r → A.
-    let pts = [(1.0 + 0.5 / 3.0, 1.0), (1.25, 2.0), (1.5, 4.0), (2.0, 4.0), (100.0, 4.0)];
+    let pts = [
+        (1.0 + 0.5 / 3.0, 1.0),
+        (1.25, 2.0),
+        (1.5, 4.0),
+        (2.0, 4.0),
+        (100.0, 4.0),
+    ];
     for &(t, want) in &pts {
         let v = v_at(&m, t);
         assert!((v.y - want).abs() < 1e-12, "t = {t}: got {}, want {want}", v.y);
@@ -71,8 +83,16 @@ fn gust_without_hold_falls_back_symmetrically_to_zero() {
 #[test]
 fn gust_and_constant_components_are_summed() {
     let cfg = [
-        WindComponentConfig::Constant { velocity_mps: [1.0, 2.0, 3.0] },
-        WindComponentConfig::Gust { amplitude_mps: 4.0, direction_deg: 0.0, start_s: 1.0, rise_time_s: 0.5, hold: true },
+        WindComponentConfig::Constant {
+            velocity_mps: [1.0, 2.0, 3.0],
+        },
+        WindComponentConfig::Gust {
+            amplitude_mps: 4.0,
+            direction_deg: 0.0,
+            start_s: 1.0,
+            rise_time_s: 0.5,
+            hold: true,
+        },
     ];
     let m = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap();
     let v = v_at(&m, 1.25);
@@ -81,7 +101,13 @@ fn gust_and_constant_components_are_summed() {
 
 #[test]
 fn gust_bad_rise_time_is_a_config_error_naming_the_field() {
-    let cfg = [WindComponentConfig::Gust { amplitude_mps: 4.0, direction_deg: 0.0, start_s: 1.0, rise_time_s: 0.0, hold: true }];
+    let cfg = [WindComponentConfig::Gust {
+        amplitude_mps: 4.0,
+        direction_deg: 0.0,
+        start_s: 1.0,
+        rise_time_s: 0.0,
+        hold: true,
+    }];
     let e = WindModel::new(&cfg, Fidelity::Physical, 50.0).unwrap_err();
     assert_eq!(e.field, "wind[0].rise_time_s");
 }

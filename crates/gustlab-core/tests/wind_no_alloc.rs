@@ -35,9 +35,22 @@ static A: Counting = Counting;
 fn wind_advance_does_not_allocate_with_every_component() {
     let cfg = [
         WindComponentConfig::thesis_table1(1.0),
-        WindComponentConfig::Constant { velocity_mps: [1.0, 0.0, 0.0] },
-        WindComponentConfig::Gust { amplitude_mps: 3.0, direction_deg: 10.0, start_s: 0.5, rise_time_s: 0.5, hold: false },
-        WindComponentConfig::Dryden { wind_speed_20ft_mps: 8.0, direction_deg: 0.0, altitude_m: -1.0, min_airspeed_mps: 0.5 },
+        WindComponentConfig::Constant {
+            velocity_mps: [1.0, 0.0, 0.0],
+        },
+        WindComponentConfig::Gust {
+            amplitude_mps: 3.0,
+            direction_deg: 10.0,
+            start_s: 0.5,
+            rise_time_s: 0.5,
+            hold: false,
+        },
+        WindComponentConfig::Dryden {
+            wind_speed_20ft_mps: 8.0,
+            direction_deg: 0.0,
+            altitude_m: -1.0,
+            min_airspeed_mps: 0.5,
+        },
     ];
     for fidelity in [Fidelity::Physical, Fidelity::Thesis] {
         let m = WindModel::new(&cfg, fidelity, 50.0).unwrap();
@@ -45,11 +58,20 @@ fn wind_advance_does_not_allocate_with_every_component() {
         COUNT.with(|c| c.set(Some(0)));
         let mut acc = Vec3::zeros();
         for n in 0..20_000 {
-            let w = m.advance(&mut s, n as f64 * 1e-3, 1e-3, &Vec3::new(0.0, 0.0, 20.0), &Vec3::new(1.0, 2.0, 0.0));
+            let w = m.advance(
+                &mut s,
+                n as f64 * 1e-3,
+                1e-3,
+                &Vec3::new(0.0, 0.0, 20.0),
+                &Vec3::new(1.0, 2.0, 0.0),
+            );
             acc += w.v_wind_W + w.force_W + w.torque_W;
         }
         let allocs = COUNT.with(|c| c.replace(None)).unwrap();
         assert!(acc.iter().all(|x| x.is_finite()));
-        assert_eq!(allocs, 0, "{fidelity:?}: advance allocated {allocs} times in 20 000 steps");
+        assert_eq!(
+            allocs, 0,
+            "{fidelity:?}: advance allocated {allocs} times in 20 000 steps"
+        );
     }
 }

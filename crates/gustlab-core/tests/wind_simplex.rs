@@ -53,7 +53,10 @@ fn generator_variants_return_value_at_current_x_then_advance() {
         let vc = c.next_between_0_and_1(step);
         assert!((va - n).abs() < 1e-9, "GenerateNext at k={k}");
         assert!((vb - n.max(0.0)).abs() < 1e-9 && vb >= 0.0, "OnlyPositive at k={k}");
-        assert!((vc - 0.5 * (n + 1.0)).abs() < 1e-9 && (0.0..=1.0).contains(&vc), "Between0And1 at k={k}");
+        assert!(
+            (vc - 0.5 * (n + 1.0)).abs() < 1e-9 && (0.0..=1.0).contains(&vc),
+            "Between0And1 at k={k}"
+        );
     }
     assert!((a.x - (x0 + 2000.0 * step)).abs() < 1e-9);
 }

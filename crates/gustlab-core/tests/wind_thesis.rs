@@ -62,11 +62,18 @@ fn thesis_table1_direction_45_blows_toward_minus_45_within_fluctuation() {
             }
             let az = w.force_W.y.atan2(w.force_W.x).to_degrees();
             // atan2(−sin a cos δ, cos a) deviates from −a = −(45 + δ) by ≈ sin(2a)/2 · (1 − cos δ) ≤ 0.11°.
-            assert!((az + 45.0 + t.direction_change_deg).abs() < 0.11, "az {az}, δ {}", t.direction_change_deg);
+            assert!(
+                (az + 45.0 + t.direction_change_deg).abs() < 0.11,
+                "az {az}, δ {}",
+                t.direction_change_deg
+            );
             lo = lo.min(az);
             hi = hi.max(az);
             // Unit direction, vertical part sin a · sin δ, force magnitude = total.
-            let (a, d) = ((45.0 + t.direction_change_deg).to_radians(), t.direction_change_deg.to_radians());
+            let (a, d) = (
+                (45.0 + t.direction_change_deg).to_radians(),
+                t.direction_change_deg.to_radians(),
+            );
             assert!((w.force_W.z - t.total * a.sin() * d.sin()).abs() < 1e-12);
             assert!((w.force_W.norm() - t.total).abs() < 1e-12);
             assert_eq!(w.v_wind_W, Vec3::zeros());
@@ -93,7 +100,10 @@ fn thesis_torques_map_thesis_axes_to_world_and_scale_with_intensity() {
         }
     }
     // Each axis's noise does reach close to its bound.
-    assert!(max[0] > 0.6 / 250.0 && max[1] > 0.6 / 250.0 && max[2] > 0.6 / 300.0, "{max:?}");
+    assert!(
+        max[0] > 0.6 / 250.0 && max[1] > 0.6 / 250.0 && max[2] > 0.6 / 300.0,
+        "{max:?}"
+    );
 }
 
 #[test]
@@ -126,7 +136,10 @@ fn thesis_updates_once_per_frame_and_holds_between() {
         }
         prev = w;
     }
-    assert!(changes >= 95, "the sample should change at (nearly) every frame boundary: {changes}");
+    assert!(
+        changes >= 95,
+        "the sample should change at (nearly) every frame boundary: {changes}"
+    );
     // And the result equals the frame-rate sequence.
     let mut s2 = m.init_state(5, 0);
     for k in 0..100 {
@@ -143,7 +156,12 @@ fn thesis_vehicles_differ_and_same_seed_and_run_is_bit_identical() {
         (0..2000)
             .flat_map(|k| {
                 let w = frame(&m, &mut s, k);
-                [w.force_W.x.to_bits(), w.force_W.z.to_bits(), w.torque_W.x.to_bits(), w.torque_W.z.to_bits()]
+                [
+                    w.force_W.x.to_bits(),
+                    w.force_W.z.to_bits(),
+                    w.torque_W.x.to_bits(),
+                    w.torque_W.z.to_bits(),
+                ]
             })
             .collect()
     };

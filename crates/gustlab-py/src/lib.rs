@@ -5,7 +5,7 @@
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::create_exception;
-use pyo3::exceptions::{PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -18,14 +18,21 @@ use gustlab_core::math::Vec3;
 use gustlab_core::state::OpenLoop;
 use gustlab_core::telemetry::{self, Layout};
 
-create_exception!(_core, CoreConfigError, PyValueError, "A configuration the engine rejects: args = (field, message).");
+create_exception!(
+    _core,
+    CoreConfigError,
+    PyValueError,
+    "A configuration the engine rejects: args = (field, message)."
+);
 
 fn config_err(e: ConfigError) -> PyErr {
     CoreConfigError::new_err((e.field, e.message))
 }
 
 fn shape_err(what: &str, expected: String, got: &[usize]) -> PyErr {
-    PyValueError::new_err(format!("{what}: expected an array of shape {expected}, got shape {got:?}"))
+    PyValueError::new_err(format!(
+        "{what}: expected an array of shape {expected}, got shape {got:?}"
+    ))
 }
 
 fn layout(full: bool) -> Layout {
@@ -101,7 +108,13 @@ impl Batch {
 
     /// Step `samples` × `steps_per_sample` and record a sample after each block (GIL released).
     /// Returns a float64 array of shape (N, samples, width); see `channels(full)`.
-    fn record<'py>(&mut self, py: Python<'py>, samples: usize, steps_per_sample: u64, full: bool) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
+    fn record<'py>(
+        &mut self,
+        py: Python<'py>,
+        samples: usize,
+        steps_per_sample: u64,
+        full: bool,
+    ) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
         let n = self.inner.len();
         let w = telemetry::width(self.inner.model(), layout(full));
         let inner = &mut self.inner;
@@ -120,21 +133,61 @@ impl Batch {
         let n = st.len();
         let nr = self.inner.model().airframe.n;
         let d = PyDict::new(py);
-        let vec3 = |f: &dyn Fn(usize) -> Vec3| -> Vec<f64> { (0..n).flat_map(|i| { let v = f(i); [v.x, v.y, v.z] }).collect() };
+        let vec3 = |f: &dyn Fn(usize) -> Vec3| -> Vec<f64> {
+            (0..n)
+                .flat_map(|i| {
+                    let v = f(i);
+                    [v.x, v.y, v.z]
+                })
+                .collect()
+        };
         d.set_item("t_s", self.inner.time_s())?;
-        d.set_item("p_W", PyArray1::from_vec(py, vec3(&|i| st[i].body.p_W)).reshape([n, 3])?)?;
-        d.set_item("v_W", PyArray1::from_vec(py, vec3(&|i| st[i].body.v_W)).reshape([n, 3])?)?;
-        let q: Vec<f64> = st.iter().flat_map(|s| { let q = s.body.attitude(); [q.w, q.i, q.j, q.k] }).collect();
+        d.set_item(
+            "p_W",
+            PyArray1::from_vec(py, vec3(&|i| st[i].body.p_W)).reshape([n, 3])?,
+        )?;
+        d.set_item(
+            "v_W",
+            PyArray1::from_vec(py, vec3(&|i| st[i].body.v_W)).reshape([n, 3])?,
+        )?;
+        let q: Vec<f64> = st
+            .iter()
+            .flat_map(|s| {
+                let q = s.body.attitude();
+                [q.w, q.i, q.j, q.k]
+            })
+            .collect();
         d.set_item("q_WB_wxyz", PyArray1::from_vec(py, q).reshape([n, 4])?)?;
-        d.set_item("w_B", PyArray1::from_vec(py, vec3(&|i| st[i].body.w_B)).reshape([n, 3])?)?;
+        d.set_item(
+            "w_B",
+            PyArray1::from_vec(py, vec3(&|i| st[i].body.w_B)).reshape([n, 3])?,
+        )?;
         let rotors: Vec<f64> = st.iter().flat_map(|s| s.body.rotor_w[..nr].to_vec()).collect();
         d.set_item("rotor_speed_rad_s", PyArray1::from_vec(py, rotors).reshape([n, nr])?)?;
-        d.set_item("servo_rad", PyArray1::from_vec(py, st.iter().map(|s| s.body.servo_rad).collect::<Vec<_>>()))?;
-        d.set_item("wind_v_W", PyArray1::from_vec(py, vec3(&|i| st[i].wind_v_W)).reshape([n, 3])?)?;
-        d.set_item("status", PyArray1::from_vec(py, st.iter().map(|s| s.status as u8).collect::<Vec<u8>>()))?;
-        d.set_item("status_time_s", PyArray1::from_vec(py, st.iter().map(|s| s.status_time_s).collect::<Vec<_>>()))?;
-        d.set_item("on_ground", PyArray1::from_vec(py, st.iter().map(|s| s.on_ground).collect::<Vec<bool>>()))?;
-        d.set_item("energy_j", PyArray1::from_vec(py, st.iter().map(|s| s.energy_j).collect::<Vec<_>>()))?;
+        d.set_item(
+            "servo_rad",
+            PyArray1::from_vec(py, st.iter().map(|s| s.body.servo_rad).collect::<Vec<_>>()),
+        )?;
+        d.set_item(
+            "wind_v_W",
+            PyArray1::from_vec(py, vec3(&|i| st[i].wind_v_W)).reshape([n, 3])?,
+        )?;
+        d.set_item(
+            "status",
+            PyArray1::from_vec(py, st.iter().map(|s| s.status as u8).collect::<Vec<u8>>()),
+        )?;
+        d.set_item(
+            "status_time_s",
+            PyArray1::from_vec(py, st.iter().map(|s| s.status_time_s).collect::<Vec<_>>()),
+        )?;
+        d.set_item(
+            "on_ground",
+            PyArray1::from_vec(py, st.iter().map(|s| s.on_ground).collect::<Vec<bool>>()),
+        )?;
+        d.set_item(
+            "energy_j",
+            PyArray1::from_vec(py, st.iter().map(|s| s.energy_j).collect::<Vec<_>>()),
+        )?;
         Ok(d)
     }
 
@@ -151,7 +204,13 @@ impl Batch {
         self.check_rows("setpoints", &a, 4)?;
         let a = a.as_array();
         for i in 0..self.inner.len() {
-            self.inner.set_setpoint(i, Setpoint { p_W: Vec3::new(a[[i, 0]], a[[i, 1]], a[[i, 2]]), yaw_rad: a[[i, 3]] });
+            self.inner.set_setpoint(
+                i,
+                Setpoint {
+                    p_W: Vec3::new(a[[i, 0]], a[[i, 1]], a[[i, 2]]),
+                    yaw_rad: a[[i, 3]],
+                },
+            );
         }
         Ok(())
     }
@@ -164,7 +223,12 @@ impl Batch {
         for i in 0..self.inner.len() {
             self.inner.set_manual(
                 i,
-                ManualInput { thrust: c(a[[i, 0]], 0.0), roll: c(a[[i, 1]], -1.0), pitch: c(a[[i, 2]], -1.0), yaw_rate: c(a[[i, 3]], -1.0) },
+                ManualInput {
+                    thrust: c(a[[i, 0]], 0.0),
+                    roll: c(a[[i, 1]], -1.0),
+                    pitch: c(a[[i, 2]], -1.0),
+                    yaw_rate: c(a[[i, 3]], -1.0),
+                },
             );
         }
         Ok(())
@@ -172,7 +236,11 @@ impl Batch {
 
     /// Open-loop rotor speed commands, shape (N, n_rotors), rad/s; optional servo (N,), rad.
     #[pyo3(signature = (rad_s, servo_rad = None))]
-    fn set_rotor_speeds(&mut self, rad_s: PyReadonlyArray2<'_, f64>, servo_rad: Option<PyReadonlyArray1<'_, f64>>) -> PyResult<()> {
+    fn set_rotor_speeds(
+        &mut self,
+        rad_s: PyReadonlyArray2<'_, f64>,
+        servo_rad: Option<PyReadonlyArray1<'_, f64>>,
+    ) -> PyResult<()> {
         let nr = self.inner.model().airframe.n;
         self.check_rows("rotor speeds", &rad_s, nr)?;
         let a = rad_s.as_array();
@@ -191,7 +259,13 @@ impl Batch {
                 w[k] = a[[i, k]];
             }
             let sv = servo.as_ref().map_or(0.0, |s| s[i]);
-            self.inner.set_open_loop(i, OpenLoop::RotorSpeeds { rad_s: w, servo_rad: sv });
+            self.inner.set_open_loop(
+                i,
+                OpenLoop::RotorSpeeds {
+                    rad_s: w,
+                    servo_rad: sv,
+                },
+            );
         }
         Ok(())
     }
@@ -201,8 +275,13 @@ impl Batch {
         self.check_rows("wrench", &a, 4)?;
         let a = a.as_array();
         for i in 0..self.inner.len() {
-            self.inner
-                .set_open_loop(i, OpenLoop::Wrench { thrust_n: a[[i, 0]], torque_B: Vec3::new(a[[i, 1]], a[[i, 2]], a[[i, 3]]) });
+            self.inner.set_open_loop(
+                i,
+                OpenLoop::Wrench {
+                    thrust_n: a[[i, 0]],
+                    torque_B: Vec3::new(a[[i, 1]], a[[i, 2]], a[[i, 3]]),
+                },
+            );
         }
         Ok(())
     }
@@ -228,18 +307,30 @@ impl Batch {
         d.set_item("arm_mass_kg", af.arm_mass_kg)?;
         let j: Vec<f64> = (0..3).flat_map(|r| (0..3).map(move |c| af.inertia_B[(r, c)])).collect();
         d.set_item("inertia_B_kg_m2", PyArray1::from_vec(py, j).reshape([3, 3])?)?;
-        let pos: Vec<f64> = (0..af.n).flat_map(|k| [af.p_rotor_B[k].x, af.p_rotor_B[k].y, af.p_rotor_B[k].z]).collect();
+        let pos: Vec<f64> = (0..af.n)
+            .flat_map(|k| [af.p_rotor_B[k].x, af.p_rotor_B[k].y, af.p_rotor_B[k].z])
+            .collect();
         d.set_item("rotor_position_B_m", PyArray1::from_vec(py, pos).reshape([af.n, 3])?)?;
-        let ax: Vec<f64> = (0..af.n).flat_map(|k| [af.axis_B[k].x, af.axis_B[k].y, af.axis_B[k].z]).collect();
+        let ax: Vec<f64> = (0..af.n)
+            .flat_map(|k| [af.axis_B[k].x, af.axis_B[k].y, af.axis_B[k].z])
+            .collect();
         d.set_item("rotor_axis_B", PyArray1::from_vec(py, ax).reshape([af.n, 3])?)?;
         d.set_item("rotor_spin", PyArray1::from_vec(py, af.spin[..af.n].to_vec()))?;
         d.set_item("hover_speed_rad_s", m.hover_speed_rad_s)?;
-        d.set_item("hover_thrust_per_rotor_n", af.mass_kg * m.cfg.simulation.gravity_mps2 / m.axis_z_sum)?;
+        d.set_item(
+            "hover_thrust_per_rotor_n",
+            af.mass_kg * m.cfg.simulation.gravity_mps2 / m.axis_z_sum,
+        )?;
         d.set_item("hover_power_w", m.hover_power_w)?;
         d.set_item("rotor_thrust_max_n", m.thrust_max_n)?;
         d.set_item("has_yaw_servo", af.servo.is_some())?;
-        let b: Vec<f64> = (0..4).flat_map(|r| (0..m.mixer.m).map(move |c| m.mixer.effectiveness[r][c])).collect();
-        d.set_item("effectiveness", PyArray2::from_vec2(py, &b.chunks(m.mixer.m).map(|c| c.to_vec()).collect::<Vec<_>>())?)?;
+        let b: Vec<f64> = (0..4)
+            .flat_map(|r| (0..m.mixer.m).map(move |c| m.mixer.effectiveness[r][c]))
+            .collect();
+        d.set_item(
+            "effectiveness",
+            PyArray2::from_vec2(py, &b.chunks(m.mixer.m).map(|c| c.to_vec()).collect::<Vec<_>>())?,
+        )?;
         Ok(d)
     }
 }

@@ -17,7 +17,12 @@ pub enum Wind {
 }
 
 fn dryden() -> WindComponentConfig {
-    WindComponentConfig::Dryden { wind_speed_20ft_mps: 5.0, direction_deg: 0.0, altitude_m: -1.0, min_airspeed_mps: 1.0 }
+    WindComponentConfig::Dryden {
+        wind_speed_20ft_mps: 5.0,
+        direction_deg: 0.0,
+        altitude_m: -1.0,
+        min_airspeed_mps: 1.0,
+    }
 }
 
 fn thesis() -> WindComponentConfig {

@@ -229,7 +229,11 @@ fn leash_xy<R: Real>(e_a: R, e_b: R, prm: &PidParams, v_max: f64) -> (R, R, R) {
     let n = R::select(b_zero, e_a.abs(), fast_hypot_of(e_a, e_b));
     let active = n.gt(e_max) & n.is_finite();
     let k = e_max / n;
-    (R::select(active, e_a * k, e_a), R::select(active, e_b * k, e_b), R::select(active, s(0.0), s(g.ki)))
+    (
+        R::select(active, e_a * k, e_a),
+        R::select(active, e_b * k, e_b),
+        R::select(active, s(0.0), s(g.ki)),
+    )
 }
 
 /// [`leash_xy`] of a scalar error (|e| as its norm).
@@ -243,7 +247,10 @@ fn leash_1d<R: Real>(e: R, prm: &PidParams, v_max: f64) -> (R, R) {
     let e_max = s(g.kd * v_max / g.kp);
     let n = e.abs();
     let active = n.gt(e_max) & n.is_finite();
-    (R::select(active, e * (e_max / n), e), R::select(active, s(0.0), s(g.ki)))
+    (
+        R::select(active, e * (e_max / n), e),
+        R::select(active, s(0.0), s(g.ki)),
+    )
 }
 
 /// [`CascadedPidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
@@ -381,7 +388,14 @@ impl InputsOf<f64> {
 
     /// From the body state (the engine's vehicles: the stored quaternion as it is).
     #[inline(always)]
-    pub fn of_body(p_W: &Vec3, v_W: &Vec3, q: &Quaternion<f64>, w_B: &Vec3, sp: &Setpoint, manual: &ManualInput) -> Self {
+    pub fn of_body(
+        p_W: &Vec3,
+        v_W: &Vec3,
+        q: &Quaternion<f64>,
+        w_B: &Vec3,
+        sp: &Setpoint,
+        manual: &ManualInput,
+    ) -> Self {
         Self {
             p_W: (*p_W).into(),
             v_W: (*v_W).into(),
@@ -412,10 +426,20 @@ fn attitude_reference<R: Real>(
     if cfg.keep_position && cfg.keep_attitude {
         let a_lim = pc.max_horizontal_accel_mps2;
         let prm = k.position;
-        let (e_x, e_y, ki) =
-            leash_xy(x.setpoint_p_W[0] - x.p_W[0], x.setpoint_p_W[1] - x.p_W[1], &prm, pc.max_horizontal_speed_mps);
-        let a_x = st.position_x.update(&prm, ki, alpha, e_x, DerivativeOf::Rate(x.v_W[0])).out;
-        let a_y = st.position_y.update(&prm, ki, alpha, e_y, DerivativeOf::Rate(x.v_W[1])).out;
+        let (e_x, e_y, ki) = leash_xy(
+            x.setpoint_p_W[0] - x.p_W[0],
+            x.setpoint_p_W[1] - x.p_W[1],
+            &prm,
+            pc.max_horizontal_speed_mps,
+        );
+        let a_x = st
+            .position_x
+            .update(&prm, ki, alpha, e_x, DerivativeOf::Rate(x.v_W[0]))
+            .out;
+        let a_y = st
+            .position_y
+            .update(&prm, ki, alpha, e_y, DerivativeOf::Rate(x.v_W[1]))
+            .out;
         let n = fast_hypot_of(a_x, a_y);
         let lim = R::select(n.gt(s(a_lim)) & n.gt(s(0.0)), s(a_lim) / n, s(1.0));
         let (a_x, a_y) = (a_x * lim, a_y * lim);
@@ -427,7 +451,11 @@ fn attitude_reference<R: Real>(
         let roll = x.manual[1].clamp_to(-1.0, 1.0) * s(max_tilt);
         let pitch = x.manual[2].clamp_to(-1.0, 1.0) * s(max_tilt);
         // Tilt vector of that attitude: t_f = tan θ, t_l = −tan φ / cos θ; then limit it.
-        attitude_from_tilt_vector_of(pitch.map(f64::tan), -roll.map(f64::tan) / pitch.map(f64::cos), tan_max_tilt)
+        attitude_from_tilt_vector_of(
+            pitch.map(f64::tan),
+            -roll.map(f64::tan) / pitch.map(f64::cos),
+            tan_max_tilt,
+        )
     }
 }
 
@@ -479,7 +507,13 @@ pub fn control(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
-    control_one(&PidConstants::new(cfg, plant), cfg, plant, st, &InputsOf::of(obs, sp, manual))
+    control_one(
+        &PidConstants::new(cfg, plant),
+        cfg,
+        plant,
+        st,
+        &InputsOf::of(obs, sp, manual),
+    )
 }
 
 /// One vehicle's control period on its inputs `x`, as a wrench command.
@@ -494,7 +528,10 @@ fn control_one(
     let mut mem = CascadedMem::<f64>::from(*st);
     let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, x);
     *st = mem.into();
-    Command::Wrench { thrust_n, torque_B: Vec3::new(tx, ty, tz) }
+    Command::Wrench {
+        thrust_n,
+        torque_B: Vec3::new(tx, ty, tz),
+    }
 }
 
 /// q/|q| as `UnitQuaternion::new_normalize`: nalgebra's norm of the coordinates [x, y, z, w],
@@ -518,7 +555,13 @@ pub fn control_body(
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
-    control_one(k, cfg, plant, st, &InputsOf::of_body(&body.p_W, &body.v_W, &body.q_WB, &body.w_B, sp, manual))
+    control_one(
+        k,
+        cfg,
+        plant,
+        st,
+        &InputsOf::of_body(&body.p_W, &body.v_W, &body.q_WB, &body.w_B, sp, manual),
+    )
 }
 
 /// One control period of one vehicle or a lane group: (collective thrust, N; body torque, N·m),
@@ -570,9 +613,36 @@ pub fn control_of<R: Real>(
 
         let (prm_att, prm_yaw) = (&k.attitude, &k.yaw);
         let (ki_att, ki_yaw) = (s(pc.attitude.ki), s(pc.yaw.ki));
-        let rd = st.roll.update(prm_att, ki_att, alpha, wrap_pi_of(roll_ref - roll), DerivativeOf::Rate(roll_dot)).out;
-        let pd = st.pitch.update(prm_att, ki_att, alpha, wrap_pi_of(pitch_ref - pitch), DerivativeOf::Rate(pitch_dot)).out;
-        let yd = st.yaw.update(prm_yaw, ki_yaw, alpha, wrap_pi_of(yaw_sp - yaw), DerivativeOf::Rate(yaw_dot)).out;
+        let rd = st
+            .roll
+            .update(
+                prm_att,
+                ki_att,
+                alpha,
+                wrap_pi_of(roll_ref - roll),
+                DerivativeOf::Rate(roll_dot),
+            )
+            .out;
+        let pd = st
+            .pitch
+            .update(
+                prm_att,
+                ki_att,
+                alpha,
+                wrap_pi_of(pitch_ref - pitch),
+                DerivativeOf::Rate(pitch_dot),
+            )
+            .out;
+        let yd = st
+            .yaw
+            .update(
+                prm_yaw,
+                ki_yaw,
+                alpha,
+                wrap_pi_of(yaw_sp - yaw),
+                DerivativeOf::Rate(yaw_dot),
+            )
+            .out;
         [rd - sp_ * yd, cr * pd + sr * cp * yd, -sr * pd + cr * cp * yd]
     } else {
         [
@@ -581,22 +651,53 @@ pub fn control_of<R: Real>(
             x.manual[3].clamp_to(-1.0, 1.0) * s(max_yaw_rate),
         ]
     };
-    let w_cmd =
-        [w_cmd[0].clamp_to(-max_rate, max_rate), w_cmd[1].clamp_to(-max_rate, max_rate), w_cmd[2].clamp_to(-max_rate, max_rate)];
+    let w_cmd = [
+        w_cmd[0].clamp_to(-max_rate, max_rate),
+        w_cmd[1].clamp_to(-max_rate, max_rate),
+        w_cmd[2].clamp_to(-max_rate, max_rate),
+    ];
 
     // Rate loop → angular acceleration → torque.
     let (prm_rate, prm_yaw_rate) = (&k.rate, &k.yaw_rate);
     let (ki_rate, ki_yaw_rate) = (s(pc.rate.ki), s(pc.yaw_rate.ki));
     let acc = [
-        st.rate_x.update(prm_rate, ki_rate, alpha, w_cmd[0] - w[0], DerivativeOf::Difference(w[0])).out,
-        st.rate_y.update(prm_rate, ki_rate, alpha, w_cmd[1] - w[1], DerivativeOf::Difference(w[1])).out,
-        st.rate_z.update(prm_yaw_rate, ki_yaw_rate, alpha, w_cmd[2] - w[2], DerivativeOf::Difference(w[2])).out,
+        st.rate_x
+            .update(
+                prm_rate,
+                ki_rate,
+                alpha,
+                w_cmd[0] - w[0],
+                DerivativeOf::Difference(w[0]),
+            )
+            .out,
+        st.rate_y
+            .update(
+                prm_rate,
+                ki_rate,
+                alpha,
+                w_cmd[1] - w[1],
+                DerivativeOf::Difference(w[1]),
+            )
+            .out,
+        st.rate_z
+            .update(
+                prm_yaw_rate,
+                ki_yaw_rate,
+                alpha,
+                w_cmd[2] - w[2],
+                DerivativeOf::Difference(w[2]),
+            )
+            .out,
     ];
     let j = plant.inertia_diag_kg_m2;
     let j = [s(j.x), s(j.y), s(j.z)];
     let jw = [j[0] * w[0], j[1] * w[1], j[2] * w[2]];
     // J·α + ω × (J·ω), the cross product as nalgebra's.
-    let wxjw = [w[1] * jw[2] - w[2] * jw[1], w[2] * jw[0] - w[0] * jw[2], w[0] * jw[1] - w[1] * jw[0]];
+    let wxjw = [
+        w[1] * jw[2] - w[2] * jw[1],
+        w[2] * jw[0] - w[0] * jw[2],
+        w[0] * jw[1] - w[1] * jw[0],
+    ];
     let torque_B = [
         (j[0] * acc[0] + wxjw[0]).finite_or(0.0),
         (j[1] * acc[1] + wxjw[1]).finite_or(0.0),
@@ -611,7 +712,14 @@ mod tests {
 
     #[test]
     fn wrap_maps_into_half_open_interval() {
-        for (a, e) in [(0.0, 0.0), (PI, PI), (-PI, PI), (3.0 * PI, PI), (0.5 - 4.0 * PI, 0.5), (7.0, 7.0 - 2.0 * PI)] {
+        for (a, e) in [
+            (0.0, 0.0),
+            (PI, PI),
+            (-PI, PI),
+            (3.0 * PI, PI),
+            (0.5 - 4.0 * PI, 0.5),
+            (7.0, 7.0 - 2.0 * PI),
+        ] {
             assert!((wrap_pi(a) - e).abs() < 1e-12, "{a} -> {} want {e}", wrap_pi(a));
         }
     }
@@ -622,7 +730,11 @@ mod tests {
         let mut cases = vec![];
         for i in 0..200 {
             let t = i as f64;
-            cases.push(quat_from_rpy(1.4 * (0.37 * t).sin(), 1.5 * (0.11 * t).cos(), 3.1 * (0.23 * t).sin()));
+            cases.push(quat_from_rpy(
+                1.4 * (0.37 * t).sin(),
+                1.5 * (0.11 * t).cos(),
+                3.1 * (0.23 * t).sin(),
+            ));
         }
         // Gimbal lock takes the fallback.
         cases.push(quat_from_rpy(0.3, std::f64::consts::FRAC_PI_2, 0.2));

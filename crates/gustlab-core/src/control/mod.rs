@@ -88,7 +88,10 @@ pub enum Command {
     /// Collective thrust along body z (N) and body torques (N·m): solved by the mixer.
     Wrench { thrust_n: f64, torque_B: Vec3 },
     /// Thesis inputs: per-rotor thrust f_t (N) and roll/pitch/yaw torque inputs (units, body).
-    Thesis { thrust_per_rotor_n: f64, torque_units_B: Vec3 },
+    Thesis {
+        thrust_per_rotor_n: f64,
+        torque_units_B: Vec3,
+    },
 }
 
 /// Per-vehicle controller memory (integrators, previous errors, filter states). Serialisable,
@@ -114,6 +117,9 @@ pub fn control(
         ControllerKind::ThesisPid => thesis_pid::control(cfg, plant, &mut state.thesis, obs, setpoint, manual),
         ControllerKind::Pid => cascaded_pid::control(cfg, plant, &mut state.pid, obs, setpoint, manual),
         // Not called by the engine: the user supplies the commands.
-        ControllerKind::OpenLoop => Command::Wrench { thrust_n: 0.0, torque_B: Vec3::zeros() },
+        ControllerKind::OpenLoop => Command::Wrench {
+            thrust_n: 0.0,
+            torque_B: Vec3::zeros(),
+        },
     }
 }

@@ -63,7 +63,14 @@ impl PidParams {
     }
 
     /// Limits `[out_min, out_max]`, integrator `integral_fraction·[out_min, out_max]`.
-    pub fn asymmetric(gains: PidGains, dt_s: f64, out_min: f64, out_max: f64, integral_fraction: f64, cutoff_hz: f64) -> Self {
+    pub fn asymmetric(
+        gains: PidGains,
+        dt_s: f64,
+        out_min: f64,
+        out_max: f64,
+        integral_fraction: f64,
+        cutoff_hz: f64,
+    ) -> Self {
         Self {
             gains,
             dt_s,
@@ -81,7 +88,11 @@ impl PidParams {
         if self.dt_s.is_nan() || self.dt_s <= 0.0 || !self.dt_s.is_finite() {
             return 0.0;
         }
-        clamp(1.0 - (-2.0 * std::f64::consts::PI * self.derivative_cutoff_hz * self.dt_s).exp(), 0.0, 1.0)
+        clamp(
+            1.0 - (-2.0 * std::f64::consts::PI * self.derivative_cutoff_hz * self.dt_s).exp(),
+            0.0,
+            1.0,
+        )
     }
 }
 
@@ -146,7 +157,12 @@ impl PidState {
         };
         let t = mem.update(prm, prm.gains.ki, alpha, error, d);
         *self = mem.into();
-        PidTerms { p: t.p, i: t.i, d: t.d, out: t.out }
+        PidTerms {
+            p: t.p,
+            i: t.i,
+            d: t.d,
+            out: t.out,
+        }
     }
 }
 
@@ -163,14 +179,24 @@ pub struct PidMem<R: Real> {
 impl From<PidState> for PidMem<f64> {
     #[inline(always)]
     fn from(s: PidState) -> Self {
-        Self { integral: s.integral, rate_filtered: s.rate_filtered, prev_measurement: s.prev_measurement, has_prev: s.has_prev }
+        Self {
+            integral: s.integral,
+            rate_filtered: s.rate_filtered,
+            prev_measurement: s.prev_measurement,
+            has_prev: s.has_prev,
+        }
     }
 }
 
 impl From<PidMem<f64>> for PidState {
     #[inline(always)]
     fn from(m: PidMem<f64>) -> Self {
-        Self { integral: m.integral, rate_filtered: m.rate_filtered, prev_measurement: m.prev_measurement, has_prev: m.has_prev }
+        Self {
+            integral: m.integral,
+            rate_filtered: m.rate_filtered,
+            prev_measurement: m.prev_measurement,
+            has_prev: m.has_prev,
+        }
     }
 }
 
@@ -230,7 +256,11 @@ impl<R: Real> PidMem<R> {
             DerivativeOf::Rate(r) => r,
             DerivativeOf::Difference(y) => {
                 // × 1/dt (one reciprocal per update, shared by the lanes) rather than ÷ dt.
-                let r = if dt_ok { R::select(self.has_prev, (y - self.prev_measurement) * s(1.0 / dt), s(0.0)) } else { s(0.0) };
+                let r = if dt_ok {
+                    R::select(self.has_prev, (y - self.prev_measurement) * s(1.0 / dt), s(0.0))
+                } else {
+                    s(0.0)
+                };
                 self.prev_measurement = y;
                 self.has_prev = R::Mask::splat(true);
                 r
@@ -246,9 +276,17 @@ impl<R: Real> PidMem<R> {
         let winding = (u.gt(s(prm.out_max)) & i_new.gt(i_old)) | (u.lt(s(prm.out_min)) & i_new.lt(i_old));
         self.integral = R::select(winding, i_old, i_new);
         let out = (p + self.integral + d).clamp_to(prm.out_min, prm.out_max);
-        let mut terms = TermsOf { p, i: self.integral, d, out };
+        let mut terms = TermsOf {
+            p,
+            i: self.integral,
+            d,
+            out,
+        };
 
-        let ok = out.is_finite() & self.integral.is_finite() & self.rate_filtered.is_finite() & self.prev_measurement.is_finite();
+        let ok = out.is_finite()
+            & self.integral.is_finite()
+            & self.rate_filtered.is_finite()
+            & self.prev_measurement.is_finite();
         if !ok.all() {
             self.reset_lanes(ok, prm, &mut terms);
         }
@@ -372,7 +410,12 @@ mod tests {
             assert!(out.is_finite());
         }
         // Degenerate params: dt = 0, inverted limits.
-        let bad = PidParams { dt_s: 0.0, out_min: 1.0, out_max: -1.0, ..p };
+        let bad = PidParams {
+            dt_s: 0.0,
+            out_min: 1.0,
+            out_max: -1.0,
+            ..p
+        };
         assert!(s.update(&bad, 1.0, Derivative::Difference(3.0)).is_finite());
     }
 }

@@ -85,7 +85,10 @@ pub fn attitude_reference_deg(
         let roll = clamp(-st.position_y.control(g, obs.p_W.y, sp.p_W.y), -lim, lim);
         (roll, pitch)
     } else {
-        (clamp(manual.roll, -1.0, 1.0) * lim, clamp(manual.pitch, -1.0, 1.0) * lim)
+        (
+            clamp(manual.roll, -1.0, 1.0) * lim,
+            clamp(manual.pitch, -1.0, 1.0) * lim,
+        )
     }
 }
 
@@ -127,7 +130,10 @@ pub fn control(
     tau_B += Vec3::new(manual.roll, manual.pitch, manual.yaw_rate) * tau_max;
 
     let torque_units_B = tau_B.map(|t| clamp(finite_or(t, 0.0), -tau_max, tau_max));
-    Command::Thesis { thrust_per_rotor_n: finite_or(thrust, 0.0), torque_units_B }
+    Command::Thesis {
+        thrust_per_rotor_n: finite_or(thrust, 0.0),
+        torque_units_B,
+    }
 }
 
 #[cfg(test)]

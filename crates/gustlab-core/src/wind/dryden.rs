@@ -190,7 +190,15 @@ const EXPM1_SERIES_MAX: f64 = 1.0 / 64.0;
 #[inline(always)]
 fn expm1_small<R: Real>(x: R) -> R {
     // 1/k! for k = 2..=8.
-    const C: [f64; 7] = [1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0, 1.0 / 720.0, 1.0 / 5040.0, 1.0 / 40320.0];
+    const C: [f64; 7] = [
+        1.0 / 2.0,
+        1.0 / 6.0,
+        1.0 / 24.0,
+        1.0 / 120.0,
+        1.0 / 720.0,
+        1.0 / 5040.0,
+        1.0 / 40320.0,
+    ];
     let mut p = R::splat(C[6]);
     for c in C[..6].iter().rev() {
         p = R::splat(*c) + x * p;
@@ -252,7 +260,14 @@ impl DrydenWind {
         let (inv_L_u, inv_L_w, sigma_u) = self.inverse_scales_of(h_m);
         let (L_u_m, L_w_m) = (1.0 / inv_L_u, 1.0 / inv_L_w);
         let sigma_w = 0.1 * self.wind_speed_20ft_mps;
-        DrydenScales { L_u_m, L_v_m: L_u_m, L_w_m, sigma_u_mps: sigma_u, sigma_v_mps: sigma_u, sigma_w_mps: sigma_w }
+        DrydenScales {
+            L_u_m,
+            L_v_m: L_u_m,
+            L_w_m,
+            sigma_u_mps: sigma_u,
+            sigma_v_mps: sigma_u,
+            sigma_w_mps: sigma_w,
+        }
     }
 
     /// (h_ft, k, k^0.4) at altitude `h_m` (m): the altitude in feet clamped to [10, 1000] (NaN →
@@ -285,7 +300,13 @@ impl DrydenWind {
         let x_u = normal(rng);
         let x_v = stationary_pair(rng);
         let x_w = stationary_pair(rng);
-        DrydenState { x_u, x_v, x_w, held_v_W: Vec3::zeros(), steps_to_update: 0 }
+        DrydenState {
+            x_u,
+            x_v,
+            x_w,
+            held_v_W: Vec3::zeros(),
+            steps_to_update: 0,
+        }
     }
 
     /// The turbulence for one physics step of `dt_s` with updates every `every` steps: at an
@@ -314,7 +335,11 @@ impl DrydenWind {
     /// `dt_s`. `v_rel_W` = v_mean − v_W (m/s, world), whose norm is the airspeed V.
     pub fn advance(&self, s: &mut DrydenState, rng: &mut Pcg64Mcg, dt_s: f64, p_W: &Vec3, v_rel_W: &Vec3) -> Vec3 {
         let normals = Self::propagates(dt_s).then(|| Self::draw_normals(rng));
-        let mut f = FiltersOf { x_u: s.x_u, x_v: s.x_v, x_w: s.x_w };
+        let mut f = FiltersOf {
+            x_u: s.x_u,
+            x_v: s.x_v,
+            x_w: s.x_w,
+        };
         let h_m = self.altitude_m.unwrap_or(p_W.z);
         let [x, y, z] = self.update_of(&mut f, h_m, [v_rel_W.x, v_rel_W.y, v_rel_W.z], dt_s, normals);
         (s.x_u, s.x_v, s.x_w) = (f.x_u, f.x_v, f.x_w);
@@ -349,8 +374,11 @@ impl DrydenWind {
         let w = s(0.1 * self.wind_speed_20ft_mps) * out_pair(&f.x_w);
         // e_u·u + e_v·v + (0, 0, w), component by component as nalgebra adds the vectors.
         let (e_u, e_v) = (&self.e_u_W, &self.e_v_W);
-        let out =
-            [(s(e_u.x) * u + s(e_v.x) * v) + s(0.0), (s(e_u.y) * u + s(e_v.y) * v) + s(0.0), (s(e_u.z) * u + s(e_v.z) * v) + w];
+        let out = [
+            (s(e_u.x) * u + s(e_v.x) * v) + s(0.0),
+            (s(e_u.y) * u + s(e_v.y) * v) + s(0.0),
+            (s(e_u.z) * u + s(e_v.z) * v) + w,
+        ];
 
         if let Some(n) = normals {
             // |v_rel| as nalgebra's norm ((x² + y²) + z²); NaN → min airspeed.
@@ -397,13 +425,21 @@ impl DrydenWind {
         };
         let propagates = Self::propagates(interval_s);
         let mut normals = [[0.0; 5]; LANES];
-        let mut x = [FiltersOf { x_u: 0.0, x_v: [0.0; 2], x_w: [0.0; 2] }; LANES];
+        let mut x = [FiltersOf {
+            x_u: 0.0,
+            x_v: [0.0; 2],
+            x_w: [0.0; 2],
+        }; LANES];
         for l in 0..LANES {
             if let (true, Some((s, rng))) = (due[l], &mut lanes[l]) {
                 if propagates {
                     normals[l] = Self::draw_normals(rng);
                 }
-                x[l] = FiltersOf { x_u: s.x_u, x_v: s.x_v, x_w: s.x_w };
+                x[l] = FiltersOf {
+                    x_u: s.x_u,
+                    x_v: s.x_v,
+                    x_w: s.x_w,
+                };
             }
         }
         let src: [usize; LANES] = std::array::from_fn(|l| if due[l] && lanes[l].is_some() { l } else { first });
@@ -422,7 +458,11 @@ impl DrydenWind {
             Some(h) => F4::splat(h),
             None => lane(&src, |l| p_W[l].z),
         };
-        let v_rel = [lane(&src, |l| v_rel_W[l].x), lane(&src, |l| v_rel_W[l].y), lane(&src, |l| v_rel_W[l].z)];
+        let v_rel = [
+            lane(&src, |l| v_rel_W[l].x),
+            lane(&src, |l| v_rel_W[l].y),
+            lane(&src, |l| v_rel_W[l].z),
+        ];
         let n = propagates.then(|| {
             let k = |k: usize| lane(&src, |l| normals[l][k]);
             [k(0), k(1), k(2), k(3), k(4)]
@@ -430,8 +470,11 @@ impl DrydenWind {
         let out = self.update_lanes(kernel, &mut f, h_m, v_rel, interval_s, n);
         for l in 0..LANES {
             if let (true, Some((s, _))) = (due[l], &mut lanes[l]) {
-                (s.x_u, s.x_v, s.x_w) =
-                    (f.x_u.lane(l), [f.x_v[0].lane(l), f.x_v[1].lane(l)], [f.x_w[0].lane(l), f.x_w[1].lane(l)]);
+                (s.x_u, s.x_v, s.x_w) = (
+                    f.x_u.lane(l),
+                    [f.x_v[0].lane(l), f.x_v[1].lane(l)],
+                    [f.x_w[0].lane(l), f.x_w[1].lane(l)],
+                );
                 s.held_v_W = Vec3::new(out[0].lane(l), out[1].lane(l), out[2].lane(l));
                 s.steps_to_update = every.max(1) - 1;
             }
@@ -483,7 +526,14 @@ unsafe fn update_avx2(
 }
 
 #[inline(never)]
-fn update_portable(w: &DrydenWind, f: &mut FiltersOf<F4>, h_m: F4, v_rel_W: [F4; 3], dt_s: f64, n: Option<[F4; 5]>) -> [F4; 3] {
+fn update_portable(
+    w: &DrydenWind,
+    f: &mut FiltersOf<F4>,
+    h_m: F4,
+    v_rel_W: [F4; 3],
+    dt_s: f64,
+    n: Option<[F4; 5]>,
+) -> [F4; 3] {
     w.update_of(f, h_m, v_rel_W, dt_s, n)
 }
 
@@ -506,7 +556,13 @@ mod tests {
     }
 
     fn model() -> DrydenWind {
-        DrydenWind { wind_speed_20ft_mps: 10.0, e_u_W: Vec3::x(), e_v_W: Vec3::y(), altitude_m: None, min_airspeed_mps: 1.0 }
+        DrydenWind {
+            wind_speed_20ft_mps: 10.0,
+            e_u_W: Vec3::x(),
+            e_v_W: Vec3::y(),
+            altitude_m: None,
+            min_airspeed_mps: 1.0,
+        }
     }
 
     #[test]
@@ -522,14 +578,30 @@ mod tests {
         for i in -10_000..=10_000 {
             let x = i as f64 / 10_000.0 * EXPM1_SERIES_MAX;
             let (got, want) = (expm1_small(x), x.exp_m1());
-            assert!((got - want).abs() <= 1.5 * f64::EPSILON * want.abs(), "x={x}: {got} vs {want}");
+            assert!(
+                (got - want).abs() <= 1.5 * f64::EPSILON * want.abs(),
+                "x={x}: {got} vs {want}"
+            );
         }
         assert_eq!(expm1_small(0.0), 0.0);
     }
 
     #[test]
     fn decay_from_one_expm1_matches_exp_and_expm1() {
-        for &h in &[1e-9_f64, 1e-6, 2e-4, 1e-2, 1.0 / 64.0, 0.02, 0.1, 0.25, 0.3, 1.0, 5.0, 40.0] {
+        for &h in &[
+            1e-9_f64,
+            1e-6,
+            2e-4,
+            1e-2,
+            1.0 / 64.0,
+            0.02,
+            0.1,
+            0.25,
+            0.3,
+            1.0,
+            5.0,
+            40.0,
+        ] {
             let (e, om) = decay(h);
             let (e0, om0) = ((-h).exp(), -(-2.0 * h).exp_m1());
             assert!((e - e0).abs() <= 2.0 * f64::EPSILON * e0, "h={h}: {e} vs {e0}");
@@ -548,10 +620,18 @@ mod tests {
                 let (e, om) = decay_of(h);
                 for l in 0..LANES {
                     let (e0, om0) = decay(h.0[l]);
-                    assert_eq!((e.0[l].to_bits(), om.0[l].to_bits()), (e0.to_bits(), om0.to_bits()), "h = {:?}", h.0);
+                    assert_eq!(
+                        (e.0[l].to_bits(), om.0[l].to_bits()),
+                        (e0.to_bits(), om0.to_bits()),
+                        "h = {:?}",
+                        h.0
+                    );
                 }
                 let (e1, om1) = decay_of(a);
-                assert_eq!((e1.to_bits(), om1.to_bits()), (decay(a).0.to_bits(), decay(a).1.to_bits()));
+                assert_eq!(
+                    (e1.to_bits(), om1.to_bits()),
+                    (decay(a).0.to_bits(), decay(a).1.to_bits())
+                );
             }
         }
     }

@@ -39,7 +39,11 @@ impl GustWind {
         if tau.is_nan() || tau < 0.0 {
             return 0.0; // before the start (or NaN time)
         }
-        let end = if self.hold { self.rise_time_s } else { 2.0 * self.rise_time_s };
+        let end = if self.hold {
+            self.rise_time_s
+        } else {
+            2.0 * self.rise_time_s
+        };
         if tau <= end {
             0.5 * self.amplitude_mps * (1.0 - (PI * tau / self.rise_time_s).cos())
         } else if self.hold {

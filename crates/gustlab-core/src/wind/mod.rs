@@ -137,7 +137,17 @@ pub struct HeldWind {
 impl Default for HeldWind {
     fn default() -> Self {
         let z = F4::splat(0.0);
-        Self { held: false, filters: dryden::FiltersOf { x_u: z, x_v: [z; 2], x_w: [z; 2] }, held_v_W: [z; 3], steps_to_update: 0, air_W: [z; 3] }
+        Self {
+            held: false,
+            filters: dryden::FiltersOf {
+                x_u: z,
+                x_v: [z; 2],
+                x_w: [z; 2],
+            },
+            held_v_W: [z; 3],
+            steps_to_update: 0,
+            air_W: [z; 3],
+        }
     }
 }
 
@@ -162,8 +172,16 @@ impl HeldWind {
             if let Some(c) = c {
                 if let Some(ComponentState::Dryden(s)) = st.components.get_mut(c) {
                     let f = &self.filters;
-                    (s.x_u, s.x_v, s.x_w) = (f.x_u.lane(l), [f.x_v[0].lane(l), f.x_v[1].lane(l)], [f.x_w[0].lane(l), f.x_w[1].lane(l)]);
-                    s.held_v_W = Vec3::new(self.held_v_W[0].lane(l), self.held_v_W[1].lane(l), self.held_v_W[2].lane(l));
+                    (s.x_u, s.x_v, s.x_w) = (
+                        f.x_u.lane(l),
+                        [f.x_v[0].lane(l), f.x_v[1].lane(l)],
+                        [f.x_w[0].lane(l), f.x_w[1].lane(l)],
+                    );
+                    s.held_v_W = Vec3::new(
+                        self.held_v_W[0].lane(l),
+                        self.held_v_W[1].lane(l),
+                        self.held_v_W[2].lane(l),
+                    );
                     s.steps_to_update = self.steps_to_update;
                 }
             }
@@ -180,7 +198,11 @@ fn horizontal(deg: f64) -> Vec3 {
 impl WindModel {
     /// Build the parameters of `cfg`'s components for `fidelity`; `thesis_frame_rate_hz` (Hz) is the
     /// thesis update rate (`thesis_model.frame_rate_hz`). Errors name the offending field.
-    pub fn new(cfg: &[WindComponentConfig], fidelity: Fidelity, thesis_frame_rate_hz: f64) -> Result<Self, ConfigError> {
+    pub fn new(
+        cfg: &[WindComponentConfig],
+        fidelity: Fidelity,
+        thesis_frame_rate_hz: f64,
+    ) -> Result<Self, ConfigError> {
         let mut components = Vec::with_capacity(cfg.len());
         for (i, c) in cfg.iter().enumerate() {
             let path = format!("wind[{i}]");
@@ -211,31 +233,53 @@ impl WindModel {
                         fidelity,
                     })
                 }
-                WindComponentConfig::Constant { velocity_mps } => {
-                    Component::Constant(ConstantWind { v_wind_W: Vec3::from(velocity_mps) })
-                }
-                WindComponentConfig::Gust { amplitude_mps, direction_deg, start_s, rise_time_s, hold } => {
-                    Component::Gust(GustWind { amplitude_mps, dir_W: horizontal(direction_deg), start_s, rise_time_s, hold })
-                }
-                WindComponentConfig::Dryden { wind_speed_20ft_mps, direction_deg, altitude_m, min_airspeed_mps } => {
-                    Component::Dryden(DrydenWind {
-                        wind_speed_20ft_mps,
-                        e_u_W: horizontal(direction_deg),
-                        e_v_W: horizontal(direction_deg + 90.0),
-                        altitude_m: if altitude_m >= 0.0 { Some(altitude_m) } else { None },
-                        min_airspeed_mps,
-                    })
-                }
+                WindComponentConfig::Constant { velocity_mps } => Component::Constant(ConstantWind {
+                    v_wind_W: Vec3::from(velocity_mps),
+                }),
+                WindComponentConfig::Gust {
+                    amplitude_mps,
+                    direction_deg,
+                    start_s,
+                    rise_time_s,
+                    hold,
+                } => Component::Gust(GustWind {
+                    amplitude_mps,
+                    dir_W: horizontal(direction_deg),
+                    start_s,
+                    rise_time_s,
+                    hold,
+                }),
+                WindComponentConfig::Dryden {
+                    wind_speed_20ft_mps,
+                    direction_deg,
+                    altitude_m,
+                    min_airspeed_mps,
+                } => Component::Dryden(DrydenWind {
+                    wind_speed_20ft_mps,
+                    e_u_W: horizontal(direction_deg),
+                    e_v_W: horizontal(direction_deg + 90.0),
+                    altitude_m: if altitude_m >= 0.0 { Some(altitude_m) } else { None },
+                    min_airspeed_mps,
+                }),
             });
         }
-        let dryden: Vec<usize> =
-            components.iter().enumerate().filter(|(_, c)| matches!(c, Component::Dryden(_))).map(|(i, _)| i).collect();
+        let dryden: Vec<usize> = components
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| matches!(c, Component::Dryden(_)))
+            .map(|(i, _)| i)
+            .collect();
         let (dryden_index, holdable) = match dryden.as_slice() {
             [] => (None, true),
             [i] => (Some(*i), true),
             _ => (None, false),
         };
-        Ok(Self { components, dryden_update_steps: 1, dryden_index, holdable })
+        Ok(Self {
+            components,
+            dryden_update_steps: 1,
+            dryden_index,
+            holdable,
+        })
     }
 
     /// Update the Dryden filters every `steps` physics steps (≥ 1; the default 1 updates them
@@ -284,14 +328,30 @@ impl WindModel {
     /// [`Self::advance`] writing the sample into `total` (the engine's step inputs: no copy of
     /// a returned struct, whose field-wise stores a vector load would stall on).
     #[inline]
-    pub fn advance_into(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
+    pub fn advance_into(
+        &self,
+        state: &mut WindState,
+        t_s: f64,
+        dt_s: f64,
+        p_W: &Vec3,
+        v_W: &Vec3,
+        total: &mut WindSample,
+    ) {
         *total = WindSample::default();
         if !self.components.is_empty() {
             self.advance_components(state, t_s, dt_s, p_W, v_W, total);
         }
     }
 
-    fn advance_components(&self, state: &mut WindState, t_s: f64, dt_s: f64, p_W: &Vec3, v_W: &Vec3, total: &mut WindSample) {
+    fn advance_components(
+        &self,
+        state: &mut WindState,
+        t_s: f64,
+        dt_s: f64,
+        p_W: &Vec3,
+        v_W: &Vec3,
+        total: &mut WindSample,
+    ) {
         *total = self.mean_wind(state, t_s);
         // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
         let v_rel_W = total.v_wind_W - v_W;
@@ -310,8 +370,14 @@ impl WindModel {
         for (c, s) in self.components.iter().zip(state.components.iter_mut()) {
             let sample = match (c, s) {
                 (Component::Thesis(m), ComponentState::Thesis(s)) => m.advance(s, &mut state.rng, t_s),
-                (Component::Constant(m), _) => WindSample { v_wind_W: m.velocity(), ..Default::default() },
-                (Component::Gust(m), _) => WindSample { v_wind_W: m.velocity(t_s), ..Default::default() },
+                (Component::Constant(m), _) => WindSample {
+                    v_wind_W: m.velocity(),
+                    ..Default::default()
+                },
+                (Component::Gust(m), _) => WindSample {
+                    v_wind_W: m.velocity(t_s),
+                    ..Default::default()
+                },
                 _ => continue,
             };
             total.add(&sample);
@@ -418,7 +484,11 @@ impl WindModel {
                 } else {
                     held.steps_to_update -= 1;
                 }
-                [mean_W[0] + held.held_v_W[0], mean_W[1] + held.held_v_W[1], mean_W[2] + held.held_v_W[2]]
+                [
+                    mean_W[0] + held.held_v_W[0],
+                    mean_W[1] + held.held_v_W[1],
+                    mean_W[2] + held.held_v_W[2],
+                ]
             }
         };
         held.air_W = air_W;
@@ -468,7 +538,8 @@ impl WindModel {
                     }
                 }
             }
-            let due: [bool; LANES] = std::array::from_fn(|l| lanes[l].as_ref().is_some_and(|(s, _)| s.steps_to_update == 0));
+            let due: [bool; LANES] =
+                std::array::from_fn(|l| lanes[l].as_ref().is_some_and(|(s, _)| s.steps_to_update == 0));
             let updated = (due.iter().filter(|d| **d).count() >= 2)
                 .then(|| model.update_group(kernel, &mut lanes, due, &p_W, &v_rel_W, dt_s * every as f64, every));
             for l in 0..LANES {

@@ -146,7 +146,11 @@ impl ThesisWind {
             if n == MAX_CATCH_UP_FRAMES {
                 // Skip the rest of a huge time jump; resume at the frame after t_s.
                 let k = ((t_s + FRAME_TIME_TOL_S) * self.frame_rate_hz).floor();
-                s.next_frame = if k.is_finite() && k >= 0.0 { k as u64 + 1 } else { s.next_frame + 1 };
+                s.next_frame = if k.is_finite() && k >= 0.0 {
+                    k as u64 + 1
+                } else {
+                    s.next_frame + 1
+                };
                 break;
             }
             self.frame(s, rng);
@@ -179,7 +183,14 @@ impl ThesisWind {
         // d_thesis = (cos a, sin a sin δ, sin a cos δ)  →  ours (x, −z, y).
         let dir_W = [a.cos(), -a.sin() * d.cos(), a.sin() * d.sin()];
         let torque_W = [tx * total, -tz * total, ty * total];
-        s.terms = ThesisTerms { constant, gust, total, direction_change_deg: delta_deg, dir_W, torque_W };
+        s.terms = ThesisTerms {
+            constant,
+            gust,
+            total,
+            direction_change_deg: delta_deg,
+            dir_W,
+            torque_W,
+        };
     }
 
     fn sample(&self, t: &ThesisTerms) -> WindSample {

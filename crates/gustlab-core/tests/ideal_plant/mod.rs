@@ -40,10 +40,21 @@ pub struct Body {
 
 impl Body {
     pub fn at_rest(p_W: Vec3) -> Self {
-        Self { p_W, v_W: Vec3::zeros(), q_WB: Quat::identity(), w_B: Vec3::zeros() }
+        Self {
+            p_W,
+            v_W: Vec3::zeros(),
+            q_WB: Quat::identity(),
+            w_B: Vec3::zeros(),
+        }
     }
     pub fn obs(&self, t_s: f64) -> Observation {
-        Observation { t_s, p_W: self.p_W, v_W: self.v_W, q_WB: self.q_WB, w_B: self.w_B }
+        Observation {
+            t_s,
+            p_W: self.p_W,
+            v_W: self.v_W,
+            q_WB: self.q_WB,
+            w_B: self.w_B,
+        }
     }
     pub fn tilt_deg(&self) -> f64 {
         gustlab_core::math::tilt_angle(&self.q_WB).to_degrees()
