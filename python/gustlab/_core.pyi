@@ -1,17 +1,20 @@
 """Type stub of the native engine binding (crates/gustlab-py). Use gustlab.Simulator instead."""
 
-from typing import Any
+from typing import Any, final
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = ["Batch", "CoreConfigError", "default_config_json", "validate_config_json"]
+
 class CoreConfigError(ValueError):
     """args = (field, message)."""
 
+@final
 class Batch:
     """N vehicles sharing one configuration (resolved JSON of the SimConfig)."""
 
-    def __init__(self, config_json: str, n: int, seed: int, first_run_index: int = 0, threads: int = 0) -> None: ...
+    def __new__(cls, config_json: str, n: int, seed: int, first_run_index: int = 0, threads: int = 0) -> Batch: ...
     @property
     def n(self) -> int: ...
     @property
