@@ -63,6 +63,8 @@ def _build_parser() -> argparse.ArgumentParser:
     val = sub.add_parser("validate", help="check a scenario file (and overrides) without running it")
     val.add_argument("config", metavar="FILE")
     val.add_argument("--set", metavar="KEY=VALUE", action="append", default=[], dest="overrides")
+    val.add_argument("--seconds", type=float, metavar="S", help="flight time to check, s (as fly --seconds)")
+    val.add_argument("--telemetry-hz", type=float, metavar="HZ", help="telemetry rate to check, Hz (as fly)")
 
     bench = sub.add_parser("bench", help="measure engine throughput and start-up times",
                            description="Benchmark the engine as called from Python (release build) and write "
@@ -170,7 +172,13 @@ def _scenario(args: argparse.Namespace):
     from .config import load_preset, load_scenario
 
     sc = load_scenario(args.config) if getattr(args, "config", None) else load_preset(getattr(args, "preset", None) or "thesis-quad")
-    return sc.with_overrides(args.overrides) if args.overrides else sc
+    # --seconds and --telemetry-hz are [run] overrides, so validate and fly check them the same way.
+    overrides = list(args.overrides)
+    for flag, key in (("seconds", "run.duration_s"), ("telemetry_hz", "run.telemetry_hz")):
+        value = getattr(args, flag, None)
+        if value is not None:
+            overrides.append(f"{key}={value!r}")
+    return sc.with_overrides(overrides) if overrides else sc
 
 
 def _print_summary(summary: dict, wall_s: float) -> None:
@@ -196,7 +204,7 @@ def _cmd_fly(args: argparse.Namespace) -> int:
         raise ConfigError("--vehicles", args.vehicles, "an integer ≥ 1")
     sim = Simulator(sc, n=args.vehicles, seed=args.seed, threads=args.threads)
     t0 = time.perf_counter()
-    result = sim.run(args.seconds, telemetry_hz=args.telemetry_hz)
+    result = sim.run()  # run.duration_s and run.telemetry_hz, with --seconds / --telemetry-hz laid over
     wall = time.perf_counter() - t0
     summary = result.summary
     summary["wall_time_s"] = wall

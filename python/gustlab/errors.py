@@ -92,7 +92,10 @@ class Problem:
             head = f"{self.field}:{self.line}: {format_value(self.value)}"
         else:
             head = f"{self.field} = {format_value(self.value)}"
-        body = f"{self.reason}; allowed {self.allowed}" if self.reason else f"allowed {self.allowed}"
+        if self.reason and not self.allowed:
+            body = self.reason
+        else:
+            body = f"{self.reason}; allowed {self.allowed}" if self.reason else f"allowed {self.allowed}"
         return f"{head}: {body}"
 
 

@@ -18,7 +18,8 @@ import numpy as np
 from . import _core
 from .config import Scenario, load_preset, load_scenario
 from .config.control import ControlConfig
-from .errors import ConfigError, GustlabError, SimulationError
+from .config.scenario import run_length_problems
+from .errors import MISSING, ConfigError, GustlabError, Problem, SimulationError
 from .results import RunResult
 
 __all__ = ["Simulator", "STATUS_NAMES"]
@@ -42,9 +43,37 @@ def _as_scenario(source: Scenario | str | os.PathLike[str] | Mapping[str, Any]) 
     return load_preset(text)
 
 
-def _core_error(err: Exception) -> ConfigError:
+def engine_config_error(err: Exception, scenario: Scenario | None = None) -> ConfigError:
+    """The engine's ``(field, "got X; what is wrong")`` as a ConfigError showing the value as configured."""
     field, message = err.args if len(err.args) == 2 else ("config", str(err))
-    return ConfigError(field, None, message, reason="rejected by the engine")
+    value: Any = MISSING
+    if scenario is not None:
+        value = value_at_path(scenario.to_dict(), field)
+    head, sep, rest = str(message).partition("; ")
+    if sep and head.startswith("got "):
+        message = rest
+        if value is MISSING:
+            value = head[4:]
+    if message.startswith("allowed "):
+        return ConfigError(field, value, message[len("allowed "):], reason="rejected by the engine")
+    return ConfigError(field, value, "", reason=message)
+
+
+def value_at_path(data: Any, path: str) -> Any:
+    from .config.overrides import parse_key
+
+    try:
+        parts = parse_key(path)
+    except ConfigError:
+        return MISSING
+    for part in parts:
+        if isinstance(part, int) and isinstance(data, list) and part < len(data):
+            data = data[part]
+        elif isinstance(part, str) and isinstance(data, dict) and part in data:
+            data = data[part]
+        else:
+            return MISSING
+    return data
 
 
 def _int_arg(name: str, value: Any, low: int) -> int:
@@ -78,7 +107,7 @@ class Simulator:
         try:
             self._batch = _core.Batch(self.scenario.to_core_json(), self.n, self.seed, self.first_run_index, self.threads)
         except _core.CoreConfigError as err:
-            raise _core_error(err) from None
+            raise engine_config_error(err, self.scenario) from None
         self._command_kind: str | None = None
 
     # -- facts -------------------------------------------------------------------------------
@@ -175,7 +204,7 @@ class Simulator:
         try:
             self._batch.set_control_json(json.dumps(core))
         except _core.CoreConfigError as err:
-            raise _core_error(err) from None
+            raise engine_config_error(err, new) from None
         self.scenario = new
         if "setpoint_position_m" in data or "setpoint_yaw_deg" in data:
             c = new.control
@@ -224,16 +253,17 @@ class Simulator:
         control rate and replaces the configured controller for this run.
         """
         seconds = self.scenario.run.duration_s if seconds is None else seconds
-        total = self.steps_for(seconds)
         hz = self.scenario.run.telemetry_hz if telemetry_hz is None else telemetry_hz
-        if isinstance(hz, bool) or not isinstance(hz, (int, float)) or not np.isfinite(hz) or hz <= 0:
-            raise ConfigError("telemetry_hz", hz, "a finite number > 0")
-        per = 1.0 / (hz * self.dt_s)
-        if not np.isfinite(per) or abs(per - round(per)) > 1e-6 or round(per) < 1:
-            raise ConfigError("telemetry_hz", hz, f"a rate that divides the physics rate {1 / self.dt_s:g} Hz")
-        per = int(round(per))
-        if total % per:
-            raise ConfigError("seconds", seconds, f"a multiple of the telemetry period {per * self.dt_s:g} s")
+        for name, x in (("seconds", seconds), ("telemetry_hz", hz)):
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not np.isfinite(x):
+                raise ConfigError(name, x, "a finite number")
+        # The same check as the scenario's [run] validation (what `gustlab validate` runs).
+        problems = run_length_problems(float(seconds), float(hz), self.dt_s, duration_field="seconds",
+                                       telemetry_field="telemetry_hz")
+        if problems:
+            raise ConfigError(problems=[Problem(*p) for p in problems])
+        total = self.steps_for(seconds)
+        per = int(round(1.0 / (hz * self.dt_s)))
         if record not in ("auto", "full", "measures"):
             raise ConfigError("record", record, 'one of "auto", "full", "measures"')
         full = record == "full" or (record == "auto" and self.n <= AUTO_FULL_MAX_VEHICLES)

@@ -103,6 +103,28 @@ def test_apply_six_rotors_redraws_six_arms_and_changes_the_physics(page):
     assert js(page, "gustlab.view.arms.length") == 6 and js(page, "gustlab.state.status") == "ok"
 
 
+def test_settings_inputs_come_from_the_schema_and_refuse_what_it_refuses(page):
+    # Issue 16: "rotors 6.6" was rounded to 7 silently; an empty field was sent as 0 or null.
+    page.locator("#panel-settings summary").click()
+    fields = {f["name"]: f for f in js(page, "gustlab.hello.settings_fields")}
+    arm = page.locator("#set-arm")
+    assert float(arm.get_attribute("max")) == fields["arm_length_m"]["max"]
+    assert float(page.locator("#set-rotors").get_attribute("min")) == fields["rotors"]["min"] == 3
+    rotors_before = js(page, "gustlab.hello.model.rotors")
+    page.locator("#set-rotors").fill("6.6")
+    page.locator("#apply").click()
+    expect(page.locator("#error")).to_contain_text("airframe.rotors = 6.6: not an integer")
+    page.locator("#set-rotors").fill(str(rotors_before))
+    page.locator("#set-payload").fill("")
+    page.locator("#apply").click()
+    expect(page.locator("#error")).to_contain_text("airframe.payload_kg: empty")
+    time.sleep(0.5)
+    assert js(page, "gustlab.hello.model.rotors") == rotors_before  # nothing was applied
+    assert [c["name"] for c in js(page, "gustlab.hello.controllers")] == ["thesis-pid", "pid", "open-loop"]
+    options = page.locator("#pid-controller option").evaluate_all("os => os.map(o => o.value)")
+    assert options == ["thesis-pid", "pid"]  # the controllers with gains
+
+
 def test_pid_slider_changes_the_gains_the_server_uses(page):
     page.locator("#panel-pid summary").click()
     page.locator("#pid-altitude-kp").fill("3")

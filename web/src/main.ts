@@ -29,8 +29,8 @@ const app = {
 
 const setCamera = (m: CameraMode) => { view.cameraMode = m; (document.getElementById("camera") as HTMLSelectElement).value = m; };
 const showControl = controlPanel(conn, setCamera);
-const showSettings = settingsPanel(conn);
-const showPid = pidPanel(conn);
+const showSettings = settingsPanel(conn, (f, m) => showError(f, m));
+const showPid = pidPanel(conn, () => app.hello?.controllers ?? []);
 const stats = statsPanel(conn, () => app.hello?.session ?? null, (f, m) => showError(f, m));
 const plots = new Plots(stats.plots);
 
@@ -53,7 +53,7 @@ conn.on((m) => {
     case "hello":
       app.hello = m;
       if (!app.replay?.active) view.build(m.model);
-      showSettings(m.settings, m.wind_types);
+      showSettings(m.settings, m.wind_types, m.settings_fields);
       setControl(m.control);
       plots.clear();
       break;

@@ -2,7 +2,7 @@
 import type { Connection } from "./connection";
 import { el, num, row } from "./dom";
 import { KEYS } from "./input";
-import type { ControlState, Gains, RecordingStatus, Settings, WindType } from "./protocol";
+import type { ControllerInfo, ControlState, Gains, RecordingStatus, Settings, SettingsField, WindType } from "./protocol";
 import { ReplayPanel } from "./replay";
 import type { CameraMode } from "./scene";
 import { WindEditor } from "./wind";
@@ -45,50 +45,107 @@ export function controlPanel(conn: Connection, onCamera: (m: CameraMode) => void
   };
 }
 
-export function settingsPanel(conn: Connection): (s: Settings, windTypes: WindType[]) => void {
+type SettingsSend = Omit<Settings, "wind">;
+
+/** Element ids the page has always used (tests and bookmarks rely on them); others are set-<name>. */
+const SETTINGS_IDS: Record<string, string> = {
+  rotors: "set-rotors", tilt_deg: "set-tilt", arm_length_m: "set-arm", center_mass_kg: "set-mc",
+  arm_mass_kg: "set-ma", payload_kg: "set-payload", fidelity: "set-fidelity",
+};
+
+/** The value typed in a Settings input, or why it cannot be sent (named by its config path). */
+export function readSettingsInput(f: SettingsField, text: string): { value: number | null } | { error: string } {
+  const t = text.trim();
+  if (t === "") return { error: `${f.path}: empty; enter ${f.kind === "int" ? "an integer" : "a number"}` };
+  const v = Number(t);
+  if (!Number.isFinite(v)) return { error: `${f.path} = ${t}: not a finite number` };
+  if (f.kind === "int" && !Number.isInteger(v)) return { error: `${f.path} = ${t}: not an integer` };
+  const low = f.min !== null && (f.min_inclusive ? v < f.min : v <= f.min);
+  const high = f.max !== null && (f.max_inclusive ? v > f.max : v >= f.max);
+  if (low || high) {
+    const lo = f.min === null ? "" : `${f.min} ${f.min_inclusive ? "≤" : "<"} `;
+    const hi = f.max === null ? "" : ` ${f.max_inclusive ? "≤" : "<"} ${f.max}`;
+    return { error: `${f.path} = ${t}: allowed ${lo}${f.name}${hi}` };
+  }
+  return { value: v };
+}
+
+// Inputs, ranges and units come from Hello.settings_fields (the engine's config schema); the page
+// refuses what the schema refuses (empty, non-integer, out of range) and the server checks again.
+export function settingsPanel(conn: Connection, onError: (field: string, message: string) => void):
+  (s: Settings, windTypes: WindType[], fields: SettingsField[]) => void {
   const b = body("panel-settings");
-  const f = {
-    rotors: num("set-rotors", 4, "1", 3, 12), tilt_deg: num("set-tilt", 0, "any", -60, 60),
-    arm_length_m: num("set-arm", 0.15), center_mass_kg: num("set-mc", 0.2), arm_mass_kg: num("set-ma", 0.125),
-    payload_kg: num("set-payload", 0),
-  };
-  const fid = el("select", { id: "set-fidelity" }, el("option", { value: "thesis" }, "thesis"), el("option", { value: "physical" }, "physical"));
-  b.append(row("rotors", f.rotors), row("tilt deg", f.tilt_deg), row("arm length m", f.arm_length_m),
-    row("centre mass kg", f.center_mass_kg), row("arm mass kg", f.arm_mass_kg), row("payload kg", f.payload_kg),
-    row("fidelity", fid));
+  const form = el("div", { id: "settings-fields" });
   const wind = new WindEditor(b);
   const apply = el("button", { id: "apply" }, "Apply (rebuild vehicle)");
-  apply.addEventListener("click", () => conn.send({ type: "apply", settings: {
-    rotors: Math.round(+f.rotors.value), tilt_deg: +f.tilt_deg.value, arm_length_m: +f.arm_length_m.value,
-    center_mass_kg: +f.center_mass_kg.value, arm_mass_kg: +f.arm_mass_kg.value, payload_kg: +f.payload_kg.value,
-    fidelity: fid.value as Settings["fidelity"], wind: wind.value() } }));
+  b.prepend(form);
   b.append(apply);
-  return (s, windTypes) => {
-    for (const k of Object.keys(f) as (keyof typeof f)[]) f[k].value = String(s[k]);
-    fid.value = s.fidelity;
+  let shown: SettingsField[] = [];
+  const inputs = new Map<string, HTMLInputElement | HTMLSelectElement>();
+  apply.addEventListener("click", () => {
+    const out: Record<string, number | string | null> = {};
+    for (const f of shown) {
+      const input = inputs.get(f.name);
+      if (!input) continue;
+      if (f.kind === "enum") { out[f.name] = input.value; continue; }
+      const r = readSettingsInput(f, input.value);
+      if ("error" in r) { onError(f.path, r.error); input.focus(); return; }
+      out[f.name] = r.value;
+    }
+    conn.send({ type: "apply", settings: { ...(out as unknown as SettingsSend), wind: wind.value() } });
+  });
+  return (s, windTypes, fields) => {
+    if (fields.map((f) => f.name + f.kind).join() !== shown.map((f) => f.name + f.kind).join()) {
+      shown = fields;
+      inputs.clear();
+      form.replaceChildren();
+      for (const f of fields) {
+        const title = `${f.doc} [${f.unit}]`;
+        const input = f.kind === "enum"
+          ? el("select", { title }, ...f.values.map((v) => el("option", { value: v }, v)))
+          : num(`set-${f.name}`, 0, f.kind === "int" ? "1" : "any", f.min ?? undefined, f.max ?? undefined);
+        input.id = SETTINGS_IDS[f.name] ?? `set-${f.name}`;
+        input.title = title;
+        inputs.set(f.name, input);
+        form.append(row(`${f.name.replace(/_(m|kg|deg)$/, "").replace(/_/g, " ")}${f.unit === "–" ? "" : ` ${f.unit}`}`, input));
+      }
+    }
+    for (const f of shown) {
+      const input = inputs.get(f.name);
+      const v = (s as unknown as Record<string, number | string | null>)[f.name];
+      if (input) input.value = v === null || v === undefined ? "" : String(v);
+    }
     wind.set(s.wind, windTypes);
   };
 }
 
-export function pidPanel(conn: Connection): (c: ControlState) => void {
+// The controller list comes from Hello.controllers (the engine's schema): every controller with
+// gains is offered; its gains are ControlState[gains key].
+export function pidPanel(conn: Connection, controllers: () => ControllerInfo[]): (c: ControlState) => void {
   const b = body("panel-pid");
-  const pick = el("select", { id: "pid-controller" },
-    el("option", { value: "thesis-pid", title: "thesis Algorithm 2, frame-based" }, "thesis-pid"),
-    el("option", { value: "pid", title: "cascaded position → attitude → rate, dt-aware" }, "pid (cascaded)"));
+  const pick = el("select", { id: "pid-controller" });
   pick.addEventListener("change", () => conn.send({ type: "controller", controller: pick.value as "pid" }));
   const gains = el("div", { id: "pid-gains" });
   b.append(row("controller", pick), gains);
+  let offered = "";
   let builtFor = "";
   const inputs = new Map<string, [HTMLInputElement, HTMLInputElement]>();
   return (c) => {
+    const list = controllers();
+    const flyable = list.filter((x) => x.gains !== null);
+    if (flyable.map((x) => x.name).join() !== offered) {
+      offered = flyable.map((x) => x.name).join();
+      pick.replaceChildren(...flyable.map((x) => el("option", { value: x.name, title: x.doc }, x.name)));
+    }
     pick.value = c.controller;
-    const ctl = c.controller === "pid" ? "pid" : "thesis_pid";
+    const own = list.find((x) => x.name === c.controller)?.gains;
+    const ctl = (own ?? flyable[0]?.gains ?? "thesis_pid") as "pid" | "thesis_pid";
     const loops = c[ctl];
     const key = ctl + Object.keys(loops).join();
     if (key !== builtFor) {
       builtFor = key;
       gains.replaceChildren(el("p", { class: "note", id: "pid-shown" },
-        c.controller === "open-loop" ? "open-loop: no controller flies; thesis-pid gains shown" : `${c.controller} gains (applied live)`));
+        own ? `${c.controller} gains (applied live)` : `${c.controller}: no controller flies; ${ctl} gains shown`));
       inputs.clear();
       for (const [loop, g] of Object.entries(loops)) {
         gains.append(el("h4", {}, loop));

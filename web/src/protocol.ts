@@ -19,21 +19,48 @@ export interface WindType {
   doc: string;
   fields: WindField[];
   /** A complete component of this type (Add starts from it) */
-  example: Record<string, boolean | number | string | number[]>;
+  example: Record<string, boolean | number | number | string | (number | number | null)[] | null>;
 }
 
-/** The Settings panel: what Apply rebuilds the vehicle from. Ranges are checked by the
- * scenario validation (errors name e.g. ``airframe.rotors``). */
+/** One input of the Settings panel, drawn from the engine's config schema (``schema.rs``). */
+export interface SettingsField {
+  /** Key in Settings */
+  name: string;
+  /** The config field it sets, e.g. airframe.rotors (errors name it) */
+  path: string;
+  kind: "int" | "float" | "enum";
+  unit: string;
+  doc: string;
+  /** Lowest allowed value (null: none) */
+  min: number | null;
+  min_inclusive: boolean;
+  /** Highest allowed value (null: none) */
+  max: number | null;
+  max_inclusive: boolean;
+  /** The choices of an enum field ([] otherwise) */
+  values: string[];
+}
+
+/** A controller of the engine (its schema's list) and the control key of its gains (null: none). */
+export interface ControllerInfo {
+  name: string;
+  gains: string | null;
+  doc: string;
+}
+
+/** The Settings panel: what Apply rebuilds the vehicle from. Values are sent as typed (null =
+ * empty); the scenario validation checks them and its errors name the config field
+ * (``airframe.rotors``, ``wind[1].rise_time_s``). */
 export interface Settings {
-  rotors: number;
-  tilt_deg: number;
-  arm_length_m: number;
-  center_mass_kg: number;
-  arm_mass_kg: number;
-  payload_kg: number;
+  rotors: number | number | null;
+  tilt_deg: number | number | null;
+  arm_length_m: number | number | null;
+  center_mass_kg: number | number | null;
+  arm_mass_kg: number | number | null;
+  payload_kg: number | number | null;
   fidelity: "physical" | "thesis";
   /** The scenario's wind components in order, each a table of the config schema with its type */
-  wind: (Record<string, boolean | number | string | number[]>)[];
+  wind: (Record<string, boolean | number | number | string | (number | number | null)[] | null>)[];
 }
 
 /** The vehicle as built by the engine (what the page draws). */
@@ -187,6 +214,10 @@ export interface Hello {
   control: ControlState;
   channels: string[];
   wind_types: WindType[];
+  /** The Settings inputs, from the config schema */
+  settings_fields: SettingsField[];
+  /** The engine's controllers, from the config schema */
+  controllers: ControllerInfo[];
 }
 
 /** One streamed sample (about 60 per second). */

@@ -4,7 +4,8 @@
 import { el } from "./dom";
 import type { WindType } from "./protocol";
 
-export type WindComponent = Record<string, boolean | number | string | number[]>;
+/** A component as edited; null = an input left empty (the server names the field). */
+export type WindComponent = Record<string, boolean | number | string | (number | null)[] | null>;
 
 export class WindEditor {
   readonly root = el("div", { id: "wind-list" });
@@ -60,18 +61,18 @@ export class WindEditor {
       b.addEventListener("change", () => (c[name] = b.checked));
       line.append(b);
     } else if (kind === "vec3") {
-      const v = Array.isArray(c[name]) ? [...(c[name] as number[])] : [0, 0, 0];
+      const v: (number | null)[] = Array.isArray(c[name]) ? [...(c[name] as (number | null)[])] : [0, 0, 0];
       c[name] = v;
       v.forEach((x, k) => {
         const n = el("input", { id: `wind-${i}-${name}-${k}`, type: "number", step: "any", class: "vec" });
-        n.value = String(x);
-        n.addEventListener("input", () => (v[k] = n.value === "" ? NaN : +n.value));
+        n.value = x === null ? "" : String(x);
+        n.addEventListener("input", () => (v[k] = n.value === "" ? null : +n.value));
         line.append(n);
       });
     } else {
       const n = el("input", { id: `wind-${i}-${name}`, type: "number", step: "any" });
       n.value = String(c[name] ?? "");
-      n.addEventListener("input", () => (c[name] = n.value === "" ? NaN : +n.value));
+      n.addEventListener("input", () => (c[name] = n.value === "" ? null : +n.value));
       line.append(n);
     }
     return line;

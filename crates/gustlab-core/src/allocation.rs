@@ -90,7 +90,28 @@ impl Mixer {
         }
 
         let bm = DMatrix::from_fn(4, m, |r, c| b[r][c]);
-        let sv = bm.clone().svd(false, false).singular_values;
+        // nalgebra's SVD iterates until convergence, which never comes for a non-finite or
+        // overflowing matrix (arm_length_m = 1e308 once hung here): check first, and bound the
+        // iterations (a 4×m SVD converges in a few dozen).
+        if !bm.iter().all(|x| x.is_finite() && x.abs() < 1e150) {
+            let hub_m = af.p_rotor_B.iter().map(|p| p.norm()).fold(0.0, f64::max);
+            return Err(if ratio.is_finite() && ratio.abs() < 1e150 {
+                ConfigError::new(
+                    "airframe.arm_length_m",
+                    format!("hub distance {hub_m} m makes the effectiveness matrix overflow"),
+                )
+            } else {
+                ConfigError::new(
+                    "rotor.thrust_coefficient",
+                    format!("got {k_f}; k_m/k_f = {ratio} makes the effectiveness matrix overflow"),
+                )
+            });
+        }
+        let sv = bm
+            .clone()
+            .try_svd(false, false, f64::EPSILON, 10_000)
+            .map(|s| s.singular_values)
+            .ok_or_else(|| ConfigError::new("airframe", "the effectiveness matrix's SVD did not converge"))?;
         let (smax, smin) = (sv.max(), sv.min());
         if !(smin > 1e-9 * smax) {
             return Err(ConfigError::new(

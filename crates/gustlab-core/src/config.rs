@@ -593,9 +593,25 @@ impl SimConfig {
     /// Parse the JSON the Python package sends; errors name the field path.
     pub fn from_json(text: &str) -> Result<Self, ConfigError> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        let cfg: SimConfig = serde_path_to_error::deserialize(de).map_err(|e| ConfigError {
-            field: e.path().to_string(),
-            message: e.inner().to_string(),
+        let cfg: SimConfig = serde_path_to_error::deserialize(de).map_err(|e| {
+            let field = e.path().to_string();
+            // Inside a wind component serde names only the component; find the field.
+            let item = field
+                .strip_prefix("wind[")
+                .and_then(|rest| rest.strip_suffix(']'))
+                .and_then(|i| i.parse::<usize>().ok())
+                .and_then(|i| {
+                    serde_json::from_str::<serde_json::Value>(text)
+                        .ok()?
+                        .get("wind")?
+                        .get(i)
+                        .cloned()
+                });
+            item.and_then(|v| crate::schema::tagged_item_error(&field, &v, crate::schema::WIND_TYPES))
+                .unwrap_or(ConfigError {
+                    field,
+                    message: e.inner().to_string(),
+                })
         })?;
         cfg.validate()?;
         Ok(cfg)

@@ -14,6 +14,7 @@ pub mod control;
 pub mod error;
 pub mod math;
 pub mod rng;
+pub mod schema;
 pub mod validate;
 pub mod wind;
 

@@ -77,8 +77,8 @@ impl VehicleModel {
             return Err(ConfigError::new(
                 "rotor.speed_max_rad_s",
                 format!(
-                    "got {}; the rotors cannot lift this vehicle (hover needs {:.3} N per rotor, the maximum is {:.3} N)",
-                    r.speed_max_rad_s, hover_thrust_n, thrust_max_n
+                    "got {}; the rotors cannot lift this {:.3} kg vehicle (hover needs {:.3} N per rotor, the maximum is {:.3} N)",
+                    r.speed_max_rad_s, airframe.mass_kg, hover_thrust_n, thrust_max_n
                 ),
             ));
         }
@@ -86,12 +86,22 @@ impl VehicleModel {
             return Err(ConfigError::new(
                 "thesis_model.thrust_max_n",
                 format!(
-                    "got {}; hover needs {:.3} N per rotor",
-                    cfg.thesis_model.thrust_max_n, hover_thrust_n
+                    "got {}; the {:.3} kg vehicle needs {:.3} N per rotor to hover",
+                    cfg.thesis_model.thrust_max_n, airframe.mass_kg, hover_thrust_n
                 ),
             ));
         }
         let hover_speed_rad_s = (hover_thrust_n / r.thrust_coefficient).sqrt();
+        if cfg.fidelity == Fidelity::Physical && r.speed_min_rad_s >= hover_speed_rad_s {
+            return Err(ConfigError::new(
+                "rotor.speed_min_rad_s",
+                format!(
+                    "got {}; must be below the hover speed {hover_speed_rad_s:.1} rad/s (at its minimum speed \
+                     every rotor would lift the {:.3} kg vehicle, which could never descend)",
+                    r.speed_min_rad_s, airframe.mass_kg
+                ),
+            ));
+        }
         let disk_area = std::f64::consts::PI * r.prop_radius_m.powi(2);
         let hover_power_w = n as f64 * hover_thrust_n.powf(1.5) / (2.0 * cfg.aero.air_density_kg_m3 * disk_area).sqrt();
 

@@ -1,73 +1,33 @@
 //! Range checks on a parsed [`SimConfig`]: the engine's own guard, independent of the Python layer.
+//!
+//! Every range comes from the schema table ([`crate::schema`]); this file adds the checks that
+//! relate fields to each other (rates dividing the physics rate, rotor indices ≤ `rotors`, …).
 
 use crate::config::*;
 use crate::error::ConfigError;
+use crate::schema as s;
 
-fn finite(field: &str, v: f64) -> Result<(), ConfigError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(ConfigError::new(field, format!("got {v}; must be a finite number")))
-    }
+fn gains(prefix: &str, g: &PidGains) -> Result<(), ConfigError> {
+    s::PID_GAINS.check(prefix, "kp", g.kp)?;
+    s::PID_GAINS.check(prefix, "ki", g.ki)?;
+    s::PID_GAINS.check(prefix, "kd", g.kd)
 }
 
-fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-    finite(field, v)?;
-    if v < lo || v > hi {
-        return Err(ConfigError::new(field, format!("got {v}; allowed {lo} ..= {hi}")));
-    }
-    Ok(())
-}
-
-fn positive(field: &str, v: f64) -> Result<(), ConfigError> {
-    finite(field, v)?;
-    if v <= 0.0 {
-        return Err(ConfigError::new(field, format!("got {v}; must be > 0")));
-    }
-    Ok(())
-}
-
-fn non_negative(field: &str, v: f64) -> Result<(), ConfigError> {
-    finite(field, v)?;
-    if v < 0.0 {
-        return Err(ConfigError::new(field, format!("got {v}; must be >= 0")));
-    }
-    Ok(())
-}
-
-fn all_finite(field: &str, v: &[f64]) -> Result<(), ConfigError> {
-    for (i, x) in v.iter().enumerate() {
-        finite(&format!("{field}[{i}]"), *x)?;
-    }
-    Ok(())
-}
-
-fn all_non_negative(field: &str, v: &[f64]) -> Result<(), ConfigError> {
-    for (i, x) in v.iter().enumerate() {
-        non_negative(&format!("{field}[{i}]"), *x)?;
-    }
-    Ok(())
-}
-
-fn gains(field: &str, g: &PidGains) -> Result<(), ConfigError> {
-    non_negative(&format!("{field}.kp"), g.kp)?;
-    non_negative(&format!("{field}.ki"), g.ki)?;
-    non_negative(&format!("{field}.kd"), g.kd)
+/// Whether `rate_hz` divides the physics rate 1/`dt_s` evenly (and is at most it).
+pub fn rate_divides(rate_hz: f64, dt_s: f64) -> bool {
+    let ratio = 1.0 / (dt_s * rate_hz);
+    ratio.is_finite() && ratio >= 0.999 && (ratio - ratio.round()).abs() <= 1e-6
 }
 
 impl SimConfig {
     /// Check every range the engine relies on. Errors name the field, the value and the range.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let a = &self.airframe;
-        if !(3..=12).contains(&a.rotors) {
-            return Err(ConfigError::new(
-                "airframe.rotors",
-                format!("got {}; allowed 3 ..= 12", a.rotors),
-            ));
-        }
-        positive("airframe.arm_length_m", a.arm_length_m)?;
-        in_range("airframe.tilt_deg", a.tilt_deg, -60.0, 60.0)?;
-        in_range("airframe.cant_deg", a.cant_deg, -45.0, 45.0)?;
+        let af = &s::AIRFRAME;
+        af.check_int("airframe", "rotors", a.rotors)?;
+        af.check("airframe", "arm_length_m", a.arm_length_m)?;
+        af.check("airframe", "tilt_deg", a.tilt_deg)?;
+        af.check("airframe", "cant_deg", a.cant_deg)?;
         if let SpinRule::Explicit(s) = &a.spin {
             if s.len() != a.rotors {
                 return Err(ConfigError::new(
@@ -82,10 +42,10 @@ impl SimConfig {
                 ));
             }
         }
-        in_range("airframe.rotor_height_m", a.rotor_height_m, -1.0, 1.0)?;
-        positive("airframe.center_mass_kg", a.center_mass_kg)?;
-        non_negative("airframe.arm_mass_kg", a.arm_mass_kg)?;
-        positive("airframe.total_mass_kg", a.total_mass_kg)?;
+        af.check("airframe", "rotor_height_m", a.rotor_height_m)?;
+        af.check("airframe", "center_mass_kg", a.center_mass_kg)?;
+        af.check("airframe", "arm_mass_kg", a.arm_mass_kg)?;
+        af.check("airframe", "total_mass_kg", a.total_mass_kg)?;
         if a.mass_mode == MassMode::ConstantTotal && a.total_mass_kg <= a.center_mass_kg {
             return Err(ConfigError::new(
                 "airframe.total_mass_kg",
@@ -95,20 +55,20 @@ impl SimConfig {
                 ),
             ));
         }
-        non_negative("airframe.payload_kg", a.payload_kg)?;
-        for (i, s) in a.body_size_m.iter().enumerate() {
-            positive(&format!("airframe.body_size_m[{i}]"), *s)?;
-        }
+        af.check("airframe", "payload_kg", a.payload_kg)?;
+        af.check_vec("airframe", "body_size_m", &a.body_size_m)?;
         let servo = &a.yaw_servo;
         if servo.enabled {
-            if servo.rotor < 1 || servo.rotor > a.rotors {
+            let ys = &s::YAW_SERVO;
+            ys.check_int("airframe.yaw_servo", "rotor", servo.rotor)?;
+            if servo.rotor > a.rotors {
                 return Err(ConfigError::new(
                     "airframe.yaw_servo.rotor",
-                    format!("got {}; allowed 1 ..= {}", servo.rotor, a.rotors),
+                    format!("got {}; allowed 1 ..= {} (airframe.rotors)", servo.rotor, a.rotors),
                 ));
             }
-            in_range("airframe.yaw_servo.max_angle_deg", servo.max_angle_deg, 1.0, 60.0)?;
-            positive("airframe.yaw_servo.time_constant_s", servo.time_constant_s)?;
+            ys.check("airframe.yaw_servo", "max_angle_deg", servo.max_angle_deg)?;
+            ys.check("airframe.yaw_servo", "time_constant_s", servo.time_constant_s)?;
         } else if a.rotors == 3 {
             return Err(ConfigError::new(
                 "airframe.yaw_servo.enabled",
@@ -117,11 +77,12 @@ impl SimConfig {
         }
 
         let r = &self.rotor;
-        positive("rotor.thrust_coefficient", r.thrust_coefficient)?;
-        non_negative("rotor.torque_coefficient", r.torque_coefficient)?;
-        positive("rotor.motor_time_constant_s", r.motor_time_constant_s)?;
-        non_negative("rotor.speed_min_rad_s", r.speed_min_rad_s)?;
-        positive("rotor.speed_max_rad_s", r.speed_max_rad_s)?;
+        let rs = &s::ROTOR;
+        rs.check("rotor", "thrust_coefficient", r.thrust_coefficient)?;
+        rs.check("rotor", "torque_coefficient", r.torque_coefficient)?;
+        rs.check("rotor", "motor_time_constant_s", r.motor_time_constant_s)?;
+        rs.check("rotor", "speed_min_rad_s", r.speed_min_rad_s)?;
+        rs.check("rotor", "speed_max_rad_s", r.speed_max_rad_s)?;
         if r.speed_max_rad_s <= r.speed_min_rad_s {
             return Err(ConfigError::new(
                 "rotor.speed_max_rad_s",
@@ -131,34 +92,38 @@ impl SimConfig {
                 ),
             ));
         }
-        positive("rotor.prop_radius_m", r.prop_radius_m)?;
-        non_negative("rotor.drag_coefficient", r.drag_coefficient)?;
+        rs.check("rotor", "prop_radius_m", r.prop_radius_m)?;
+        rs.check("rotor", "drag_coefficient", r.drag_coefficient)?;
 
-        all_non_negative("aero.drag_linear", &self.aero.drag_linear)?;
-        all_non_negative("aero.drag_quadratic", &self.aero.drag_quadratic)?;
-        all_non_negative("aero.angular_damping", &self.aero.angular_damping)?;
-        positive("aero.air_density_kg_m3", self.aero.air_density_kg_m3)?;
+        let ae = &s::AERO;
+        ae.check_vec("aero", "drag_linear", &self.aero.drag_linear)?;
+        ae.check_vec("aero", "drag_quadratic", &self.aero.drag_quadratic)?;
+        ae.check_vec("aero", "angular_damping", &self.aero.angular_damping)?;
+        ae.check("aero", "air_density_kg_m3", self.aero.air_density_kg_m3)?;
 
         let t = &self.thesis_model;
-        in_range("thesis_model.frame_rate_hz", t.frame_rate_hz, 1.0, 10_000.0)?;
-        non_negative("thesis_model.linear_damping_per_s", t.linear_damping_per_s)?;
-        non_negative("thesis_model.angular_damping_per_s", t.angular_damping_per_s)?;
-        positive("thesis_model.thrust_max_n", t.thrust_max_n)?;
-        positive("thesis_model.torque_per_unit_nm", t.torque_per_unit_nm)?;
-        positive("thesis_model.torque_input_max", t.torque_input_max)?;
+        let tm = &s::THESIS_MODEL;
+        tm.check("thesis_model", "frame_rate_hz", t.frame_rate_hz)?;
+        tm.check("thesis_model", "linear_damping_per_s", t.linear_damping_per_s)?;
+        tm.check("thesis_model", "angular_damping_per_s", t.angular_damping_per_s)?;
+        tm.check("thesis_model", "thrust_max_n", t.thrust_max_n)?;
+        tm.check("thesis_model", "torque_per_unit_nm", t.torque_per_unit_nm)?;
+        tm.check("thesis_model", "torque_input_max", t.torque_input_max)?;
 
+        s::SIM.field("wind").check_len("wind", self.wind.len())?;
         for (i, w) in self.wind.iter().enumerate() {
             Self::validate_wind(&format!("wind[{i}]"), w)?;
         }
 
         let sim = &self.simulation;
-        in_range("simulation.dt_s", sim.dt_s, 1e-5, 0.05)?;
-        in_range("simulation.gravity_mps2", sim.gravity_mps2, 0.0, 100.0)?;
+        let ss = &s::SIMULATION;
+        ss.check("simulation", "dt_s", sim.dt_s)?;
+        ss.check("simulation", "gravity_mps2", sim.gravity_mps2)?;
 
         let c = &self.control;
-        in_range("control.rate_hz", c.rate_hz, 1.0, 100_000.0)?;
-        let ratio = 1.0 / (sim.dt_s * c.rate_hz);
-        if !ratio.is_finite() || ratio < 0.999 || (ratio - ratio.round()).abs() > 1e-6 {
+        let cs = &s::CONTROL;
+        cs.check("control", "rate_hz", c.rate_hz)?;
+        if !rate_divides(c.rate_hz, sim.dt_s) {
             return Err(ConfigError::new(
                 "control.rate_hz",
                 format!(
@@ -168,24 +133,21 @@ impl SimConfig {
                 ),
             ));
         }
-        if sim.wind_update_hz != 0.0 {
-            in_range("simulation.wind_update_hz", sim.wind_update_hz, 1.0, 100_000.0)?;
-            let ratio = 1.0 / (sim.dt_s * sim.wind_update_hz);
-            if ratio < 0.999 || (ratio - ratio.round()).abs() > 1e-6 {
-                return Err(ConfigError::new(
-                    "simulation.wind_update_hz",
-                    format!(
-                        "got {}; must be 0 (= control.rate_hz) or divide the physics rate 1/simulation.dt_s = {} Hz evenly",
-                        sim.wind_update_hz,
-                        1.0 / sim.dt_s
-                    ),
-                ));
-            }
+        ss.check("simulation", "wind_update_hz", sim.wind_update_hz)?;
+        if sim.wind_update_hz != 0.0 && (sim.wind_update_hz < 1.0 || !rate_divides(sim.wind_update_hz, sim.dt_s)) {
+            return Err(ConfigError::new(
+                "simulation.wind_update_hz",
+                format!(
+                    "got {}; must be 0 (= control.rate_hz) or a rate >= 1 Hz dividing the physics rate 1/simulation.dt_s = {} Hz evenly",
+                    sim.wind_update_hz,
+                    1.0 / sim.dt_s
+                ),
+            ));
         }
-        all_finite("control.setpoint_position_m", &c.setpoint_position_m)?;
-        finite("control.setpoint_yaw_deg", c.setpoint_yaw_deg)?;
-        in_range("control.max_tilt_deg", c.max_tilt_deg, 1.0, 80.0)?;
-        positive("control.max_yaw_rate_deg_s", c.max_yaw_rate_deg_s)?;
+        cs.check_vec("control", "setpoint_position_m", &c.setpoint_position_m)?;
+        cs.check("control", "setpoint_yaw_deg", c.setpoint_yaw_deg)?;
+        cs.check("control", "max_tilt_deg", c.max_tilt_deg)?;
+        cs.check("control", "max_yaw_rate_deg_s", c.max_yaw_rate_deg_s)?;
         let p = &c.pid;
         for (name, g) in [
             ("position", &p.position),
@@ -197,18 +159,14 @@ impl SimConfig {
         ] {
             gains(&format!("control.pid.{name}"), g)?;
         }
-        positive("control.pid.derivative_cutoff_hz", p.derivative_cutoff_hz)?;
-        positive("control.pid.max_horizontal_accel_mps2", p.max_horizontal_accel_mps2)?;
-        positive("control.pid.max_rate_rad_s", p.max_rate_rad_s)?;
-        in_range(
-            "control.pid.integral_limit_fraction",
-            p.integral_limit_fraction,
-            0.0,
-            1.0,
-        )?;
-        positive("control.pid.max_angular_accel_rad_s2", p.max_angular_accel_rad_s2)?;
-        positive("control.pid.max_horizontal_speed_mps", p.max_horizontal_speed_mps)?;
-        positive("control.pid.max_vertical_speed_mps", p.max_vertical_speed_mps)?;
+        let ps = &s::CASCADED_PID;
+        ps.check("control.pid", "derivative_cutoff_hz", p.derivative_cutoff_hz)?;
+        ps.check("control.pid", "max_horizontal_accel_mps2", p.max_horizontal_accel_mps2)?;
+        ps.check("control.pid", "max_rate_rad_s", p.max_rate_rad_s)?;
+        ps.check("control.pid", "integral_limit_fraction", p.integral_limit_fraction)?;
+        ps.check("control.pid", "max_angular_accel_rad_s2", p.max_angular_accel_rad_s2)?;
+        ps.check("control.pid", "max_horizontal_speed_mps", p.max_horizontal_speed_mps)?;
+        ps.check("control.pid", "max_vertical_speed_mps", p.max_vertical_speed_mps)?;
         let tp = &c.thesis_pid;
         for (name, g) in [
             ("attitude", &tp.attitude),
@@ -220,29 +178,33 @@ impl SimConfig {
         }
 
         let ini = &self.initial;
-        all_finite("initial.position_m", &ini.position_m)?;
+        let is = &s::INITIAL;
+        is.check_vec("initial", "position_m", &ini.position_m)?;
         if self.ground.enabled && ini.position_m[2] < 0.0 {
             return Err(ConfigError::new(
                 "initial.position_m[2]",
                 format!("got {}; must be >= 0 (above the ground)", ini.position_m[2]),
             ));
         }
-        all_finite("initial.velocity_mps", &ini.velocity_mps)?;
-        all_finite("initial.attitude_deg", &ini.attitude_deg)?;
-        all_finite("initial.body_rates_rad_s", &ini.body_rates_rad_s)?;
+        is.check_vec("initial", "velocity_mps", &ini.velocity_mps)?;
+        is.check_vec("initial", "attitude_deg", &ini.attitude_deg)?;
+        is.check_vec("initial", "body_rates_rad_s", &ini.body_rates_rad_s)?;
 
-        positive("ground.crash_speed_mps", self.ground.crash_speed_mps)?;
-        in_range("ground.crash_tilt_deg", self.ground.crash_tilt_deg, 1.0, 180.0)?;
+        s::GROUND.check("ground", "crash_speed_mps", self.ground.crash_speed_mps)?;
+        s::GROUND.check("ground", "crash_tilt_deg", self.ground.crash_tilt_deg)?;
 
+        s::SIM.field("failures").check_len("failures", self.failures.len())?;
         for (i, f) in self.failures.iter().enumerate() {
-            if f.rotor < 1 || f.rotor > a.rotors {
+            let path = format!("failures[{i}]");
+            s::FAILURE.check_int(&path, "rotor", f.rotor)?;
+            if f.rotor > a.rotors {
                 return Err(ConfigError::new(
-                    format!("failures[{i}].rotor"),
-                    format!("got {}; allowed 1 ..= {}", f.rotor, a.rotors),
+                    format!("{path}.rotor"),
+                    format!("got {}; allowed 1 ..= {} (airframe.rotors)", f.rotor, a.rotors),
                 ));
             }
-            non_negative(&format!("failures[{i}].time_s"), f.time_s)?;
-            in_range(&format!("failures[{i}].thrust_fraction"), f.thrust_fraction, 0.0, 1.0)?;
+            s::FAILURE.check(&path, "time_s", f.time_s)?;
+            s::FAILURE.check(&path, "thrust_fraction", f.thrust_fraction)?;
         }
         Ok(())
     }
@@ -258,32 +220,16 @@ impl SimConfig {
                 speed_per_intensity_mps,
                 noise_rate_per_s,
             } => {
-                finite(&format!("{path}.direction_deg"), *direction_deg)?;
-                in_range(&format!("{path}.intensity"), *intensity, 0.0, 100.0)?;
-                in_range(
-                    &format!("{path}.direction_fluctuation"),
-                    *direction_fluctuation,
-                    0.0,
-                    1000.0,
-                )?;
-                in_range(
-                    &format!("{path}.intensity_fluctuation"),
-                    *intensity_fluctuation,
-                    0.0,
-                    1000.0,
-                )?;
-                in_range(
-                    &format!("{path}.speed_per_intensity_mps"),
-                    *speed_per_intensity_mps,
-                    0.0,
-                    100.0,
-                )?;
-                in_range(&format!("{path}.noise_rate_per_s"), *noise_rate_per_s, 0.0, 1000.0)
+                let ws = &s::WIND_THESIS;
+                ws.check(path, "direction_deg", *direction_deg)?;
+                ws.check(path, "intensity", *intensity)?;
+                ws.check(path, "direction_fluctuation", *direction_fluctuation)?;
+                ws.check(path, "intensity_fluctuation", *intensity_fluctuation)?;
+                ws.check(path, "speed_per_intensity_mps", *speed_per_intensity_mps)?;
+                ws.check(path, "noise_rate_per_s", *noise_rate_per_s)
             }
             WindComponentConfig::Constant { velocity_mps } => {
-                all_finite(&format!("{path}.velocity_mps"), velocity_mps)?;
-                let speed = velocity_mps.iter().map(|x| x * x).sum::<f64>().sqrt();
-                in_range(&format!("{path}.velocity_mps (speed)"), speed, 0.0, 100.0)
+                s::WIND_CONSTANT.check_vec(path, "velocity_mps", velocity_mps)
             }
             WindComponentConfig::Gust {
                 amplitude_mps,
@@ -292,10 +238,11 @@ impl SimConfig {
                 rise_time_s,
                 ..
             } => {
-                in_range(&format!("{path}.amplitude_mps"), *amplitude_mps, 0.0, 100.0)?;
-                finite(&format!("{path}.direction_deg"), *direction_deg)?;
-                non_negative(&format!("{path}.start_s"), *start_s)?;
-                positive(&format!("{path}.rise_time_s"), *rise_time_s)
+                let ws = &s::WIND_GUST;
+                ws.check(path, "amplitude_mps", *amplitude_mps)?;
+                ws.check(path, "direction_deg", *direction_deg)?;
+                ws.check(path, "start_s", *start_s)?;
+                ws.check(path, "rise_time_s", *rise_time_s)
             }
             WindComponentConfig::Dryden {
                 wind_speed_20ft_mps,
@@ -303,10 +250,11 @@ impl SimConfig {
                 altitude_m,
                 min_airspeed_mps,
             } => {
-                in_range(&format!("{path}.wind_speed_20ft_mps"), *wind_speed_20ft_mps, 0.0, 50.0)?;
-                finite(&format!("{path}.direction_deg"), *direction_deg)?;
-                in_range(&format!("{path}.altitude_m"), *altitude_m, -1.0, 304.8)?;
-                in_range(&format!("{path}.min_airspeed_mps"), *min_airspeed_mps, 0.1, 100.0)
+                let ws = &s::WIND_DRYDEN;
+                ws.check(path, "wind_speed_20ft_mps", *wind_speed_20ft_mps)?;
+                ws.check(path, "direction_deg", *direction_deg)?;
+                ws.check(path, "altitude_m", *altitude_m)?;
+                ws.check(path, "min_airspeed_mps", *min_airspeed_mps)
             }
         }
     }

@@ -342,11 +342,22 @@ fn default_config_json() -> String {
 }
 
 /// Parse and validate a configuration without building a batch; raises CoreConfigError.
+/// `build_model = False` stops after the field checks (`SimConfig::validate`), before the
+/// model-level ones (lift, hover speed, rotor layout).
 #[pyfunction]
-fn validate_config_json(config_json: &str) -> PyResult<()> {
+#[pyo3(signature = (config_json, build_model = true))]
+fn validate_config_json(config_json: &str, build_model: bool) -> PyResult<()> {
     let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
-    gustlab_core::model::VehicleModel::new(&cfg).map_err(config_err)?;
+    if build_model {
+        gustlab_core::model::VehicleModel::new(&cfg).map_err(config_err)?;
+    }
     Ok(())
+}
+
+/// The configuration schema as JSON (fields, kinds, units, ranges, defaults, docs, controllers).
+#[pyfunction]
+fn config_schema_json() -> String {
+    gustlab_core::schema::schema_json()
 }
 
 #[pymodule]
@@ -354,6 +365,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Batch>()?;
     m.add_function(wrap_pyfunction!(default_config_json, m)?)?;
     m.add_function(wrap_pyfunction!(validate_config_json, m)?)?;
+    m.add_function(wrap_pyfunction!(config_schema_json, m)?)?;
     m.add("CoreConfigError", m.py().get_type::<CoreConfigError>())?;
     Ok(())
 }

@@ -16,13 +16,15 @@ receives what the user meant.)
 
 from __future__ import annotations
 
+import math
 from contextvars import ContextVar
-from typing import Annotated, Any
+from typing import Annotated, Any, ClassVar
 
 from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, model_validator
 from pydantic_core import PydanticCustomError, PydanticUndefined
 
 from ..errors import ConfigError
+from . import engine_schema
 
 # --- strict scalar types -----------------------------------------------------------------------
 Float = Annotated[float, Strict()]
@@ -31,13 +33,8 @@ Int = Annotated[int, Strict()]
 Bool = Annotated[bool, Strict()]
 Str = Annotated[str, Strict()]
 
-NonNegFloat = Annotated[float, Strict(), Field(ge=0.0)]
-PosFloat = Annotated[float, Strict(), Field(gt=0.0)]
-
 Vec3 = tuple[Float, Float, Float]
-"""Three finite numbers (x, y, z)."""
-Vec3NonNeg = tuple[NonNegFloat, NonNegFloat, NonNegFloat]
-Vec3Pos = tuple[PosFloat, PosFloat, PosFloat]
+"""Three finite numbers (x, y, z); their range is the schema's (``Section._schema_checks``)."""
 
 _NESTING: ContextVar[bool] = ContextVar("gustlab_config_nesting", default=False)
 """True while a config model is being validated (nested constructions must not translate)."""
@@ -96,6 +93,9 @@ class Section(BaseModel):
         use_attribute_docstrings=False,
     )
 
+    schema_struct: ClassVar[str | None] = None
+    """The struct of the engine's schema this model mirrors (its fields, ranges, defaults)."""
+
     def __init__(self, /, **data: Any) -> None:
         # pydantic-core calls a custom __init__ for nested models too; only the outermost call
         # translates, so nested errors keep their full location (``airframe.rotors``).
@@ -148,6 +148,34 @@ class Section(BaseModel):
                     merged = dict(data)
                 merged[name] = {**info.default.model_dump(), **value}
         return data if merged is None else merged
+
+    @model_validator(mode="after")
+    def _schema_checks(self) -> Any:
+        # What pydantic's field constraints cannot say: vector items (or a vector's norm), and
+        # ranges checked only while a flag is set (the yaw servo's) — from the same schema table.
+        if self.schema_struct is None:
+            return self
+        problems: list[tuple[str, Any, str, str | None]] = []
+        for entry in engine_schema.struct(self.schema_struct)["fields"]:
+            name = entry["name"]
+            value = getattr(self, name)
+            if entry["kind"] == "vec3":
+                if entry.get("range_of") == "norm":
+                    words = engine_schema.range_words(entry, "|v|")
+                    norm = math.sqrt(sum(x * x for x in value))
+                    if not engine_schema.in_range(entry, norm):
+                        problems.append((name, list(value), f"a vector v with {words}",
+                                         f"length {norm:.6g}"))
+                else:
+                    for i, x in enumerate(value):
+                        if not engine_schema.in_range(entry, x):
+                            problems.append((f"{name}[{i}]", x, engine_schema.range_words(entry, f"{name}[{i}]"), None))
+            flag = entry.get("only_when")
+            if flag is not None and getattr(self, flag) is True and not engine_schema.in_range(entry, value):
+                problems.append((name, value, engine_schema.range_words(entry, name) + f" (while {flag})", None))
+        if problems:
+            raise cross_error(problems)
+        return self
 
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-compatible data (lists, dicts, numbers, strings, booleans)."""

@@ -2,7 +2,8 @@
 
 Body frame B: x forward (arm 1), y left, z up (FLU). Arm k sits at (k−1)·360°/n counter-clockwise
 from +x seen from above. Mass model (thesis §4.2): m = m_Z + n·m_A (+ payload), centre body a
-solid box, each arm a point mass at its rotor hub.
+solid box, each arm a point mass at its rotor hub. Defaults, ranges, units and docs come from the
+engine's schema (:mod:`.engine_schema`).
 """
 
 from __future__ import annotations
@@ -12,7 +13,8 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import BeforeValidator, Field, model_validator
 from pydantic_core import PydanticCustomError
 
-from ._base import USIZE_MAX, Bool, Float, Int, Section, Vec3Pos, cross_error, field
+from ._base import Bool, Float, Int, Section, Vec3, cross_error, field
+from .engine_schema import schema_field
 
 MassMode = Literal["parts", "constant_total"]
 
@@ -20,12 +22,11 @@ MassMode = Literal["parts", "constant_total"]
 class YawServoConfig(Section):
     """A servo that tilts one rotor about its arm axis (how a real tricopter yaws)."""
 
-    enabled: Bool = field(False, "Whether a servo tilts one rotor about its arm axis; required for rotors = 3", "–")
-    rotor: Int = field(1, "Which rotor (1-based, arm 1 = front) sits on the servo; checked only when enabled", "–",
-                       ge=0, le=USIZE_MAX)
-    max_angle_deg: Float = field(30.0, "Servo deflection limit either side, about the arm axis; checked (1..60) only "
-                                 "when enabled", "deg")
-    time_constant_s: Float = field(0.02, "First-order servo lag; checked (> 0) only when enabled", "s")
+    schema_struct = "YawServoConfig"
+    enabled: Bool = schema_field("YawServoConfig", "enabled")
+    rotor: Int = schema_field("YawServoConfig", "rotor")
+    max_angle_deg: Float = schema_field("YawServoConfig", "max_angle_deg")
+    time_constant_s: Float = schema_field("YawServoConfig", "time_constant_s")
 
 
 class SpinExplicit(Section):
@@ -58,30 +59,21 @@ Spin = Annotated[Union[Literal["alternating"], SpinExplicit], Field(union_mode="
 class AirframeConfig(Section):
     """Geometry and mass of the airframe."""
 
-    rotors: Int = field(4, "Number of rotors n on equally spaced arms; arm k at (k−1)·360°/n CCW from +x body", "–",
-                        ge=3, le=12)
-    arm_length_m: Float = field(0.15, "Distance from the airframe centre to each rotor hub, in the body xy plane", "m",
-                                gt=0.0)
-    tilt_deg: Float = field(0.0, "Rotor tilt ψ: positive tilts every thrust axis inward toward the centre", "deg",
-                            ge=-60.0, le=60.0)
-    cant_deg: Float = field(0.0, "Rotor cant: rotation of the thrust axis about the arm (positive toward +tangent)",
-                            "deg", ge=-45.0, le=45.0)
-    spin: Spin = field("alternating", 'Spin directions: "alternating" (rotor 1 CCW seen from above, then alternating) '
-                       "or {explicit = [+1/−1, ...]}", "–",
-                       allowed='"alternating" or {explicit = [1, -1, ...]} with one +1/-1 per rotor')
-    rotor_height_m: Float = field(0.0, "Height of the rotor plane above the centre of mass along +z body "
-                                  "(positive = low centre of gravity)", "m", ge=-1.0, le=1.0)
-    center_mass_kg: Float = field(0.2, "Centre-body mass m_Z (thesis §4.3: 200 g)", "kg", gt=0.0)
-    arm_mass_kg: Float = field(0.125, "Mass of one arm with motor and propeller m_A (thesis §4.3: 125 g), a point "
-                               "mass at the rotor hub", "kg", ge=0.0)
-    mass_mode: MassMode = field("parts", 'How the mass is obtained: "parts" (m_Z + n·m_A + payload) or '
-                                '"constant_total" (m_A chosen so that m_Z + n·m_A = total_mass_kg)', "–")
-    total_mass_kg: Float = field(0.5, "Total mass in constant_total mode (thesis §7.3: 500 g), payload excluded",
-                                 "kg", gt=0.0)
-    payload_kg: Float = field(0.0, "Payload point mass at the centre of mass", "kg", ge=0.0)
-    body_size_m: Vec3Pos = field((0.10, 0.10, 0.05), "Centre body as a solid box: extents along body x, y, z", "m",
-                                 allowed="3 finite numbers, each > 0")
-    yaw_servo: YawServoConfig = field(YawServoConfig(), "Yaw servo on one rotor (tricopter)", "table")
+    schema_struct = "AirframeConfig"
+    rotors: Int = schema_field("AirframeConfig", "rotors")
+    arm_length_m: Float = schema_field("AirframeConfig", "arm_length_m")
+    tilt_deg: Float = schema_field("AirframeConfig", "tilt_deg")
+    cant_deg: Float = schema_field("AirframeConfig", "cant_deg")
+    spin: Spin = schema_field("AirframeConfig", "spin",
+                              allowed='"alternating" or {explicit = [1, -1, ...]} with one +1/-1 per rotor')
+    rotor_height_m: Float = schema_field("AirframeConfig", "rotor_height_m")
+    center_mass_kg: Float = schema_field("AirframeConfig", "center_mass_kg")
+    arm_mass_kg: Float = schema_field("AirframeConfig", "arm_mass_kg")
+    mass_mode: MassMode = schema_field("AirframeConfig", "mass_mode")
+    total_mass_kg: Float = schema_field("AirframeConfig", "total_mass_kg")
+    payload_kg: Float = schema_field("AirframeConfig", "payload_kg")
+    body_size_m: Vec3 = schema_field("AirframeConfig", "body_size_m")
+    yaw_servo: YawServoConfig = schema_field("AirframeConfig", "yaw_servo", model=YawServoConfig)
 
     @model_validator(mode="after")
     def _cross_checks(self) -> "AirframeConfig":
@@ -97,12 +89,8 @@ class AirframeConfig(Section):
                              None))
         servo = self.yaw_servo
         if servo.enabled:
-            if not 1 <= servo.rotor <= n:
+            if servo.rotor > n:
                 problems.append(("yaw_servo.rotor", servo.rotor, f"1 ≤ rotor ≤ {n} (airframe.rotors)", None))
-            if not 1.0 <= servo.max_angle_deg <= 60.0:
-                problems.append(("yaw_servo.max_angle_deg", servo.max_angle_deg, "1 ≤ max_angle_deg ≤ 60", None))
-            if not servo.time_constant_s > 0.0:
-                problems.append(("yaw_servo.time_constant_s", servo.time_constant_s, "0 < time_constant_s", None))
         elif n == 3:
             problems.append(("yaw_servo.enabled", False, "true when rotors = 3",
                              "a tricopter (rotors = 3) cannot control yaw without its tail-rotor servo"))

@@ -1,7 +1,8 @@
 """``SimConfig``: the fully resolved configuration the engine is built from.
 
-Mirrors ``SimConfig`` in ``crates/gustlab-core/src/config.rs`` section by section, with the same
-defaults, and the ranges and cross-field checks of ``validate.rs``. :meth:`SimConfig.to_core_json`
+Mirrors ``SimConfig`` in ``crates/gustlab-core/src/config.rs`` section by section; defaults, ranges,
+units and docs come from the engine's schema (``schema.rs``), the cross-field checks mirror
+``validate.rs``. :meth:`SimConfig.to_core_json`
 emits exactly the serde JSON the engine reads (every field present).
 """
 
@@ -12,7 +13,7 @@ from typing import Any, Literal
 
 from pydantic import model_validator
 
-from ._base import Section, cross_error, field
+from ._base import Section, cross_error
 from .airframe import AirframeConfig, MassMode, Spin, SpinExplicit, YawServoConfig
 from .control import CascadedPidConfig, ControlConfig, ControllerKind, PidGains, ThesisPidConfig
 from .physics import (
@@ -27,6 +28,7 @@ from .physics import (
     dividing_rates,
     rate_divides,
 )
+from .engine_schema import schema_field, spec
 from .wind import WIND_TYPES, ConstantWind, DrydenWind, GustWind, ThesisWind, WindComponent
 
 Fidelity = Literal["physical", "thesis"]
@@ -41,21 +43,22 @@ SIM_SECTIONS: tuple[str, ...] = (
 class SimSections(Section):
     """The SimConfig sections and their cross-section checks (shared by SimConfig and Scenario)."""
 
-    fidelity: Fidelity = field("physical", 'Physics and control model: "physical" (rotor-level) or "thesis" '
-                               "(the 2013 thesis model)", "–")
-    airframe: AirframeConfig = field(AirframeConfig(), "Geometry and mass of the airframe", "table")
-    rotor: RotorConfig = field(RotorConfig(), "Rotor and motor model", "table")
-    aero: AeroConfig = field(AeroConfig(), "Body aerodynamics", "table")
-    thesis_model: ThesisModelConfig = field(ThesisModelConfig(), "Parameters of the thesis fidelity model", "table")
-    wind: tuple[WindComponent, ...] = field((), "Wind components, summed ([[wind]] tables with a type)", "list",
-                                            allowed='a list of wind tables, each with type = "thesis", "constant", '
-                                            '"gust" or "dryden"')
-    control: ControlConfig = field(ControlConfig(), "Control modes, set-points and gains", "table")
-    initial: InitialConfig = field(InitialConfig(), "Initial state", "table")
-    ground: GroundConfig = field(GroundConfig(), "Ground plane and crash rules", "table")
-    failures: tuple[MotorFailureConfig, ...] = field((), "Motor failures ([[failures]] tables)", "list",
-                                                     allowed="a list of {rotor, time_s, thrust_fraction} tables")
-    simulation: SimulationConfig = field(SimulationConfig(), "Stepping", "table")
+    schema_struct = "SimConfig"
+    fidelity: Fidelity = schema_field("SimConfig", "fidelity")
+    airframe: AirframeConfig = schema_field("SimConfig", "airframe", model=AirframeConfig)
+    rotor: RotorConfig = schema_field("SimConfig", "rotor", model=RotorConfig)
+    aero: AeroConfig = schema_field("SimConfig", "aero", model=AeroConfig)
+    thesis_model: ThesisModelConfig = schema_field("SimConfig", "thesis_model", model=ThesisModelConfig)
+    wind: tuple[WindComponent, ...] = schema_field(
+        "SimConfig", "wind", allowed='a list of at most {} wind tables, each with type = "thesis", "constant", '
+        '"gust" or "dryden"'.format(spec("SimConfig", "wind")["max_items"]))
+    control: ControlConfig = schema_field("SimConfig", "control", model=ControlConfig)
+    initial: InitialConfig = schema_field("SimConfig", "initial", model=InitialConfig)
+    ground: GroundConfig = schema_field("SimConfig", "ground", model=GroundConfig)
+    failures: tuple[MotorFailureConfig, ...] = schema_field(
+        "SimConfig", "failures", allowed="a list of at most {} {{rotor, time_s, thrust_fraction}} tables".format(
+            spec("SimConfig", "failures")["max_items"]))
+    simulation: SimulationConfig = schema_field("SimConfig", "simulation", model=SimulationConfig)
 
     @model_validator(mode="after")
     def _cross_section_checks(self) -> "SimSections":
@@ -81,7 +84,7 @@ class SimSections(Section):
                              "below the ground"))
         n = self.airframe.rotors
         for i, f in enumerate(self.failures):
-            if not 1 <= f.rotor <= n:
+            if f.rotor > n:
                 problems.append((f"failures[{i}].rotor", f.rotor, f"1 ≤ rotor ≤ {n} (airframe.rotors)", None))
         if problems:
             raise cross_error(problems)

@@ -1,8 +1,8 @@
 """Rotor, aerodynamics, thesis model, initial state, ground, failures and stepping sections.
 
 Mirrors ``RotorConfig``, ``AeroConfig``, ``ThesisModelConfig``, ``InitialConfig``, ``GroundConfig``,
-``MotorFailureConfig`` and ``SimulationConfig`` of ``crates/gustlab-core/src/config.rs``; ranges as
-in ``validate.rs``. World frame W: z up, gravity (0, 0, −g). Body frame B: x forward, y left, z up.
+``MotorFailureConfig`` and ``SimulationConfig`` of ``crates/gustlab-core/src/config.rs``; defaults,
+ranges, units and docs from the engine's schema (``schema.rs``). World frame W: z up, gravity (0, 0, −g). Body frame B: x forward, y left, z up.
 """
 
 from __future__ import annotations
@@ -13,7 +13,8 @@ from typing import Literal
 
 from pydantic import model_validator
 
-from ._base import USIZE_MAX, Bool, Float, Int, Section, Vec3, Vec3NonNeg, cross_error, field
+from ._base import Bool, Float, Int, Section, Vec3, cross_error
+from .engine_schema import schema_field
 
 Integrator = Literal["rk4", "semi_implicit"]
 
@@ -21,18 +22,15 @@ Integrator = Literal["rk4", "semi_implicit"]
 class RotorConfig(Section):
     """Rotor and motor: thrust k_f·ω², reaction torque k_m·ω² against the spin, first-order lag."""
 
-    thrust_coefficient: Float = field(1.0e-5, "Thrust coefficient k_f: T = k_f·ω² along the rotor axis",
-                                      "N/(rad/s)²", gt=0.0)
-    torque_coefficient: Float = field(1.6e-7, "Reaction-torque coefficient k_m: Q = k_m·ω² against the spin",
-                                      "N·m/(rad/s)²", ge=0.0)
-    motor_time_constant_s: Float = field(0.03, "Motor time constant τ_m (first-order lag commanded → actual speed)",
-                                         "s", gt=0.0)
-    speed_min_rad_s: Float = field(0.0, "Lowest rotor speed", "rad/s", ge=0.0)
-    speed_max_rad_s: Float = field(900.0, "Highest rotor speed; must exceed speed_min_rad_s", "rad/s", gt=0.0)
-    prop_radius_m: Float = field(0.1, "Propeller radius (ground effect, momentum-theory hover power)", "m", gt=0.0)
-    drag_coefficient: Float = field(0.0, "Rotor H-force drag k_d: F = −k_d·ω·v_perp (air-relative velocity "
-                                    "perpendicular to the rotor axis); 0 = off", "N/((rad/s)·(m/s))", ge=0.0)
-    ground_effect: Bool = field(False, "Cheeseman–Bennett ground effect on thrust near z = 0 (world)", "–")
+    schema_struct = "RotorConfig"
+    thrust_coefficient: Float = schema_field("RotorConfig", "thrust_coefficient")
+    torque_coefficient: Float = schema_field("RotorConfig", "torque_coefficient")
+    motor_time_constant_s: Float = schema_field("RotorConfig", "motor_time_constant_s")
+    speed_min_rad_s: Float = schema_field("RotorConfig", "speed_min_rad_s")
+    speed_max_rad_s: Float = schema_field("RotorConfig", "speed_max_rad_s")
+    prop_radius_m: Float = schema_field("RotorConfig", "prop_radius_m")
+    drag_coefficient: Float = schema_field("RotorConfig", "drag_coefficient")
+    ground_effect: Bool = schema_field("RotorConfig", "ground_effect")
 
     @model_validator(mode="after")
     def _speed_order(self) -> "RotorConfig":
@@ -45,52 +43,43 @@ class RotorConfig(Section):
 class AeroConfig(Section):
     """Body aerodynamics on the air-relative velocity (v − v_wind), body frame, per axis."""
 
-    drag_linear: Vec3NonNeg = field((0.0, 0.0, 0.0), "Linear drag per body axis x, y, z: F = −c·v", "N/(m/s)",
-                                    allowed="3 finite numbers, each ≥ 0")
-    drag_quadratic: Vec3NonNeg = field((0.05, 0.05, 0.08), "Quadratic drag per body axis x, y, z: F = −c·|v|·v",
-                                       "N/(m/s)²", allowed="3 finite numbers, each ≥ 0")
-    angular_damping: Vec3NonNeg = field((2.0e-4, 2.0e-4, 2.0e-4), "Angular damping per body axis x, y, z: "
-                                        "τ = −c·ω", "N·m/(rad/s)", allowed="3 finite numbers, each ≥ 0")
-    air_density_kg_m3: Float = field(1.225, "Air density (hover power)", "kg/m³", gt=0.0)
+    schema_struct = "AeroConfig"
+    drag_linear: Vec3 = schema_field("AeroConfig", "drag_linear")
+    drag_quadratic: Vec3 = schema_field("AeroConfig", "drag_quadratic")
+    angular_damping: Vec3 = schema_field("AeroConfig", "angular_damping")
+    air_density_kg_m3: Float = schema_field("AeroConfig", "air_density_kg_m3")
 
 
 class ThesisModelConfig(Section):
     """Parameters of the thesis fidelity model (an approximation: PhysX internals are unknown)."""
 
-    frame_rate_hz: Float = field(50.0, "Frame rate at which the thesis applied inputs, wind and PID", "Hz",
-                                 ge=1.0, le=10_000.0)
-    linear_damping_per_s: Float = field(0.5, "PhysX-style linear damping: dv/dt gains −c·v (world)", "1/s", ge=0.0)
-    angular_damping_per_s: Float = field(1.0, "PhysX-style angular damping: dω/dt gains −c·ω (body)", "1/s",
-                                         ge=0.0)
-    thrust_max_n: Float = field(10.0, "Limit of the per-rotor thrust input f_t", "N", gt=0.0)
-    torque_per_unit_nm: Float = field(0.002, "Torque per unit of the roll/pitch/yaw inputs (the thesis does not "
-                                      "state its units)", "N·m", gt=0.0)
-    torque_input_max: Float = field(100.0, "Limit of the roll, pitch and yaw inputs f_r, f_p, f_y", "input units",
-                                    gt=0.0)
+    schema_struct = "ThesisModelConfig"
+    frame_rate_hz: Float = schema_field("ThesisModelConfig", "frame_rate_hz")
+    linear_damping_per_s: Float = schema_field("ThesisModelConfig", "linear_damping_per_s")
+    angular_damping_per_s: Float = schema_field("ThesisModelConfig", "angular_damping_per_s")
+    thrust_max_n: Float = schema_field("ThesisModelConfig", "thrust_max_n")
+    torque_per_unit_nm: Float = schema_field("ThesisModelConfig", "torque_per_unit_nm")
+    torque_input_max: Float = schema_field("ThesisModelConfig", "torque_input_max")
 
 
 class InitialConfig(Section):
     """Initial state of the vehicle."""
 
-    position_m: Vec3 = field((0.0, 0.0, 0.0), "Position of the centre of mass, world frame; z = 0 starts on the "
-                             "ground (z must be ≥ 0 while the ground is enabled)", "m",
-                             allowed="3 finite numbers")
-    velocity_mps: Vec3 = field((0.0, 0.0, 0.0), "Velocity, world frame", "m/s", allowed="3 finite numbers")
-    attitude_deg: Vec3 = field((0.0, 0.0, 0.0), "Roll, pitch, yaw (Z-Y-X intrinsic), body → world", "deg",
-                               allowed="3 finite numbers")
-    body_rates_rad_s: Vec3 = field((0.0, 0.0, 0.0), "Angular velocity, body frame x, y, z", "rad/s",
-                                   allowed="3 finite numbers")
-    rotors_at_hover: Bool = field(False, "Start the rotors at hover speed (true) or at their minimum (false)", "–")
+    schema_struct = "InitialConfig"
+    position_m: Vec3 = schema_field("InitialConfig", "position_m")
+    velocity_mps: Vec3 = schema_field("InitialConfig", "velocity_mps")
+    attitude_deg: Vec3 = schema_field("InitialConfig", "attitude_deg")
+    body_rates_rad_s: Vec3 = schema_field("InitialConfig", "body_rates_rad_s")
+    rotors_at_hover: Bool = schema_field("InitialConfig", "rotors_at_hover")
 
 
 class GroundConfig(Section):
     """Ground plane z = 0 (world) and crash rules."""
 
-    enabled: Bool = field(True, "Whether the ground plane z = 0 exists", "–")
-    crash_speed_mps: Float = field(3.0, "Touching the ground faster than this (vertical, world) is a crash", "m/s",
-                                   gt=0.0)
-    crash_tilt_deg: Float = field(60.0, "Touching the ground tilted more than this is a crash", "deg",
-                                  ge=1.0, le=180.0)
+    schema_struct = "GroundConfig"
+    enabled: Bool = schema_field("GroundConfig", "enabled")
+    crash_speed_mps: Float = schema_field("GroundConfig", "crash_speed_mps")
+    crash_tilt_deg: Float = schema_field("GroundConfig", "crash_tilt_deg")
 
 
 class MotorFailureConfig(Section):
@@ -99,22 +88,20 @@ class MotorFailureConfig(Section):
     No defaults (as in config.rs): a failure must say all three.
     """
 
-    rotor: Int = field(..., "1-based rotor index; must be ≤ airframe.rotors", "–", ge=0, le=USIZE_MAX)
-    time_s: Float = field(..., "Simulation time of the failure", "s", ge=0.0)
-    thrust_fraction: Float = field(..., "Remaining fraction of thrust and torque", "–", ge=0.0, le=1.0)
+    schema_struct = "MotorFailureConfig"
+    rotor: Int = schema_field("MotorFailureConfig", "rotor")
+    time_s: Float = schema_field("MotorFailureConfig", "time_s")
+    thrust_fraction: Float = schema_field("MotorFailureConfig", "thrust_fraction")
 
 
 class SimulationConfig(Section):
     """Stepping."""
 
-    dt_s: Float = field(0.001, "Physics time step", "s", ge=1e-5, le=0.05)
-    integrator: Integrator = field("rk4", 'Time integrator: "rk4" (with quaternion renormalisation) or '
-                                   '"semi_implicit" (symplectic Euler)', "–")
-    gravity_mps2: Float = field(9.81, "Gravitational acceleration, acting along −z world", "m/s²",
-                                ge=0.0, le=100.0)
-    wind_update_hz: Float = field(0.0, "Update rate of the Dryden turbulence filters (exact discretisation over "
-                                  "each interval, held in between); 0 = the control rate control.rate_hz, "
-                                  "otherwise it must divide the physics rate 1/dt_s", "Hz", ge=0.0, le=100_000.0)
+    schema_struct = "SimulationConfig"
+    dt_s: Float = schema_field("SimulationConfig", "dt_s")
+    integrator: Integrator = schema_field("SimulationConfig", "integrator")
+    gravity_mps2: Float = schema_field("SimulationConfig", "gravity_mps2")
+    wind_update_hz: Float = schema_field("SimulationConfig", "wind_update_hz")
 
 
 def rate_divides(rate_hz: float, dt_s: float) -> bool:

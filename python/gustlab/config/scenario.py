@@ -22,7 +22,8 @@ from typing import Any, Sequence
 
 from pydantic import model_validator
 
-from ._base import USIZE_MAX, Float, Int, Section, Str, cross_error, field
+from ._base import Float, Int, Section, Str, cross_error, field
+from .engine_schema import in_range, range_words, schema_field, spec
 from .models import SIM_SECTIONS, SimConfig, SimSections
 from .physics import dividing_rates, rate_divides
 
@@ -39,13 +40,11 @@ class Meta(Section):
 class Run(Section):
     """How long to run, with which seed, what to record and measure."""
 
-    duration_s: Float = field(30.0, "Simulated duration of a run (thesis §7.3: 30 s)", "s", gt=0.0)
-    seed: Int = field(1, "Study seed; each vehicle's random streams derive from (seed, run index)", "–",
-                      ge=0, le=USIZE_MAX)
-    telemetry_hz: Float = field(100.0, "Telemetry sample rate; must divide the physics rate 1/simulation.dt_s "
-                                "evenly (and so be ≤ it)", "Hz", gt=0.0)
-    measure_start_s: Float = field(0.0, "Start of the measurement window (simulation time); must be < duration_s",
-                                   "s", ge=0.0)
+    schema_struct = "RunConfig"
+    duration_s: Float = schema_field("RunConfig", "duration_s")
+    seed: Int = schema_field("RunConfig", "seed")
+    telemetry_hz: Float = schema_field("RunConfig", "telemetry_hz")
+    measure_start_s: Float = schema_field("RunConfig", "measure_start_s")
 
     @model_validator(mode="after")
     def _window(self) -> "Run":
@@ -55,6 +54,38 @@ class Run(Section):
         return self
 
 
+def run_length_problems(duration_s: float, telemetry_hz: float, dt_s: float, *,
+                        duration_field: str = "run.duration_s", telemetry_field: str = "run.telemetry_hz"
+                        ) -> list[tuple[str, Any, str, str | None]]:
+    """Why a run of ``duration_s`` sampled at ``telemetry_hz`` cannot be flown with step ``dt_s``.
+
+    The one check of a flight's length, used by the scenario validation (``gustlab validate``)
+    and by ``Simulator.run`` (``gustlab fly --seconds``): the telemetry rate divides the physics
+    rate, and the duration is a whole number of telemetry periods (so of physics steps), at least
+    one. Problems are ``(field, value, allowed, reason)``; [] means flyable.
+    """
+    hz_spec = spec("RunConfig", "telemetry_hz")
+    if not in_range(hz_spec, telemetry_hz):
+        return [(telemetry_field, telemetry_hz, range_words(hz_spec, telemetry_field.rsplit(".", 1)[-1]), None)]
+    if not rate_divides(telemetry_hz, dt_s):
+        return [(telemetry_field, telemetry_hz,
+                 f"a rate ≤ 1/simulation.dt_s = {1.0 / dt_s:g} Hz dividing it evenly, e.g. {dividing_rates(dt_s)}",
+                 f"does not divide the physics rate 1/simulation.dt_s = {1.0 / dt_s:g} Hz evenly")]
+    period_steps = round(1.0 / (telemetry_hz * dt_s))
+    period_s = period_steps * dt_s
+    d_spec = spec("RunConfig", "duration_s")
+    if not in_range(d_spec, duration_s):
+        return [(duration_field, duration_s, range_words(d_spec, duration_field.rsplit(".", 1)[-1]), None)]
+    periods = duration_s / period_s
+    if periods < 1.0 - 1e-9 or abs(periods - round(periods)) > 1e-6 * max(1.0, periods):
+        k = max(1, round(periods))
+        return [(duration_field, duration_s,
+                 f"a whole number (≥ 1) of telemetry periods of {period_s:g} s ({period_steps} physics steps of "
+                 f"{dt_s:g} s), e.g. {k * period_s:g} s",
+                 f"{periods:.6g} telemetry periods")]
+    return []
+
+
 class Scenario(SimSections):
     """A runnable scenario: metadata, run settings and the SimConfig sections."""
 
@@ -62,14 +93,10 @@ class Scenario(SimSections):
     run: Run = field(Run(), "Duration, seed, telemetry rate, measurement window", "table")
 
     @model_validator(mode="after")
-    def _telemetry_rate(self) -> "Scenario":
-        dt = self.simulation.dt_s
-        if not rate_divides(self.run.telemetry_hz, dt):
-            raise cross_error([(
-                "run.telemetry_hz", self.run.telemetry_hz,
-                f"a rate ≤ 1/simulation.dt_s = {1.0 / dt:g} Hz dividing it evenly, e.g. {dividing_rates(dt)}",
-                f"does not divide the physics rate 1/simulation.dt_s = {1.0 / dt:g} Hz evenly",
-            )])
+    def _run_length(self) -> "Scenario":
+        problems = run_length_problems(self.run.duration_s, self.run.telemetry_hz, self.simulation.dt_s)
+        if problems:
+            raise cross_error(problems)
         return self
 
     @property

@@ -14,7 +14,9 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, TypeAdapter
+
+from ..config.engine_schema import spec
 
 PROTOCOL_VERSION = 1
 
@@ -92,10 +94,15 @@ class SetTimeScale(_Msg):
     value: float = Field(ge=0.1, le=10.0, allow_inf_nan=False)
 
 
-WindValue = Union[bool, Finite, str, list[Finite]]
+WindValue = Union[bool, StrictInt, Finite, str, list[Union[StrictInt, Finite, None]], None]
 """A wind component field's value: a number, a vector (``velocity_mps``), a flag (``hold``) or the
-``type`` tag."""
-MAX_WIND_COMPONENTS = 8
+``type`` tag; null for a field left empty. The scenario validation checks it and names the field
+(``wind[0].rise_time_s``)."""
+SettingsNumber = Union[StrictInt, Finite, None]
+"""A Settings number as typed: an integer stays an integer (so ``rotors = 6.6`` is refused by the
+scenario validation, not rounded), null for an empty input."""
+MAX_WIND_COMPONENTS: int = spec("SimConfig", "wind")["max_items"]
+"""The engine's limit on wind components (config schema)."""
 
 
 class WindField(_Msg):
@@ -116,16 +123,40 @@ class WindType(_Msg):
     example: dict[str, WindValue] = Field(description="A complete component of this type (Add starts from it)")
 
 
-class Settings(_Msg):
-    """The Settings panel: what Apply rebuilds the vehicle from. Ranges are checked by the
-    scenario validation (errors name e.g. ``airframe.rotors``)."""
+class SettingsField(_Msg):
+    """One input of the Settings panel, drawn from the engine's config schema (``schema.rs``)."""
 
-    rotors: int
-    tilt_deg: Finite
-    arm_length_m: Finite
-    center_mass_kg: Finite
-    arm_mass_kg: Finite
-    payload_kg: Finite
+    name: str = Field(description="Key in Settings")
+    path: str = Field(description="The config field it sets, e.g. airframe.rotors (errors name it)")
+    kind: Literal["int", "float", "enum"]
+    unit: str
+    doc: str
+    min: float | None = Field(description="Lowest allowed value (null: none)")
+    min_inclusive: bool
+    max: float | None = Field(description="Highest allowed value (null: none)")
+    max_inclusive: bool
+    values: list[str] = Field(description="The choices of an enum field ([] otherwise)")
+
+
+class ControllerInfo(_Msg):
+    """A controller of the engine (its schema's list) and the control key of its gains (null: none)."""
+
+    name: str
+    gains: str | None
+    doc: str
+
+
+class Settings(_Msg):
+    """The Settings panel: what Apply rebuilds the vehicle from. Values are sent as typed (null =
+    empty); the scenario validation checks them and its errors name the config field
+    (``airframe.rotors``, ``wind[1].rise_time_s``)."""
+
+    rotors: SettingsNumber
+    tilt_deg: SettingsNumber
+    arm_length_m: SettingsNumber
+    center_mass_kg: SettingsNumber
+    arm_mass_kg: SettingsNumber
+    payload_kg: SettingsNumber
     fidelity: Literal["physical", "thesis"]
     wind: list[dict[str, WindValue]] = Field(
         max_length=MAX_WIND_COMPONENTS,
@@ -236,6 +267,8 @@ class Hello(_Msg):
     control: ControlState
     channels: list[str]
     wind_types: list[WindType]
+    settings_fields: list[SettingsField] = Field(description="The Settings inputs, from the config schema")
+    controllers: list[ControllerInfo] = Field(description="The engine's controllers, from the config schema")
 
 
 class State(_Msg):
@@ -317,6 +350,7 @@ CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, 
                                               SetTimeScale, ApplySettings, RecordCommand, ReplayControl,
                                               ReplayRecording, ReplaySeek, ReplaySpeed, Ping)
 SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, Pong)
-SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, Settings, ModelInfo, Gains, ControlState)
+SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, SettingsField, ControllerInfo, Settings, ModelInfo,
+                                              Gains, ControlState)
 
 CLIENT_TAGS: frozenset[str] = frozenset(m.model_fields["type"].annotation.__args__[0] for m in CLIENT_MODELS)

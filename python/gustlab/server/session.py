@@ -20,7 +20,7 @@ from ..errors import ConfigError, GustlabError
 from ..sim import STATUS_NAMES, Simulator
 from . import protocol as P
 from .playback import Playback, inactive_status, prepare_playback
-from .settings import apply_settings, model_of, settings_of, wind_types
+from .settings import apply_settings, controllers, model_of, settings_fields, settings_of, wind_types
 
 STREAM_HZ = 60.0
 """State messages per wall-clock second."""
@@ -90,7 +90,8 @@ class Session:
     def hello(self) -> P.Hello:
         return P.Hello(session=self.id, scenario_name=self.sim.scenario.meta.name, dt_s=self.sim.dt_s,
                        stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(self.sim.scenario),
-                       control=control_state(self.sim.scenario), channels=self.channels, wind_types=wind_types())
+                       control=control_state(self.sim.scenario), channels=self.channels, wind_types=wind_types(),
+                       settings_fields=settings_fields(), controllers=controllers())
 
     def persist(self) -> None:
         """Write the current scenario (settings, gains, modes) as TOML in the CLI schema."""

@@ -1,5 +1,6 @@
 """The Settings panel's view of a scenario, and back: airframe, fidelity and every wind component;
-and the vehicle as the engine built it (what the page draws).
+its inputs (kind, unit, range) and the controller list from the engine's config schema; and the
+vehicle as the engine built it (what the page draws).
 
 The wind list travels as tables of the config schema (``python/gustlab/config/wind.py``), so the
 same scenario validation checks it and its errors name the field (``wind[1].intensity``).
@@ -10,9 +11,11 @@ from __future__ import annotations
 import typing
 from typing import Any
 
-from ..config import Scenario
+from .. import _core
+from ..config import Scenario, engine_schema
 from ..config.wind import WIND_TYPES
-from ..sim import Simulator
+from ..errors import ConfigError
+from ..sim import Simulator, engine_config_error, value_at_path
 from . import protocol as P
 
 WIND_EXAMPLES: dict[str, dict[str, Any]] = {
@@ -46,6 +49,38 @@ def wind_types() -> list[P.WindType]:
     return out
 
 
+SETTINGS_PATHS: dict[str, tuple[str, str]] = {
+    "rotors": ("AirframeConfig", "airframe.rotors"),
+    "tilt_deg": ("AirframeConfig", "airframe.tilt_deg"),
+    "arm_length_m": ("AirframeConfig", "airframe.arm_length_m"),
+    "center_mass_kg": ("AirframeConfig", "airframe.center_mass_kg"),
+    "arm_mass_kg": ("AirframeConfig", "airframe.arm_mass_kg"),
+    "payload_kg": ("AirframeConfig", "airframe.payload_kg"),
+    "fidelity": ("SimConfig", "fidelity"),
+}
+"""Settings key → (schema struct, config path) of the field it sets."""
+
+
+def settings_fields() -> list[P.SettingsField]:
+    """The Settings inputs with kind, unit, range and doc from the engine's schema."""
+    out = []
+    for name, (struct, path) in SETTINGS_PATHS.items():
+        entry = engine_schema.spec(struct, path.rsplit(".", 1)[-1])
+        rng = entry.get("range") or {}
+        lo, hi = rng.get("min"), rng.get("max")
+        out.append(P.SettingsField(
+            name=name, path=path, kind=entry["kind"], unit=entry["unit"], doc=entry["doc"],
+            min=None if lo is None else float(lo["value"]), min_inclusive=bool(lo and lo["inclusive"]),
+            max=None if hi is None else float(hi["value"]), max_inclusive=bool(hi and hi["inclusive"]),
+            values=list(entry.get("values", []))))
+    return out
+
+
+def controllers() -> list[P.ControllerInfo]:
+    """The engine's controllers (the PID panel offers those with gains)."""
+    return [P.ControllerInfo(name=c["name"], gains=c["gains"], doc=c["doc"]) for c in engine_schema.controllers()]
+
+
 def settings_of(sc: Scenario) -> P.Settings:
     """The Settings panel's view of a scenario."""
     a = sc.airframe
@@ -55,12 +90,34 @@ def settings_of(sc: Scenario) -> P.Settings:
 
 
 def apply_settings(sc: Scenario, s: P.Settings) -> Scenario:
-    """A new scenario with the Settings laid over ``sc`` (validated; raises ConfigError)."""
+    """A new scenario with the Settings laid over ``sc``, validated by the scenario schema and the
+    engine (raises ConfigError naming the field the user typed in)."""
     air = {"rotors": s.rotors, "tilt_deg": s.tilt_deg, "arm_length_m": s.arm_length_m,
            "center_mass_kg": s.center_mass_kg, "arm_mass_kg": s.arm_mass_kg, "payload_kg": s.payload_kg}
     if s.rotors == 3:  # a tricopter needs its yaw servo (the config says so if it is off)
         air["yaw_servo"] = {"enabled": True}
-    return sc.with_updates({"airframe": air, "fidelity": s.fidelity, "wind": [dict(c) for c in s.wind]})
+    new = sc.with_updates({"airframe": air, "fidelity": s.fidelity, "wind": [dict(c) for c in s.wind]})
+    _engine_check(sc, new)
+    return new
+
+
+def _engine_check(old: Scenario, new: Scenario) -> None:
+    """The engine's model checks (lift, hover speed, rotor layout). A failure on a field the panel
+    does not show (``thesis_model.thrust_max_n``) is reported on the Settings field that changed
+    (``airframe.payload_kg``), with the engine's reason."""
+    try:
+        _core.validate_config_json(new.to_core_json())
+    except _core.CoreConfigError as err:
+        e = engine_config_error(err, new)
+        shown = {path for _, path in SETTINGS_PATHS.values()}
+        if e.field in shown or e.field.startswith("wind"):
+            raise e from None
+        before, after = old.to_dict(), new.to_dict()
+        changed = [path for _, path in SETTINGS_PATHS.values()
+                   if value_at_path(before, path) != value_at_path(after, path)]
+        blame = changed[0] if changed else "airframe.payload_kg"
+        raise ConfigError(blame, value_at_path(after, blame), "",
+                          reason=f"the engine cannot fly this vehicle: {e}") from None
 
 
 def model_of(sim: Simulator) -> P.ModelInfo:
