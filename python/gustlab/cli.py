@@ -16,6 +16,7 @@ Exit codes: 0 success, 2 bad input (config, option), 1 any other failure, 130 in
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -174,11 +175,17 @@ def _scenario(args: argparse.Namespace):
     sc = load_scenario(args.config) if getattr(args, "config", None) else load_preset(getattr(args, "preset", None) or "thesis-quad")
     # --seconds and --telemetry-hz are [run] overrides, so validate and fly check them the same way.
     overrides = list(args.overrides)
+    flags: dict[str, str] = {}
     for flag, key in (("seconds", "run.duration_s"), ("telemetry_hz", "run.telemetry_hz")):
         value = getattr(args, flag, None)
         if value is not None:
             overrides.append(f"{key}={value!r}")
-    return sc.with_overrides(overrides) if overrides else sc
+            flags[key] = f"--{flag.replace('_', '-')} ({key})"
+    try:
+        return sc.with_overrides(overrides) if overrides else sc
+    except ConfigError as err:  # name the option the user typed
+        raise ConfigError(problems=[dataclasses.replace(p, field=flags.get(p.field, p.field))
+                                    for p in err.problems], source=err.source) from None
 
 
 def _print_summary(summary: dict, wall_s: float) -> None:

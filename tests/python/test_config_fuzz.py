@@ -1,7 +1,7 @@
 """Config fuzz suite (issue 12): random scenarios through `gustlab validate` and `gustlab fly` in
 one process, under a watchdog.
 
-Each example is a preset, up to four `--set` overrides of fields drawn from the engine's schema
+Each example is a preset, up to three `--set` overrides of fields drawn from the engine's schema
 (values from the edges of every range, far outside them, denormals, wrong types) and a flight
 time (short valid ones, non-multiples of dt, tiny and huge ones). Required: no case runs longer
 than 10 s (faulthandler's watchdog thread needs no GIL, so it also fires inside a stuck engine
@@ -21,7 +21,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from hypothesis import given, settings
+from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
 from gustlab import cli
@@ -61,9 +61,17 @@ def _edges(entry: dict) -> list[float]:
     return out
 
 
+def _inside(entry: dict) -> st.SearchStrategy[float]:
+    """Numbers inside the field's range (most of them then fly)."""
+    rng = entry.get("range") or {}
+    lo = rng["min"]["value"] if rng.get("min") else -1e3
+    hi = rng["max"]["value"] if rng.get("max") else 1e3
+    return st.floats(float(lo), float(min(hi, 1e6)), allow_nan=False)
+
+
 def _number(entry: dict) -> st.SearchStrategy[str]:
-    nums = st.one_of(st.sampled_from(WILD + _edges(entry)), st.floats(-1e3, 1e3, allow_nan=False),
-                     st.floats(min_value=1e-320, max_value=1e308))
+    nums = st.one_of(st.sampled_from(WILD + _edges(entry)), _inside(entry), _inside(entry),
+                     st.floats(-1e3, 1e3, allow_nan=False), st.floats(min_value=1e-320, max_value=1e308))
     text = nums.map(repr)
     if entry["kind"] == "int":
         text = st.one_of(st.integers(-5, 20).map(str), st.sampled_from(["2", "3", "12", "13", "6.6", "-1", "1e3",
@@ -107,9 +115,9 @@ def _first_problem(stderr: str) -> str:
     return lines[0].strip() if lines else stderr.strip()
 
 
-@settings(max_examples=80)
+@settings(max_examples=200)
 @given(preset=st.sampled_from(["thesis-quad", "f450", "crazyflie", "thesis-tri", "thesis-hexa"]),
-       overrides=st.lists(override(), max_size=4), seconds=SECONDS)
+       overrides=st.lists(override(), max_size=3), seconds=SECONDS)
 def test_validate_and_fly_agree_without_hang_or_traceback(preset, overrides, seconds):
     path = str(PRESETS / f"{preset}.toml")
     sets = [a for o in overrides for a in ("--set", o)]
@@ -124,5 +132,6 @@ def test_validate_and_fly_agree_without_hang_or_traceback(preset, overrides, sec
     assert f_code in (0, 2), f_err
     assert "Traceback" not in v_err + f_err
     assert v_code == f_code, f"validate exit {v_code} ({v_err!r}) but fly exit {f_code} ({f_err!r})"
+    event("flown" if v_code == 0 else "refused by both")
     if v_code == 2:
         assert _first_problem(v_err) == _first_problem(f_err)
