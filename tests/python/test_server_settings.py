@@ -78,3 +78,12 @@ def test_the_inputs_and_controllers_come_from_the_engine_schema(session):
     assert fields["fidelity"].values == engine_schema.spec("SimConfig", "fidelity")["values"]
     assert [c.name for c in hello.controllers] == engine_schema.spec("ControlConfig", "controller")["values"]
     assert {c.name: c.gains for c in hello.controllers}["thesis-pid"] == "thesis_pid"
+
+
+def test_the_wind_fields_carry_the_schema_ranges(session):
+    gust = next(t for t in session.hello().wind_types if t.type == "gust")
+    rise = next(f for f in gust.fields if f.name == "rise_time_s")
+    entry = engine_schema.spec("GustWind", "rise_time_s")
+    assert (rise.min, rise.max) == (entry["range"]["min"]["value"], entry["range"]["max"]["value"])
+    constant = next(t for t in session.hello().wind_types if t.type == "constant")
+    assert constant.fields[0].max is None  # a speed limit on the vector's length, not on each item

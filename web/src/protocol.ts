@@ -11,6 +11,10 @@ export interface WindField {
   kind: "number" | "vec3" | "bool";
   unit: string;
   doc: string;
+  /** Lowest allowed value of a number or each vector item (null: none) */
+  min?: number | null;
+  /** Highest allowed value of a number or each vector item (null: none) */
+  max?: number | null;
 }
 
 /** A wind component type of the config schema (docs/wind.md), with a starting value for Add. */

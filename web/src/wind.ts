@@ -1,8 +1,8 @@
 // The wind list of the Settings panel: every component of the scenario, each with its type's
-// fields (from Hello.wind_types, i.e. the config schema), add and remove. Sent on Apply; the
+// fields and their ranges (from Hello.wind_types, i.e. the engine's config schema), add and remove. Sent on Apply; the
 // server validates it like a config file (errors name e.g. wind[1].intensity).
 import { el } from "./dom";
-import type { WindType } from "./protocol";
+import type { WindField, WindType } from "./protocol";
 
 /** A component as edited; null = an input left empty (the server names the field). */
 export type WindComponent = Record<string, boolean | number | string | (number | null)[] | null>;
@@ -48,13 +48,19 @@ export class WindEditor {
       const remove = el("button", { id: `wind-${i}-remove`, title: "remove this component" }, "Remove");
       remove.addEventListener("click", () => { this.list.splice(i, 1); this.render(); });
       const box = el("fieldset", { class: "wind", id: `wind-${i}` }, el("legend", {}, `wind[${i}] `, kind, " ", remove));
-      for (const f of type?.fields ?? []) box.append(this.input(c, i, f.name, f.kind, `${f.name} ${f.unit === "–" ? "" : f.unit}`, f.doc));
+      for (const f of type?.fields ?? []) box.append(this.input(c, i, f, `${f.name} ${f.unit === "–" ? "" : f.unit}`));
       this.root.append(box);
     });
   }
 
-  private input(c: WindComponent, i: number, name: string, kind: string, label: string, doc: string): HTMLElement {
-    const line = el("label", { class: "row", title: doc }, el("span", {}, label));
+  private input(c: WindComponent, i: number, f: WindField, label: string): HTMLElement {
+    const { name, kind } = f;
+    const line = el("label", { class: "row", title: `${f.doc} [${f.unit}]` }, el("span", {}, label));
+    // The schema's range as the input's min/max (the server checks it and names the field).
+    const limits = (n: HTMLInputElement) => {
+      if (f.min !== null && f.min !== undefined) n.min = String(f.min);
+      if (f.max !== null && f.max !== undefined) n.max = String(f.max);
+    };
     if (kind === "bool") {
       const b = el("input", { id: `wind-${i}-${name}`, type: "checkbox" });
       b.checked = c[name] === true;
@@ -65,12 +71,14 @@ export class WindEditor {
       c[name] = v;
       v.forEach((x, k) => {
         const n = el("input", { id: `wind-${i}-${name}-${k}`, type: "number", step: "any", class: "vec" });
+        limits(n);
         n.value = x === null ? "" : String(x);
         n.addEventListener("input", () => (v[k] = n.value === "" ? null : +n.value));
         line.append(n);
       });
     } else {
       const n = el("input", { id: `wind-${i}-${name}`, type: "number", step: "any" });
+      limits(n);
       n.value = String(c[name] ?? "");
       n.addEventListener("input", () => (c[name] = n.value === "" ? null : +n.value));
       line.append(n);

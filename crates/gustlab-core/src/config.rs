@@ -1,10 +1,11 @@
 //! The resolved vehicle/scenario configuration the engine is built from.
 //!
 //! This is plain data: every field is SI unless its name says otherwise (`*_deg`), every struct
-//! has the documented default and rejects unknown keys. The Python package validates the
-//! user-facing TOML with the same schema (`python/gustlab/config/`) and hands the engine the
-//! fully resolved JSON; `tests/python/test_defaults.py` and `test_core_json.py` check that the two sets of defaults agree.
-//! [`SimConfig::validate`] is the engine's own last line of defence and never panics.
+//! has the documented default and rejects unknown keys. Each field's kind, unit, range and
+//! documentation are in [`crate::schema`]; the Python package builds its models from that table
+//! (exported with the defaults below), validates the user-facing TOML and hands the engine the
+//! fully resolved JSON. [`SimConfig::validate`] is the engine's own last line of defence and
+//! never panics.
 
 use serde::{Deserialize, Serialize};
 

@@ -117,6 +117,8 @@ def _problems(err: dict[str, Any], root: type[BaseModel], data: Any) -> list[Pro
         return [Problem(field, value, allowed_text(name, info, range_only=True), None)]
 
     reason = _REASONS.get(kind, err.get("msg", kind).rstrip(".").lower())
+    if value is None:  # JSON null (an input left empty in the browser); TOML has no null
+        reason = f"empty, {reason}"
     if kind in ("model_type", "model_attributes_type", "dict_type"):
         tp = _field_type_at(root, loc)
         model = unwrap(tp) if tp is not None else None

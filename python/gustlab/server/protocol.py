@@ -112,6 +112,8 @@ class WindField(_Msg):
     kind: Literal["number", "vec3", "bool"]
     unit: str
     doc: str
+    min: float | None = Field(None, description="Lowest allowed value of a number or each vector item (null: none)")
+    max: float | None = Field(None, description="Highest allowed value of a number or each vector item (null: none)")
 
 
 class WindType(_Msg):

@@ -37,13 +37,22 @@ def _kind(annotation: Any) -> str:
     return "bool" if base is bool else "number"
 
 
+def _limit(entry: dict[str, Any], end: str) -> float | None:
+    bound = (entry.get("range") or {}).get(end)
+    return None if bound is None or entry.get("range_of") == "norm" else float(bound["value"])
+
+
 def wind_types() -> list[P.WindType]:
-    """Every wind component type with its editable fields, read from the config models."""
+    """Every wind component type with its editable fields and their ranges, from the config schema."""
     out = []
     for tag, model in WIND_TYPES.items():
-        fields = [P.WindField(name=name, kind=_kind(f.annotation), unit=(f.json_schema_extra or {}).get("unit", "–"),
-                              doc=(f.description or "").rsplit(" [", 1)[0])
-                  for name, f in model.model_fields.items() if name != "type"]
+        fields = []
+        for name, f in model.model_fields.items():
+            if name == "type":
+                continue
+            entry = engine_schema.spec(model.schema_struct or "", name)
+            fields.append(P.WindField(name=name, kind=_kind(f.annotation), unit=entry["unit"], doc=entry["doc"],
+                                      min=_limit(entry, "min"), max=_limit(entry, "max")))
         out.append(P.WindType(type=tag, doc=(model.__doc__ or "").strip().splitlines()[0], fields=fields,
                               example=WIND_EXAMPLES[tag]))
     return out
