@@ -1,10 +1,11 @@
 //! The resolved vehicle/scenario configuration the engine is built from.
 //!
 //! This is plain data: every field is SI unless its name says otherwise (`*_deg`), every struct
-//! has the documented default and rejects unknown keys. The Python package validates the
-//! user-facing TOML with the same schema (`python/gustlab/config/`) and hands the engine the
-//! fully resolved JSON; `tests/python/test_defaults.py` and `test_core_json.py` check that the two sets of defaults agree.
-//! [`SimConfig::validate`] is the engine's own last line of defence and never panics.
+//! has the documented default and rejects unknown keys. Each field's kind, unit, range and
+//! documentation are in [`crate::schema`]; the Python package builds its models from that table
+//! (exported with the defaults below), validates the user-facing TOML and hands the engine the
+//! fully resolved JSON. [`SimConfig::validate`] is the engine's own last line of defence and
+//! never panics.
 
 use serde::{Deserialize, Serialize};
 
@@ -593,9 +594,25 @@ impl SimConfig {
     /// Parse the JSON the Python package sends; errors name the field path.
     pub fn from_json(text: &str) -> Result<Self, ConfigError> {
         let de = &mut serde_json::Deserializer::from_str(text);
-        let cfg: SimConfig = serde_path_to_error::deserialize(de).map_err(|e| ConfigError {
-            field: e.path().to_string(),
-            message: e.inner().to_string(),
+        let cfg: SimConfig = serde_path_to_error::deserialize(de).map_err(|e| {
+            let field = e.path().to_string();
+            // Inside a wind component serde names only the component; find the field.
+            let item = field
+                .strip_prefix("wind[")
+                .and_then(|rest| rest.strip_suffix(']'))
+                .and_then(|i| i.parse::<usize>().ok())
+                .and_then(|i| {
+                    serde_json::from_str::<serde_json::Value>(text)
+                        .ok()?
+                        .get("wind")?
+                        .get(i)
+                        .cloned()
+                });
+            item.and_then(|v| crate::schema::tagged_item_error(&field, &v, crate::schema::WIND_TYPES))
+                .unwrap_or(ConfigError {
+                    field,
+                    message: e.inner().to_string(),
+                })
         })?;
         cfg.validate()?;
         Ok(cfg)
