@@ -2,6 +2,12 @@
 //!
 //! numpy arrays in and out, shape/dtype errors as Python exceptions naming expected vs got, the
 //! GIL released while stepping, no physics here. Users call it through `gustlab.Simulator`.
+//!
+//! Ctrl-C: the engine runs long calls in blocks of about 0.1 s and asks between blocks whether
+//! to stop; the binding answers by taking the GIL and running Python's signal handlers
+//! (`PyErr_CheckSignals`, on the main thread only). A handler that raises (SIGINT's default
+//! raises `KeyboardInterrupt`) stops the call with every vehicle at the same time; `step` and
+//! `record` then raise it, `record_interruptible` returns it with the samples recorded so far.
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::create_exception;
@@ -10,7 +16,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use gustlab_core::airframe::MAX_ROTORS;
-use gustlab_core::batch::Batch as CoreBatch;
+use gustlab_core::batch::{Batch as CoreBatch, VEHICLE_STATE_BYTES};
 use gustlab_core::config::{ControlConfig, SimConfig};
 use gustlab_core::control::{ManualInput, Setpoint};
 use gustlab_core::error::ConfigError;
@@ -35,6 +41,19 @@ fn shape_err(what: &str, expected: String, got: &[usize]) -> PyErr {
     ))
 }
 
+/// A `stop` function for the engine: runs Python's signal handlers (GIL taken for that moment);
+/// the first exception they raise is kept in `pending` and every later call answers "stop".
+fn signal_stop(pending: &mut Option<PyErr>) -> impl FnMut() -> bool + '_ {
+    move || {
+        if pending.is_none() {
+            if let Err(e) = Python::attach(|py| py.check_signals()) {
+                *pending = Some(e);
+            }
+        }
+        pending.is_some()
+    }
+}
+
 fn layout(full: bool) -> Layout {
     if full {
         Layout::Full
@@ -50,6 +69,24 @@ struct Batch {
 }
 
 impl Batch {
+    fn record_with_stop<'py>(
+        &mut self,
+        py: Python<'py>,
+        samples: usize,
+        steps_per_sample: u64,
+        full: bool,
+    ) -> PyResult<(Bound<'py, numpy::PyArray3<f64>>, usize, Option<PyErr>)> {
+        let n = self.inner.len();
+        let w = telemetry::width(self.inner.model(), layout(full));
+        let inner = &mut self.inner;
+        let mut pending = None;
+        let (buf, done) = py
+            .detach(|| inner.record_until(samples, steps_per_sample, layout(full), &mut signal_stop(&mut pending)))
+            .map_err(config_err)?;
+        let array = PyArray1::from_vec(py, buf).reshape([n, samples, w])?;
+        Ok((array, done, pending))
+    }
+
     fn check_rows<'py>(&self, what: &str, a: &PyReadonlyArray2<'py, f64>, cols: usize) -> PyResult<()> {
         let shape = a.shape();
         if shape.len() != 2 || shape[0] != self.inner.len() || shape[1] != cols {
@@ -100,14 +137,18 @@ impl Batch {
         self.inner.model().steps_per_control
     }
 
-    /// Advance all vehicles by `steps` physics steps (GIL released).
-    fn step(&mut self, py: Python<'_>, steps: u64) {
+    /// Advance all vehicles by `steps` physics steps (GIL released). A signal handler's exception
+    /// (Ctrl-C: `KeyboardInterrupt`) stops it between blocks, every vehicle at the same time.
+    fn step(&mut self, py: Python<'_>, steps: u64) -> PyResult<()> {
         let inner = &mut self.inner;
-        py.detach(|| inner.step(steps));
+        let mut pending = None;
+        py.detach(|| inner.step_until(steps, &mut signal_stop(&mut pending)));
+        pending.map_or(Ok(()), Err)
     }
 
     /// Step `samples` × `steps_per_sample` and record a sample after each block (GIL released).
-    /// Returns a float64 array of shape (N, samples, width); see `channels(full)`.
+    /// Returns a float64 array of shape (N, samples, width); see `channels(full)`. A signal
+    /// handler's exception stops it and is raised (the samples so far are dropped).
     fn record<'py>(
         &mut self,
         py: Python<'py>,
@@ -115,11 +156,21 @@ impl Batch {
         steps_per_sample: u64,
         full: bool,
     ) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
-        let n = self.inner.len();
-        let w = telemetry::width(self.inner.model(), layout(full));
-        let inner = &mut self.inner;
-        let buf = py.detach(|| inner.record(samples, steps_per_sample, layout(full)));
-        PyArray1::from_vec(py, buf).reshape([n, samples, w])
+        let (array, _, pending) = self.record_with_stop(py, samples, steps_per_sample, full)?;
+        pending.map_or(Ok(array), Err)
+    }
+
+    /// `record` that keeps what it recorded when a signal handler raises: returns
+    /// (array (N, samples, width), samples recorded, the exception or None). Samples after the
+    /// recorded ones are zero.
+    fn record_interruptible<'py>(
+        &mut self,
+        py: Python<'py>,
+        samples: usize,
+        steps_per_sample: u64,
+        full: bool,
+    ) -> PyResult<(Bound<'py, numpy::PyArray3<f64>>, usize, Option<PyErr>)> {
+        self.record_with_stop(py, samples, steps_per_sample, full)
     }
 
     /// Channel names of a recorded sample (units in the names).
@@ -341,6 +392,12 @@ fn default_config_json() -> String {
     SimConfig::default().to_json()
 }
 
+/// Bytes of one vehicle's engine state (a batch of N holds N of them).
+#[pyfunction]
+fn vehicle_state_bytes() -> usize {
+    VEHICLE_STATE_BYTES
+}
+
 /// Parse and validate a configuration without building a batch; raises CoreConfigError.
 #[pyfunction]
 fn validate_config_json(config_json: &str) -> PyResult<()> {
@@ -351,7 +408,11 @@ fn validate_config_json(config_json: &str) -> PyResult<()> {
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // Load numpy's C API now: loaded lazily, its import can meet a pending KeyboardInterrupt and
+    // fail inside a method (a panic instead of the interrupt).
+    PyArray1::<f64>::zeros(m.py(), 0, false);
     m.add_class::<Batch>()?;
+    m.add_function(wrap_pyfunction!(vehicle_state_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(default_config_json, m)?)?;
     m.add_function(wrap_pyfunction!(validate_config_json, m)?)?;
     m.add("CoreConfigError", m.py().get_type::<CoreConfigError>())?;
