@@ -5,6 +5,9 @@
     │                     bad TOML, bad override); names the field, the value and what is allowed
     └── SimulationError   something went wrong while running a simulation
 
+    KeyboardInterrupt
+    └── RunInterrupted    Ctrl-C stopped ``Simulator.run``; ``.result`` holds what was flown
+
 A :class:`ConfigError` carries one or more :class:`Problem` s; ``str(err)`` prints one problem
 per line in the form ``airframe.rotors = 13: allowed 3 ≤ rotors ≤ 12``. The attributes
 ``field``, ``value`` and ``allowed`` of the error are those of its first problem.
@@ -17,7 +20,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Iterable
 
-__all__ = ["GustlabError", "ConfigError", "SimulationError", "Problem", "MISSING", "format_value"]
+__all__ = ["GustlabError", "ConfigError", "SimulationError", "RunInterrupted", "Problem", "MISSING", "format_value"]
 
 
 class _Missing:
@@ -165,3 +168,19 @@ def _rebuild_config_error(problems: tuple[Problem, ...], source: str | None) -> 
 
 class SimulationError(GustlabError):
     """A simulation could not be built or run (raised by the simulator layer)."""
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """Ctrl-C (SIGINT) stopped :meth:`gustlab.Simulator.run` within about 0.1 s of engine work.
+
+    A ``KeyboardInterrupt``, so code that stops on Ctrl-C still does. ``result`` is the
+    :class:`~gustlab.RunResult` of the samples recorded before the interrupt (every vehicle at the
+    same time; fewer samples than asked for); ``seconds`` is the length asked for and ``flown_s``
+    the time simulated before the stop. The simulator stays usable, at the time of the stop.
+    """
+
+    def __init__(self, result: Any, seconds: float, flown_s: float) -> None:
+        self.result = result
+        self.seconds = seconds
+        self.flown_s = flown_s
+        super().__init__(f"interrupted after {flown_s:g} s of a {seconds:g} s run")

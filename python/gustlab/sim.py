@@ -10,6 +10,7 @@ Shapes: N = number of vehicles, n = rotors per vehicle, T = telemetry samples.
 from __future__ import annotations
 
 import json
+import numbers
 import os
 from typing import Any, Callable, Literal, Mapping, Sequence
 
@@ -18,7 +19,8 @@ import numpy as np
 from . import _core
 from .config import Scenario, load_preset, load_scenario
 from .config.control import ControlConfig
-from .errors import ConfigError, GustlabError, SimulationError
+from .errors import ConfigError, GustlabError, RunInterrupted, SimulationError
+from .limits import U64_MAX, check_batch_memory, check_run_memory, max_threads
 from .results import RunResult
 
 __all__ = ["Simulator", "STATUS_NAMES"]
@@ -36,7 +38,12 @@ def _as_scenario(source: Scenario | str | os.PathLike[str] | Mapping[str, Any]) 
         return source
     if isinstance(source, Mapping):
         return load_scenario(dict(source))
+    if not isinstance(source, (str, os.PathLike)):
+        raise ConfigError("scenario", source, "a Scenario, a preset name, a TOML path or a dict",
+                          reason=f"got a {type(source).__name__}")
     text = os.fspath(source)
+    if not isinstance(text, str):
+        raise ConfigError("scenario", source, "a TOML path given as text (not bytes)")
     if text.endswith(".toml") or os.path.sep in text or os.path.exists(text):
         return load_scenario(text)
     return load_preset(text)
@@ -47,10 +54,37 @@ def _core_error(err: Exception) -> ConfigError:
     return ConfigError(field, None, message, reason="rejected by the engine")
 
 
-def _int_arg(name: str, value: Any, low: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-        raise ConfigError(name, value, f"an integer ≥ {low}")
+def _int_arg(name: str, value: Any, low: int, high: int = U64_MAX, why: str = "") -> int:
+    """``value`` as an int in low..high, else a ConfigError naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not low <= value <= high:
+        top = "2^64 − 1" if high == U64_MAX else str(high)
+        raise ConfigError(name, value, f"an integer {low} ≤ {name} ≤ {top}" + (f" ({why})" if why else ""))
     return int(value)
+
+
+def _number_arg(name: str, value: Any) -> float:
+    """A real number (int, float, numpy scalar; not bool, not a string) as a float."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ConfigError(name, value, "a number")
+    try:
+        return float(value)
+    except OverflowError:  # an int beyond float range
+        raise ConfigError(name, value, "a number within ±1.8e308") from None
+
+
+def _float_array(name: str, value: Any) -> np.ndarray:
+    """``value`` as a float64 array, else a ConfigError naming the argument."""
+    if isinstance(value, (str, bytes)):
+        raise ConfigError(name, value, "numbers (a number or an array of numbers)")
+    try:
+        with np.errstate(over="ignore"):
+            return np.asarray(value, dtype=float)
+    except (TypeError, ValueError, OverflowError) as err:
+        raise ConfigError(name, value, "numbers (a number or an array of numbers)", reason=str(err)) from None
+
+
+#: Names of the user controller's output columns for ``command="wrench"``.
+WRENCH_OUTPUTS = ("thrust_n", "torque_x_nm", "torque_y_nm", "torque_z_nm")
 
 
 class Simulator:
@@ -72,9 +106,13 @@ class Simulator:
     ) -> None:
         self.scenario = _as_scenario(scenario)
         self.n = _int_arg("n", n, 1)
+        check_batch_memory(self.n, _core.vehicle_state_bytes())
         self.seed = _int_arg("seed", self.scenario.run.seed if seed is None else seed, 0)
-        self.first_run_index = _int_arg("first_run_index", first_run_index, 0)
-        self.threads = _int_arg("threads", threads, 0)
+        # Results store run indices as int64.
+        self.first_run_index = _int_arg("first_run_index", first_run_index, 0, 2**63 - self.n,
+                                        f"the last run index, first_run_index + {self.n - 1}, is stored as an int64")
+        cores = max_threads()
+        self.threads = _int_arg("threads", threads, 0, cores, f"0 = all cores; this machine has {cores}")
         try:
             self._batch = _core.Batch(self.scenario.to_core_json(), self.n, self.seed, self.first_run_index, self.threads)
         except _core.CoreConfigError as err:
@@ -121,7 +159,7 @@ class Simulator:
 
     # -- inputs ------------------------------------------------------------------------------
     def _rows(self, name: str, value: Any, cols: int) -> np.ndarray:
-        a = np.asarray(value, dtype=float)
+        a = _float_array(name, value)
         if a.ndim == 1 and a.shape == (cols,):
             a = np.broadcast_to(a, (self.n, cols))
         if a.shape != (self.n, cols):
@@ -133,7 +171,10 @@ class Simulator:
     def set_setpoint(self, position_m: Sequence[float] | np.ndarray, yaw_deg: float | np.ndarray = 0.0) -> None:
         """Hold set-point: position (3,) or (N, 3) in m (world), heading in degrees."""
         p = self._rows("setpoint.position_m", position_m, 3)
-        yaw = np.broadcast_to(np.radians(np.asarray(yaw_deg, dtype=float)), (self.n,))
+        yaw = _float_array("setpoint.yaw_deg", yaw_deg)
+        if yaw.shape not in ((), (self.n,)):
+            raise ConfigError("setpoint.yaw_deg", f"array of shape {yaw.shape}", f"a number or shape ({self.n},)")
+        yaw = np.broadcast_to(np.radians(yaw), (self.n,))
         if not np.all(np.isfinite(yaw)):
             raise ConfigError("setpoint.yaw_deg", yaw_deg, "a finite number")
         self._batch.set_setpoints(np.ascontiguousarray(np.column_stack([p, yaw])))
@@ -143,7 +184,9 @@ class Simulator:
         values = {"thrust": thrust, "roll": roll, "pitch": pitch, "yaw_rate": yaw_rate}
         for name, v in values.items():
             lo = 0.0 if name == "thrust" else -1.0
-            arr = np.asarray(v, dtype=float)
+            arr = _float_array(f"manual.{name}", v)
+            if arr.shape not in ((), (self.n,)):
+                raise ConfigError(f"manual.{name}", f"array of shape {arr.shape}", f"a number or shape ({self.n},)")
             if not np.all(np.isfinite(arr)) or np.any(arr < lo) or np.any(arr > 1.0):
                 raise ConfigError(f"manual.{name}", v, f"{lo:g} ≤ {name} ≤ 1")
         rows = np.column_stack([np.broadcast_to(np.asarray(v, dtype=float), (self.n,)) for v in values.values()])
@@ -152,12 +195,20 @@ class Simulator:
     def set_rotor_speeds(self, rad_s: Sequence[float] | np.ndarray, servo_rad: float | np.ndarray | None = None) -> None:
         """Open-loop rotor speed commands (n,) or (N, n), rad/s; clipped to the rotor's limits."""
         a = self._rows("rotor_speeds_rad_s", rad_s, self.n_rotors)
-        servo = None if servo_rad is None else np.ascontiguousarray(np.broadcast_to(np.asarray(servo_rad, float), (self.n,)))
+        servo = None
+        if servo_rad is not None:
+            sv = _float_array("servo_rad", servo_rad)
+            if sv.shape not in ((), (self.n,)) or not np.all(np.isfinite(sv)):
+                raise ConfigError("servo_rad", servo_rad, f"finite numbers: a number or shape ({self.n},)")
+            servo = np.ascontiguousarray(np.broadcast_to(sv, (self.n,)))
         self._batch.set_rotor_speeds(a, servo)
 
     def set_wrench(self, thrust_n: float | np.ndarray, torque_B_nm: Sequence[float] | np.ndarray = (0.0, 0.0, 0.0)) -> None:
         """Open-loop request: collective thrust along body z (N) and body torques (N·m), mixed."""
-        t = np.broadcast_to(np.asarray(thrust_n, dtype=float), (self.n,))
+        t = _float_array("thrust_n", thrust_n)
+        if t.shape not in ((), (self.n,)):
+            raise ConfigError("thrust_n", f"array of shape {t.shape}", f"a number or shape ({self.n},)")
+        t = np.broadcast_to(t, (self.n,))
         tau = self._rows("torque_B_nm", torque_B_nm, 3)
         self._batch.set_wrench(self._rows("wrench", np.column_stack([t, tau]), 4))
 
@@ -169,6 +220,9 @@ class Simulator:
         """Change gains, modes or set-points of the control section between steps, e.g.
         ``set_control({"pid": {"rate": {"kp": 30}}, "keep_position": False})``. Validated like a
         config file; controller memory (integrators) is kept."""
+        if not isinstance(updates, (Mapping, ControlConfig)):
+            raise ConfigError("control", updates, "a mapping of control settings or a ControlConfig",
+                              reason=f"got a {type(updates).__name__}")
         data = updates.to_dict() if isinstance(updates, ControlConfig) else dict(updates)
         new = self.scenario.with_updates({"control": data})
         core = json.loads(new.to_core_json())["control"]
@@ -188,21 +242,25 @@ class Simulator:
     # -- stepping ----------------------------------------------------------------------------
     def steps_for(self, seconds: float) -> int:
         """Physics steps in ``seconds`` (must be a whole number of steps)."""
-        if isinstance(seconds, bool) or not isinstance(seconds, (int, float)) or not np.isfinite(seconds) or seconds < 0:
+        s = _number_arg("seconds", seconds)
+        if not np.isfinite(s) or s < 0:
             raise ConfigError("seconds", seconds, "a finite number ≥ 0")
-        steps = seconds / self.dt_s
+        steps = s / self.dt_s
+        if not steps < 2.0**63:
+            raise ConfigError("seconds", seconds, f"at most {2.0**63 * self.dt_s:.3g} s (2^63 physics steps of "
+                                                  f"{self.dt_s:g} s)")
         if abs(steps - round(steps)) > 1e-6:
             raise ConfigError("seconds", seconds, f"a multiple of the physics step {self.dt_s} s")
         return int(round(steps))
 
     def step(self, steps: int = 1) -> None:
         """Advance every vehicle by ``steps`` physics steps."""
-        self._batch.step(_int_arg("steps", steps, 0))
+        self._batch.step(_int_arg("steps", steps, 0, 2**63))
 
     def step_sample(self, steps: int = 1) -> np.ndarray:
         """Advance every vehicle by ``steps`` (≥ 1) physics steps and return the telemetry sample
         after them: (N, C) over ``channels(full=True)`` (what the web server streams)."""
-        return self._batch.record(1, _int_arg("steps", steps, 1), True)[:, 0, :]
+        return self._batch.record(1, _int_arg("steps", steps, 1, 2**63), True)[:, 0, :]
 
     def run(
         self,
@@ -225,44 +283,68 @@ class Simulator:
         """
         seconds = self.scenario.run.duration_s if seconds is None else seconds
         total = self.steps_for(seconds)
-        hz = self.scenario.run.telemetry_hz if telemetry_hz is None else telemetry_hz
-        if isinstance(hz, bool) or not isinstance(hz, (int, float)) or not np.isfinite(hz) or hz <= 0:
+        hz = _number_arg("telemetry_hz", self.scenario.run.telemetry_hz if telemetry_hz is None else telemetry_hz)
+        if not np.isfinite(hz) or hz <= 0:
             raise ConfigError("telemetry_hz", hz, "a finite number > 0")
-        per = 1.0 / (hz * self.dt_s)
+        physics_hz = 1.0 / self.dt_s
+        per = physics_hz / hz  # physics steps per sample
         if not np.isfinite(per) or abs(per - round(per)) > 1e-6 or round(per) < 1:
-            raise ConfigError("telemetry_hz", hz, f"a rate that divides the physics rate {1 / self.dt_s:g} Hz")
+            raise ConfigError("telemetry_hz", hz, f"a rate that divides the physics rate {physics_hz:g} Hz")
         per = int(round(per))
         if total % per:
             raise ConfigError("seconds", seconds, f"a multiple of the telemetry period {per * self.dt_s:g} s")
-        if record not in ("auto", "full", "measures"):
+        if not isinstance(record, str) or record not in ("auto", "full", "measures"):
             raise ConfigError("record", record, 'one of "auto", "full", "measures"')
-        full = record == "full" or (record == "auto" and self.n <= AUTO_FULL_MAX_VEHICLES)
-        start = self.scenario.run.measure_start_s if measure_start_s is None else measure_start_s
-        t0 = self.time_s
-        samples = total // per
-        if controller is None:
-            data = self._batch.record(samples, per, full)
-        else:
-            data = self._run_with_controller(samples, per, full, controller, command)
-        return RunResult(
-            data=data,
-            channels=self.channels(full),
-            n_rotors=self.n_rotors,
-            run_indices=np.arange(self.first_run_index, self.first_run_index + self.n),
-            measure_start_s=t0 + start,
-            hover_power_w=self.model_info["hover_power_w"],
-            scenario_name=self.scenario.meta.name,
-            seed=self.seed,
-        )
-
-    def _run_with_controller(self, samples: int, per: int, full: bool, fn: Callable, command: str) -> np.ndarray:
-        if command not in ("rotor_speeds", "wrench"):
+        if controller is not None and not callable(controller):
+            raise ConfigError("controller", controller, "a function of Simulator.state returning an array, or None")
+        if not isinstance(command, str) or command not in ("rotor_speeds", "wrench"):
             raise ConfigError("command", command, 'one of "rotor_speeds", "wrench"')
+        full = record == "full" or (record == "auto" and self.n <= AUTO_FULL_MAX_VEHICLES)
+        duration = total * self.dt_s
+        if measure_start_s is None:
+            start, name = self.scenario.run.measure_start_s, "run.measure_start_s"
+        else:
+            start, name = _number_arg("measure_start_s", measure_start_s), "measure_start_s"
+        if not (np.isfinite(start) and 0 <= start <= duration):
+            raise ConfigError(name, start, f"0 ≤ {name} ≤ {duration:g} s (the run's length; the window starts "
+                                           f"that long after the run's first step)")
+        samples = total // per
+        check_run_memory(self.n, samples, len(self.channels(full)), seconds=duration, telemetry_hz=hz, full=full)
+        t0 = self.time_s
+
+        def result_of(data: np.ndarray) -> RunResult:
+            return RunResult(
+                data=data,
+                channels=self.channels(full),
+                n_rotors=self.n_rotors,
+                run_indices=np.arange(self.first_run_index, self.first_run_index + self.n, dtype=np.int64),
+                measure_start_s=t0 + start,
+                hover_power_w=self.model_info["hover_power_w"],
+                scenario_name=self.scenario.meta.name,
+                seed=self.seed,
+            )
+
+        if controller is None:
+            data, done, stopped = self._batch.record_interruptible(samples, per, full)
+            if stopped is not None:
+                if isinstance(stopped, KeyboardInterrupt):
+                    raise RunInterrupted(result_of(data[:, :done, :]), seconds, self.time_s - t0) from None
+                raise stopped
+        else:
+            data = self._run_with_controller(samples, per, full, controller, command, result_of, seconds, t0)
+        return result_of(data)
+
+    def _run_with_controller(self, samples: int, per: int, full: bool, fn: Callable, command: str,
+                             result_of: Callable[[np.ndarray], RunResult], seconds: float, t0: float) -> np.ndarray:
         spc = self._batch.steps_per_control
         if per % spc and spc % per:
             raise ConfigError("telemetry_hz", 1.0 / (per * self.dt_s), "a rate that is a multiple or a divisor of the control rate")
         cols = self.n_rotors if command == "rotor_speeds" else 4
         chunks: list[np.ndarray] = []
+
+        def so_far() -> np.ndarray:
+            return np.concatenate(chunks, axis=1) if chunks else self._batch.record(0, 1, full)
+
         try:
             for _ in range(samples if per >= spc else samples * per // spc):
                 if per >= spc:
@@ -274,9 +356,11 @@ class Simulator:
                 else:
                     self._apply_user_command(fn, command, cols)
                     chunks.append(self._batch.record(spc // per, per, full))
+        except KeyboardInterrupt:
+            raise RunInterrupted(result_of(so_far()), seconds, self.time_s - t0) from None
         finally:
             self._batch.clear_commands()
-        return np.concatenate(chunks, axis=1) if chunks else self._batch.record(0, 1, full)
+        return so_far()
 
     def _apply_user_command(self, fn: Callable, command: str, cols: int) -> None:
         try:
@@ -285,10 +369,22 @@ class Simulator:
             raise
         except Exception as err:  # the user's controller failed: say so, keep the simulator usable
             raise SimulationError(f"user controller raised {type(err).__name__}: {err}") from err
-        a = np.asarray(out, dtype=float)
+        try:
+            a = np.asarray(out, dtype=float)
+        except (TypeError, ValueError, OverflowError) as err:
+            raise SimulationError(f"user controller returned {type(out).__name__} that is not an array of numbers: "
+                                  f"{err}") from None
         if a.shape != (self.n, cols):
             raise SimulationError(f"user controller returned shape {a.shape}; expected ({self.n}, {cols}) for command={command!r}")
-        a = np.ascontiguousarray(np.nan_to_num(a, nan=0.0, posinf=0.0, neginf=0.0))
+        bad = ~np.isfinite(a)
+        if bad.any():
+            i, k = (int(x) for x in np.argwhere(bad)[0])
+            what = f"rotor{k + 1}_speed_rad_s" if command == "rotor_speeds" else WRENCH_OUTPUTS[k]
+            raise SimulationError(
+                f"user controller returned {a[i, k]} for {what} of vehicle {i} (run index {self.first_run_index + i}) "
+                f"at t = {self.time_s:g} s ({int(bad.sum())} non-finite value(s) in all); it must return finite "
+                f"numbers (command={command!r})")
+        a = np.ascontiguousarray(a)
         if command == "rotor_speeds":
             self._batch.set_rotor_speeds(a, None)
         else:
