@@ -44,7 +44,10 @@ fn block_size_does_not_change_the_results_on_any_kernel() {
             cut.set_kernel(kernel);
             cut.set_block_vehicle_steps(block);
             let b = cut.record(200, 10, Layout::Full);
-            assert!(bits(&a) == bits(&b), "{kernel:?}, {block} vehicle steps per block: results differ");
+            assert!(
+                bits(&a) == bits(&b),
+                "{kernel:?}, {block} vehicle steps per block: results differ"
+            );
         }
         // step() in blocks then one sample equals the same steps recorded in one call.
         let mut stepped = Batch::new(&cfg, 10, 3, 0, 1).unwrap();
@@ -76,7 +79,10 @@ fn a_stop_keeps_the_samples_recorded_and_every_vehicle_at_one_time() {
         .unwrap();
     assert_eq!(done, 30);
     assert_eq!(b.time_s(), 30.0 * 10.0 * b.model().dt_s());
-    assert!(b.states().iter().all(|s| s.step_index == 300), "vehicles stopped at different times");
+    assert!(
+        b.states().iter().all(|s| s.step_index == 300),
+        "vehicles stopped at different times"
+    );
     let w = 6;
     for v in 0..6 {
         let got = &buf[v * 100 * w..(v * 100 + done) * w];
@@ -87,7 +93,10 @@ fn a_stop_keeps_the_samples_recorded_and_every_vehicle_at_one_time() {
     // The batch goes on from where it stopped as if it had never been stopped.
     let rest = b.record(70, 10, Layout::Measures);
     for v in 0..6 {
-        assert_eq!(bits(&rest[v * 70 * w..(v + 1) * 70 * w]), bits(&expected[(v * 100 + 30) * w..(v + 1) * 100 * w]));
+        assert_eq!(
+            bits(&rest[v * 70 * w..(v + 1) * 70 * w]),
+            bits(&expected[(v * 100 + 30) * w..(v + 1) * 100 * w])
+        );
     }
 }
 
@@ -115,11 +124,17 @@ fn a_stop_within_a_long_sample_is_seen_between_blocks() {
 fn too_large_a_buffer_is_an_error_naming_the_figure_and_leaves_the_batch_as_it_was() {
     let cfg = config();
     let mut b = Batch::new(&cfg, 3, 1, 0, 1).unwrap();
-    let e = b.record_until(usize::MAX / 2, 1, Layout::Full, &mut || false).unwrap_err();
+    let e = b
+        .record_until(usize::MAX / 2, 1, Layout::Full, &mut || false)
+        .unwrap_err();
     assert_eq!(e.field, "samples");
     assert!(e.message.contains("overflow"), "{}", e.message);
     let e = b.record_until(1 << 50, 1, Layout::Measures, &mut || false).unwrap_err();
-    assert!(e.message.contains("cannot be allocated") || e.message.contains("do not fit"), "{}", e.message);
+    assert!(
+        e.message.contains("cannot be allocated") || e.message.contains("do not fit"),
+        "{}",
+        e.message
+    );
     assert_eq!(b.states()[0].step_index, 0);
     assert_eq!(telemetry_bytes(2, 3, 4), Some(192));
     assert_eq!(telemetry_bytes(usize::MAX, 2, 1), None);
