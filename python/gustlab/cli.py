@@ -10,7 +10,11 @@
     gustlab serve                         interactive simulator at http://127.0.0.1:8765 (opens a browser)
     gustlab serve --config my.toml --port 9000 --no-browser
 
-Exit codes: 0 success, 2 bad input (config, option), 1 any other failure, 130 interrupted.
+Exit codes: 0 success, 2 bad input (config, option), 1 any other failure, 130 interrupted (Ctrl-C).
+
+Limits: a run whose telemetry (vehicles × samples × channels × 8 bytes, twice) would exceed 80 %
+of the available memory (or GUSTLAB_MEMORY_LIMIT_BYTES) is refused before it starts; --threads
+and --workers are at most the machine's cores.
 """
 
 from __future__ import annotations
@@ -22,9 +26,12 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-from .errors import ConfigError, GustlabError
+from .errors import ConfigError, GustlabError, RunInterrupted
+from .limits import max_threads
 
-EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
+#: The files ``gustlab fly --out DIR`` owns in DIR: a rerun replaces them as one set.
+FLY_OUTPUTS = ("telemetry.parquet", "telemetry.csv", "summary.json")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -55,10 +62,12 @@ def _build_parser() -> argparse.ArgumentParser:
     fly.add_argument("--seed", type=int, metavar="N", help="random seed (default: the scenario's run.seed)")
     fly.add_argument("--vehicles", "-n", type=int, default=1, metavar="N", help="vehicles (run indices 0..N-1); default 1")
     fly.add_argument("--telemetry-hz", type=float, metavar="HZ", help="telemetry rate, Hz (default: run.telemetry_hz)")
-    fly.add_argument("--out", metavar="DIR", help="write telemetry.parquet (and .csv with --csv) and summary.json here")
+    fly.add_argument("--out", metavar="DIR", help="write telemetry.parquet (and .csv with --csv) and summary.json here; "
+                                                  "a rerun replaces an earlier run's files as one set")
     fly.add_argument("--csv", action="store_true", help="also write telemetry.csv")
     fly.add_argument("--json", action="store_true", help="print the summary as JSON instead of a table")
-    fly.add_argument("--threads", type=int, default=0, metavar="K", help="threads (0 = all cores)")
+    fly.add_argument("--threads", type=int, default=0, metavar="K",
+                     help=f"engine threads, 0 ≤ K ≤ {max_threads()} (this machine's cores); default 0 = all cores")
 
     val = sub.add_parser("validate", help="check a scenario file (and overrides) without running it")
     val.add_argument("config", metavar="FILE")
@@ -88,7 +97,8 @@ def _build_parser() -> argparse.ArgumentParser:
     study.add_argument("file", metavar="FILE", help="study TOML file")
     study.add_argument("--out", metavar="DIR", required=True, help="output folder (created; resumed if it holds "
                                                                    "this study)")
-    study.add_argument("--workers", type=int, metavar="K", help="engine threads per batch (0 = all cores; "
+    study.add_argument("--workers", type=int, metavar="K", help=f"engine threads per batch, 0 = all cores (at most "
+                                                                f"{max_threads()} locally, this machine's cores; "
                                                                 "default 0 locally, 1 per Dask task)")
     study.add_argument("--scheduler", metavar="ADDRESS", help="run on a Dask cluster, e.g. tcp://10.0.0.5:8786")
     study.add_argument("--no-report", action="store_true", help="do not build the report afterwards")
@@ -115,8 +125,10 @@ def _build_parser() -> argparse.ArgumentParser:
 def _cmd_study(args: argparse.Namespace) -> int:
     from .study import load_study, plan_chunks, run_study
 
-    if args.workers is not None and args.workers < 0:
-        raise ConfigError("--workers", args.workers, "an integer ≥ 0 (0 = all cores)")
+    top = max_threads() if args.scheduler is None else None  # a cluster's workers have their own cores
+    if args.workers is not None and (args.workers < 0 or (top is not None and args.workers > top)):
+        raise ConfigError("--workers", args.workers, "an integer ≥ 0 (0 = all cores)" if top is None else
+                          f"0 ≤ --workers ≤ {top} (this machine's cores; 0 = all)")
     t0 = time.perf_counter()
     study = load_study(args.file)
     validate_s = time.perf_counter() - t0
@@ -133,10 +145,13 @@ def _cmd_study(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         from .study import StudyStore
 
-        meta = StudyStore(args.out).read_meta() or {}
+        try:
+            meta = StudyStore(args.out).read_meta() or {}
+        except GustlabError:
+            meta = {}
         print(f"gustlab: interrupted; {meta.get('runs_done', 0)} of {study.n_runs} runs kept in {args.out}/parts. "
               f"Run the same command again to resume.", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     t = outcome.timings
     print(f"{outcome.runs_total} runs ({outcome.runs_run} run now, {outcome.runs_total - outcome.runs_run} already "
           f"on disk), {outcome.crashed} crashed; simulation {t['this_session_simulation_s']:.2f} s, total {t['this_session_total_s']:.2f} s")
@@ -175,8 +190,10 @@ def _scenario(args: argparse.Namespace):
 
 def _print_summary(summary: dict, wall_s: float) -> None:
     m = summary["measures"]
-    print(f"{summary['scenario']}: {summary['runs']} run(s), seed {summary['seed']}, "
-          f"window {summary['window_s'][0]:.2f}–{summary['window_s'][1]:.2f} s, crashed {summary['crashed']}")
+    window = summary["window_s"]
+    where = f"window {window[0]:.2f}–{window[1]:.2f} s" if window else "no telemetry sample in the window"
+    print(f"{summary['scenario']}: {summary['runs']} run(s), seed {summary['seed']}, {where}, "
+          f"crashed {summary['crashed']}")
     head = f"{'measure':<18}{'median':>10}{'q1':>10}{'q3':>10}{'p95':>10}{'max':>10}{'rms':>10}"
     print(head)
     for name, s in m.items():
@@ -188,33 +205,45 @@ def _print_summary(summary: dict, wall_s: float) -> None:
 
 
 def _cmd_fly(args: argparse.Namespace) -> int:
-    from .output import with_scenario_metadata, write_json, write_table
+    from .output import json_to, remove_stale_partials, replace_file_set, table_to, with_scenario_metadata
     from .sim import Simulator
 
     sc = _scenario(args)
     if args.vehicles < 1:
         raise ConfigError("--vehicles", args.vehicles, "an integer ≥ 1")
     sim = Simulator(sc, n=args.vehicles, seed=args.seed, threads=args.threads)
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        remove_stale_partials(out, FLY_OUTPUTS)  # left by a killed run
     t0 = time.perf_counter()
-    result = sim.run(args.seconds, telemetry_hz=args.telemetry_hz)
+    stopped: RunInterrupted | None = None
+    try:
+        result = sim.run(args.seconds, telemetry_hz=args.telemetry_hz)
+    except RunInterrupted as stop:
+        result, stopped = stop.result, stop
+        print(f"gustlab: interrupted after {stop.flown_s:g} s of the {stop.seconds:g} s flight"
+              + (f"; writing what was flown to {out} (Ctrl-C again to leave {out} as it was)" if out else ""),
+              file=sys.stderr)
     wall = time.perf_counter() - t0
     summary = result.summary
     summary["wall_time_s"] = wall
-    if args.out:
-        out = Path(args.out)
+    if stopped is not None:
+        summary.update(interrupted=True, flown_s=stopped.flown_s, requested_s=stopped.seconds)
+    if out is not None:
         table = with_scenario_metadata(result.telemetry_table(), sc.to_toml())  # a replay draws this airframe
-        write_table(out / "telemetry.parquet", table, "parquet")
+        writers = {"telemetry.parquet": lambda p: table_to(p, table, "parquet")}
         if args.csv:
-            write_table(out / "telemetry.csv", table, "csv")
-        write_json(out / "summary.json", {"summary": summary, "scenario": sc.to_dict()})
+            writers["telemetry.csv"] = lambda p: table_to(p, table, "csv")
+        writers["summary.json"] = lambda p: json_to(p, {"summary": summary, "scenario": sc.to_dict()})
+        replace_file_set(out, writers, FLY_OUTPUTS)
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
         _print_summary(summary, wall)
-        if args.out:
-            print(f"wrote {Path(args.out) / 'telemetry.parquet'}" + (" (+ .csv)" if args.csv else "") +
-                  f" and {Path(args.out) / 'summary.json'}")
-    return EXIT_OK
+        if out is not None:
+            print(f"wrote {out / 'telemetry.parquet'}" + (" (+ .csv)" if args.csv else "") +
+                  f" and {out / 'summary.json'}")
+    return EXIT_INTERRUPTED if stopped is not None else EXIT_OK
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
@@ -284,6 +313,9 @@ COMMANDS = {"presets": _cmd_presets, "fly": _cmd_fly, "validate": _cmd_validate,
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    for stream in (sys.stdout, sys.stderr):  # a path that is not UTF-8 (bytes kept as surrogates) prints escaped
+        if hasattr(stream, "reconfigure"):
+            stream.reconfigure(errors="backslashreplace")
     args = _build_parser().parse_args(argv)
     try:
         return COMMANDS[args.command](args)
@@ -298,7 +330,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_FAILURE
     except KeyboardInterrupt:
         print("gustlab: interrupted (files already written are complete)", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

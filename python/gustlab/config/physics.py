@@ -119,7 +119,8 @@ class SimulationConfig(Section):
 
 def rate_divides(rate_hz: float, dt_s: float) -> bool:
     """validate.rs's test that ``rate_hz`` divides the physics rate 1/dt evenly (and is ≤ it)."""
-    ratio = 1.0 / (dt_s * rate_hz)
+    product = dt_s * rate_hz  # 0 for a subnormal rate such as 5e-324
+    ratio = 1.0 / product if product > 0 else math.inf
     if not math.isfinite(ratio):  # a rate so small that 1/(dt·rate) overflows divides nothing
         return False
     return not (ratio < 0.999 or abs(ratio - round(ratio)) > 1e-6)
