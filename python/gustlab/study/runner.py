@@ -78,6 +78,8 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
     sessions = list(old.get("sessions", []))
     session: dict[str, Any] = {"started_at": started, "executor": executor, "runs_on_disk": sum(
         c.count for c in chunks if c.name in done), "runs_to_run": sum(c.count for c in todo)}
+    if store.rejected:  # damaged or misplaced parts found on resume (removed, run again)
+        session["parts_rejected"] = list(store.rejected)
     schema = results_schema(study)
     resolved = study.to_dict()
     meta: dict[str, Any] = {

@@ -38,9 +38,10 @@ from typing import Any, Literal
 
 from pydantic import model_validator
 
-from ..config._base import USIZE_MAX, Float, Int, Section, Str, cross_error, field
+from ..config._base import Float, Int, Section, Str, cross_error, field
 from ..results import MEASURES
 
+INT64_MAX = 2**63 - 1  # the results' seed and run_index columns are int64
 Protocol = Literal["thesis", "clean"]
 Statistic = Literal["mean", "median", "p95", "max", "rms"]
 Measure = Literal["delta_att_rad_s", "delta_alt_m", "delta_pos_m"]
@@ -129,7 +130,8 @@ class StudySettings(Section):
     sources: tuple[Str, ...] = field((), "Citations (thesis section, paper)", "–", allowed="a list of strings")
     base: Str | None = field(None, "Base scenario: a preset name or a scenario TOML path relative to the "
                                    "study file (or give an inline [base] table)", "–", allowed="a string")
-    seed: Int = field(1, "Study seed; run i of a cell uses the random streams of (seed, i)", "–", ge=0, le=USIZE_MAX)
+    seed: Int = field(1, "Study seed; run i of a cell uses the random streams of (seed, i) (≤ 2^63 − 1: "
+                         "results.parquet stores it as an int64)", "–", ge=0, le=INT64_MAX)
     seeds: Int = field(30, "Runs per cell (run indices 0..seeds-1)", "–", ge=1, le=1_000_000)
     protocol: Protocol = field("thesis", '"thesis": start on the ground at the origin and climb to the '
                                          'set-point; "clean": start at the set-point with the rotors at hover', "–")
