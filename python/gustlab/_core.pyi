@@ -5,7 +5,7 @@ from typing import Any, final
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["Batch", "CoreConfigError", "default_config_json", "validate_config_json"]
+__all__ = ["Batch", "CoreConfigError", "config_schema_json", "default_config_json", "validate_config_json", "vehicle_state_bytes"]
 
 class CoreConfigError(ValueError):
     """args = (field, message)."""
@@ -25,9 +25,14 @@ class Batch:
     def time_s(self) -> float: ...
     @property
     def steps_per_control(self) -> int: ...
-    def step(self, steps: int) -> None: ...
+    def step(self, steps: int) -> None:
+        """Raises what a signal handler raises (Ctrl-C) between blocks of about 0.1 s."""
     def record(self, samples: int, steps_per_sample: int, full: bool) -> npt.NDArray[np.float64]:
         """Shape (N, samples, width): see channels(full)."""
+    def record_interruptible(
+        self, samples: int, steps_per_sample: int, full: bool
+    ) -> tuple[npt.NDArray[np.float64], int, BaseException | None]:
+        """(array (N, samples, width), samples recorded, what a signal handler raised or None)."""
     def channels(self, full: bool) -> list[str]: ...
     def state(self) -> dict[str, Any]: ...
     def set_control_json(self, control_json: str) -> None: ...
@@ -47,3 +52,5 @@ def validate_config_json(config_json: str, build_model: bool = True) -> None:
     """Raises CoreConfigError; build_model=False checks the fields only (no lift/layout checks)."""
 def config_schema_json() -> str:
     """The configuration schema: {version, root, structs: {name: {doc, tag, default, fields}}, controllers}."""
+def vehicle_state_bytes() -> int:
+    """Bytes of one vehicle's engine state."""
