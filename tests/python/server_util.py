@@ -15,11 +15,21 @@ from gustlab.server.app import create_app
 
 
 @contextmanager
-def running_server(persist_path: Path | None = None, preset: str = "thesis-quad") -> Iterator[str]:
-    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app."""
-    app = create_app(load_preset(preset), persist_path=persist_path)
+def running_server(persist_path: Path | None = None, preset: str = "thesis-quad", **app_options) -> Iterator[str]:
+    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app (``app_options`` go to
+    ``create_app``: token, limits, host)."""
+    with serving(create_app(load_preset(preset), persist_path=persist_path, **app_options),
+                 app_options.get("limits")) as url:
+        yield url
+
+
+@contextmanager
+def serving(app, limits=None) -> Iterator[str]:
+    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves ``app`` in a background thread."""
+    from gustlab.server.limits import DEFAULT_LIMITS
+
     config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", ws="websockets-sansio",
-                            ws_max_size=1 << 20, lifespan="off")
+                            ws_max_size=(limits or DEFAULT_LIMITS).max_frame_bytes, lifespan="off")
     server = uvicorn.Server(config)
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()

@@ -41,12 +41,14 @@ def page(browser, base):
     errors: list[str] = []
     pg.on("pageerror", lambda e: errors.append(str(e)))
     pg.goto(base)
-    pg.wait_for_function("window.gustlab && gustlab.hello && gustlab.states > 10", timeout=20_000)
+    pg.wait_for_function("() => window.gustlab && gustlab.hello && gustlab.states > 10", timeout=20_000)
     yield pg
     ctx.close()
     assert not errors, errors
 
 
+# Predicates are arrow functions: Playwright evaluates a bare expression string with eval, which the
+# page's Content-Security-Policy (script-src 'self') forbids.
 def js(page, expr: str):
     return page.evaluate(expr)
 
@@ -70,18 +72,18 @@ def test_key_presses_move_the_vehicle(page):
     page.keyboard.up("w")
     sp = js(page, "gustlab.control.setpoint_position_m")
     assert sp[0] > 2.0  # the held key moved the set-point (3 m/s)
-    page.wait_for_function(f"gustlab.state.p_W[0] > {x0} + 1.0", timeout=15_000)
+    page.wait_for_function(f"() => gustlab.state.p_W[0] > {x0} + 1.0", timeout=15_000)
     lat = js(page, "gustlab.latencyMs")
     print(f"input → first state with it applied: median {statistics.median(lat):.1f} ms over {len(lat)} inputs")
 
 
 def test_mode_toggles_reach_the_server(page):
     page.locator("#keep_position").click()
-    page.wait_for_function("gustlab.control.keep_position === false", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.keep_position === false", timeout=5_000)
     page.locator("#keep_altitude").click()
-    page.wait_for_function("gustlab.control.keep_altitude === false", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.keep_altitude === false", timeout=5_000)
     page.locator("#keep_altitude").click()
-    page.wait_for_function("gustlab.control.keep_altitude === true", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.keep_altitude === true", timeout=5_000)
 
 
 def test_apply_six_rotors_redraws_six_arms_and_changes_the_physics(page):
@@ -89,7 +91,7 @@ def test_apply_six_rotors_redraws_six_arms_and_changes_the_physics(page):
     page.locator("#panel-settings summary").click()
     page.locator("#set-rotors").fill("6")
     page.locator("#apply").click()
-    page.wait_for_function("gustlab.view.arms.length === 6 && gustlab.state.rotor_thrust_n.length === 6",
+    page.wait_for_function("() => gustlab.view.arms.length === 6 && gustlab.state.rotor_thrust_n.length === 6",
                            timeout=10_000)
     m = js(page, "gustlab.hello.model")
     assert m["rotors"] == 6 and m["mass_kg"] == pytest.approx(0.2 + 6 * 0.125)
@@ -106,10 +108,10 @@ def test_apply_six_rotors_redraws_six_arms_and_changes_the_physics(page):
 def test_pid_slider_changes_the_gains_the_server_uses(page):
     page.locator("#panel-pid summary").click()
     page.locator("#pid-altitude-kp").fill("3")
-    page.wait_for_function("gustlab.control.thesis_pid.altitude.kp === 3", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.thesis_pid.altitude.kp === 3", timeout=5_000)
     page.locator("#pidn-position-kd").fill("40")
     page.locator("#pidn-position-kd").press("Enter")
-    page.wait_for_function("gustlab.control.thesis_pid.position.kd === 40", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.thesis_pid.position.kd === 40", timeout=5_000)
 
 
 def test_recording_downloads_a_csv_with_rows(page, tmp_path):
@@ -126,7 +128,7 @@ def test_recording_downloads_a_csv_with_rows(page, tmp_path):
     assert "delta_alt_m" in lines[0] and len(lines) > 20
     # replaying it shows the recorded samples
     page.locator("#replay-recording").click()
-    page.wait_for_function("gustlab.state.replay && gustlab.replay.source === \"this session's recording\"",
+    page.wait_for_function("() => gustlab.state.replay && gustlab.replay.source === \"this session's recording\"",
                            timeout=5_000)
     import pyarrow.csv as pacsv
 
@@ -135,7 +137,7 @@ def test_recording_downloads_a_csv_with_rows(page, tmp_path):
     k = int(np.flatnonzero(np.abs(rec.column("t_s").to_numpy() - t_s) < 1e-9)[0])
     assert p_W == pytest.approx([rec.column(c)[k].as_py() for c in ("x_m", "y_m", "z_m")], abs=1e-9)
     page.locator("#replay-stop").click()
-    page.wait_for_function("gustlab.state.replay === false", timeout=5_000)
+    page.wait_for_function("() => gustlab.state.replay === false", timeout=5_000)
 
 
 def test_invalid_message_is_rejected_with_a_visible_error(page):
@@ -143,7 +145,7 @@ def test_invalid_message_is_rejected_with_a_visible_error(page):
     expect(page.locator("#error")).to_be_visible()
     expect(page.locator("#error")).to_contain_text("thrust")
     n = js(page, "gustlab.states")
-    page.wait_for_function(f"gustlab.states > {n} + 10", timeout=5_000)  # still streaming
+    page.wait_for_function(f"() => gustlab.states > {n} + 10", timeout=5_000)  # still streaming
 
 
 @pytest.fixture(scope="module")
@@ -165,7 +167,7 @@ def test_replay_of_a_fly_parquet_moves_the_drawn_vehicle_along_the_recorded_path
     page.locator("#panel-stats summary").click()
     page.locator("#replay-file").set_input_files(path)
     page.locator("#replay-load").click()
-    page.wait_for_function("gustlab.replay && gustlab.replay.active && gustlab.state.replay", timeout=10_000)
+    page.wait_for_function("() => gustlab.replay && gustlab.replay.active && gustlab.state.replay", timeout=10_000)
     assert js(page, "gustlab.view.arms.length") == 8  # the file's octocopter, not the live vehicle
     expect(page.locator("#replay-status")).to_contain_text("thesis-octo")
     expect(page.locator("#hud")).to_contain_text("REPLAY")
@@ -186,17 +188,17 @@ def test_replay_of_a_fly_parquet_moves_the_drawn_vehicle_along_the_recorded_path
     # pause and scrub: the pose is the file's sample at the chosen time
     page.locator("#replay-pause").click()
     page.locator("#replay-seek").fill("1.5")
-    page.wait_for_function("gustlab.state.paused && Math.abs(gustlab.state.t_s - 1.5) < 0.011", timeout=5_000)
+    page.wait_for_function("() => gustlab.state.paused && Math.abs(gustlab.state.t_s - 1.5) < 0.011", timeout=5_000)
     _, t_s, p_W, *_ = js(page, POSE)
     k = int(np.flatnonzero(rec["t_s"] <= t_s + 1e-9)[-1])
     assert p_W == [rec["x_m"][k], rec["y_m"][k], rec["z_m"][k]]
     # back to live: the live vehicle again, paused, and Resume continues it
     page.locator("#replay-stop").click()
-    page.wait_for_function("gustlab.state.replay === false && gustlab.view.arms.length === gustlab.hello.model.rotors",
+    page.wait_for_function("() => gustlab.state.replay === false && gustlab.view.arms.length === gustlab.hello.model.rotors",
                            timeout=5_000)
     t_live = js(page, "gustlab.state.t_s")
     page.locator("#resume").click()  # the Control panel is open from the start
-    page.wait_for_function(f"gustlab.state.t_s > {t_live} + 0.5", timeout=5_000)
+    page.wait_for_function(f"() => gustlab.state.t_s > {t_live} + 0.5", timeout=5_000)
 
 
 def test_replay_of_a_bad_file_shows_a_visible_error(page, tmp_path):
@@ -209,7 +211,7 @@ def test_replay_of_a_bad_file_shows_a_visible_error(page, tmp_path):
     expect(page.locator("#error")).to_contain_text("missing column qw")
     expect(page.locator("#replay-status")).to_contain_text("rejected")
     n = js(page, "gustlab.states")
-    page.wait_for_function(f"gustlab.states > {n} + 10 && gustlab.state.replay === false", timeout=5_000)
+    page.wait_for_function(f"() => gustlab.states > {n} + 10 && gustlab.state.replay === false", timeout=5_000)
 
 
 def test_controller_switch_in_the_pid_panel_changes_the_servers_controller(page):
@@ -217,16 +219,16 @@ def test_controller_switch_in_the_pid_panel_changes_the_servers_controller(page)
     assert js(page, "gustlab.control.controller") == "thesis-pid"
     expect(page.locator("#pid-rate-kp")).to_have_count(0)  # the thesis-pid has no rate loop
     page.locator("#pid-controller").select_option("pid")
-    page.wait_for_function("gustlab.control.controller === 'pid'", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.controller === 'pid'", timeout=5_000)
     for loop in ("position", "altitude", "attitude", "yaw", "rate", "yaw_rate"):
         for k in ("kp", "ki", "kd"):
             expect(page.locator(f"#pid-{loop}-{k}")).to_have_count(1)
             expect(page.locator(f"#pidn-{loop}-{k}")).to_have_count(1)
     page.locator("#pidn-rate-kp").fill("30")
     page.locator("#pidn-rate-kp").press("Enter")
-    page.wait_for_function("gustlab.control.pid.rate.kp === 30", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.pid.rate.kp === 30", timeout=5_000)
     page.locator("#pid-controller").select_option("thesis-pid")
-    page.wait_for_function("gustlab.control.controller === 'thesis-pid'", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.controller === 'thesis-pid'", timeout=5_000)
     expect(page.locator("#pid-rate-kp")).to_have_count(0)
 
 
@@ -239,7 +241,7 @@ def test_adding_a_second_wind_component_changes_the_servers_config(page, persist
     page.locator("#wind-add").click()
     page.locator(f"#wind-{n0}-amplitude_mps").fill("4")
     page.locator("#apply").click()
-    page.wait_for_function(f"gustlab.hello.settings.wind.length === {n0 + 1}", timeout=10_000)
+    page.wait_for_function(f"() => gustlab.hello.settings.wind.length === {n0 + 1}", timeout=10_000)
     assert js(page, f"gustlab.hello.settings.wind[{n0}]") == {
         "type": "gust", "amplitude_mps": 4.0, "direction_deg": 0.0, "start_s": 5.0, "rise_time_s": 1.0, "hold": False}
     assert [w.type for w in load_scenario(persist).wind][-1] == "gust"  # the server's scenario, as saved
@@ -249,4 +251,4 @@ def test_adding_a_second_wind_component_changes_the_servers_config(page, persist
     expect(page.locator("#error")).to_contain_text(f"wind[{n0}].rise_time_s")
     page.locator(f"#wind-{n0}-remove").click()
     page.locator("#apply").click()
-    page.wait_for_function(f"gustlab.hello.settings.wind.length === {n0}", timeout=10_000)
+    page.wait_for_function(f"() => gustlab.hello.settings.wind.length === {n0}", timeout=10_000)

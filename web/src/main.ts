@@ -4,6 +4,8 @@ import "./style.css";
 import { Connection } from "./connection";
 import { readAxes } from "./input";
 import { controlPanel, pidPanel, settingsPanel, statsPanel } from "./panels";
+import { el } from "./dom";
+import { fixed, norm, within } from "./format";
 import { Plots } from "./plots";
 import type { ControlState, Hello, ReplayStatus, State } from "./protocol";
 import { type CameraMode, View, eulerDeg } from "./scene";
@@ -138,21 +140,37 @@ function sendInputs(dt: number): void {
   }
 }
 
+// The HUD is built once from DOM nodes and updated through textContent: file names and every
+// other string from the server stay text, never markup.
+const hudLines = {
+  replay: el("div", { id: "hud-replay-line" }), time: el("div"), alt: el("span", { id: "hud-alt" }),
+  speed: el("span"), attitude: el("div"), wind: el("div"), thrust: el("div"), small: el("span", { class: "small" }),
+};
+hud.replaceChildren(hudLines.replay, hudLines.time,
+  el("div", {}, el("b", {}, "altitude"), " ", hudLines.alt, " m · ", el("b", {}, "speed"), " ", hudLines.speed),
+  hudLines.attitude, hudLines.wind, hudLines.thrust, hudLines.small);
+
+function labelled(line: HTMLElement, label: string, text: string, flag = ""): void {
+  line.replaceChildren(el("b", {}, label), ` ${text}`, ...(flag ? [" ", el("b", {}, flag)] : []));
+}
+
 function updateHud(s: State, fps: number): void {
-  const [r, p, y] = eulerDeg(s.q_WB_wxyz);
-  const wind = Math.hypot(s.wind_v_W[0], s.wind_v_W[1]);
-  const wdir = (Math.atan2(s.wind_v_W[1], s.wind_v_W[0]) * 180) / Math.PI;
-  const lat = app.latencyMs.length ? app.latencyMs[app.latencyMs.length - 1].toFixed(0) + " ms" : "–";
-  hud.innerHTML =
-    (s.replay ? `<b id="hud-replay">REPLAY</b> ${app.replay?.source ?? ""}<br>` : "") +
-    `<b>t</b> ${s.t_s.toFixed(2)} s ${s.paused ? "<b>PAUSED</b>" : ""} ×${s.time_scale} · ${s.status}<br>` +
-    `<b>altitude</b> <span id="hud-alt">${s.p_W[2].toFixed(2)}</span> m · <b>speed</b> ${Math.hypot(...s.v_W).toFixed(2)} m/s<br>` +
-    `<b>attitude</b> roll ${r.toFixed(1)}° pitch ${p.toFixed(1)}° yaw ${y.toFixed(1)}°<br>` +
-    `<b>wind</b> ${wind.toFixed(2)} m/s toward ${wdir.toFixed(0)}° · vertical ${s.wind_v_W[2].toFixed(2)}<br>` +
-    `<b>thrust</b> ${s.rotor_thrust_n.map((t) => t.toFixed(2)).join(" ")} N<br>` +
-    `<span class="small">grid 1 m (bold 10 m) · ${fps.toFixed(0)} fps · input ${lat}</span>`;
+  const [r, p, y] = within(2, s.q_WB_wxyz) ? eulerDeg(s.q_WB_wxyz) : [NaN, NaN, NaN];
+  const wv = s.wind_v_W ?? [];
+  const wind = norm([wv[0], wv[1]]);
+  const wdir = (Math.atan2(wv[1], wv[0]) * 180) / Math.PI;
+  const lat = app.latencyMs.length ? fixed(app.latencyMs[app.latencyMs.length - 1], 0) + " ms" : "–";
+  hudLines.replay.hidden = !s.replay;
+  if (s.replay) hudLines.replay.replaceChildren(el("b", { id: "hud-replay" }, "REPLAY"), ` ${app.replay?.source ?? ""}`);
+  labelled(hudLines.time, "t", `${fixed(s.t_s, 2)} s ×${fixed(s.time_scale, 1)} · ${s.status}`, s.paused ? "PAUSED" : "");
+  hudLines.alt.textContent = fixed(s.p_W?.[2], 2);
+  hudLines.speed.textContent = `${fixed(norm(s.v_W), 2)} m/s`;
+  labelled(hudLines.attitude, "attitude", `roll ${fixed(r, 1)}° pitch ${fixed(p, 1)}° yaw ${fixed(y, 1)}°`);
+  labelled(hudLines.wind, "wind", `${fixed(wind, 2)} m/s toward ${fixed(wdir, 0)}° · vertical ${fixed(wv[2], 2)}`);
+  labelled(hudLines.thrust, "thrust", `${(s.rotor_thrust_n ?? []).map((t) => fixed(t, 2)).join(" ")} N`);
+  hudLines.small.textContent = `grid 1 m (bold 10 m) · ${fixed(fps, 0)} fps · input ${lat}`;
   stats.live.textContent =
-    `δ_att ${s.delta_att_rad_s.toFixed(3)} rad/s · δ_alt ${s.delta_alt_m.toFixed(3)} m · δ_pos ${s.delta_pos_m.toFixed(3)} m`;
+    `δ_att ${fixed(s.delta_att_rad_s, 3)} rad/s · δ_alt ${fixed(s.delta_alt_m, 3)} m · δ_pos ${fixed(s.delta_pos_m, 3)} m`;
 }
 
 let last = performance.now(), frames = 0, fpsT = last, hudT = 0;
@@ -163,7 +181,11 @@ function frame(now: number): void {
   if (now - fpsT > 1000) { app.fps = (frames * 1000) / (now - fpsT); frames = 0; fpsT = now; }
   sendInputs(dt);
   if (app.state) {
-    view.update(app.state, setpoint, dt);
+    // A state the 3D view cannot draw (non-finite or beyond the world's 1e6 m) keeps the last pose.
+    const s = app.state;
+    if (within(1e7, s.t_s, s.p_W, s.q_WB_wxyz, s.rotor_speed_rad_s, s.rotor_thrust_n, s.wind_v_W, setpoint)) {
+      view.update(s, setpoint, dt);
+    }
     // The HUD is text: 10 Hz is plenty and keeps DOM layout out of most frames.
     if (now - hudT > 100) { hudT = now; updateHud(app.state, app.fps); }
   }

@@ -1,6 +1,7 @@
 // The four panels: Control, Settings, PID tuning, Statistics. They only send messages.
 import type { Connection } from "./connection";
 import { el, num, row } from "./dom";
+import { fixed } from "./format";
 import { KEYS } from "./input";
 import type { ControlState, Gains, RecordingStatus, Settings, WindType } from "./protocol";
 import { ReplayPanel } from "./replay";
@@ -40,7 +41,7 @@ export function controlPanel(conn: Connection, onCamera: (m: CameraMode) => void
   return (c) => {
     for (const [k, box] of toggles) box.checked = c[k];
     if (document.activeElement?.id?.startsWith("sp-") !== true) {
-      [sx.value, sy.value, sz.value] = c.setpoint_position_m.map((v) => v.toFixed(2));
+      [sx.value, sy.value, sz.value] = c.setpoint_position_m.map((v) => fixed(v, 2));
     }
   };
 }

@@ -1,6 +1,7 @@
 // Time plots of the streamed samples (uPlot), redrawn a few times a second.
 import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
+import { plotValue } from "./format";
 import type { State } from "./protocol";
 
 const WINDOW_S = 30;
@@ -37,10 +38,11 @@ export class Plots {
   }
 
   push(s: State): void {
+    if (plotValue(s.t_s) === null) return; // no time, no point
     this.data.forEach((d, i) => {
       if (d[0].length && s.t_s < d[0][d[0].length - 1]) d.forEach((col) => (col.length = 0)); // reset
       d[0].push(s.t_s);
-      GROUPS[i].series.forEach((ser, j) => d[j + 1].push(ser.value(s)));
+      GROUPS[i].series.forEach((ser, j) => d[j + 1].push(plotValue(ser.value(s)) as number)); // null: a gap
       while (d[0].length && d[0][0] < s.t_s - WINDOW_S) d.forEach((col) => col.shift());
     });
     const now = performance.now();

@@ -4,6 +4,7 @@
 // The server streams the replay as ordinary State messages (State.replay = true).
 import type { Connection } from "./connection";
 import { el, row } from "./dom";
+import { fixed } from "./format";
 import type { ReplayStatus, State } from "./protocol";
 
 export class ReplayPanel {
@@ -58,13 +59,13 @@ export class ReplayPanel {
     this.seek.max = String(s.t_end_s);
     const run = s.run_index === null ? "" : ` run ${s.run_index} of ${s.runs.length}`;
     const miss = s.missing.length ? ` · not in the file: ${s.missing.join(", ")}` : "";
-    this.status.textContent = `replay ${s.source}${run}: ${s.rows} samples, ${s.t_start_s.toFixed(2)}–${s.t_end_s.toFixed(2)} s, ` +
+    this.status.textContent = `replay ${s.source}${run}: ${s.rows} samples, ${fixed(s.t_start_s, 2)}–${fixed(s.t_end_s, 2)} s, ` +
       `${s.playing ? "playing" : "paused"} · vehicle ${s.airframe}${miss}`;
   }
 
   tick(s: State): void {
     if (!s.replay) return;
     if (!this.dragging && document.activeElement !== this.seek) this.seek.value = String(s.t_s);
-    this.time.textContent = `${s.t_s.toFixed(2)} s${s.paused ? " (paused)" : ""}`;
+    this.time.textContent = `${fixed(s.t_s, 2)} s${s.paused ? " (paused)" : ""}`;
   }
 }

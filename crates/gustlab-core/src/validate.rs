@@ -2,6 +2,7 @@
 
 use crate::config::*;
 use crate::error::ConfigError;
+use crate::vehicle::MAX_POSITION_M;
 
 fn finite(field: &str, v: f64) -> Result<(), ConfigError> {
     if v.is_finite() {
@@ -182,7 +183,11 @@ impl SimConfig {
                 ));
             }
         }
-        all_finite("control.setpoint_position_m", &c.setpoint_position_m)?;
+        for (i, x) in c.setpoint_position_m.iter().enumerate() {
+            // inside the world: beyond MAX_POSITION_M a vehicle counts as diverged
+            let m = MAX_POSITION_M;
+            in_range(&format!("control.setpoint_position_m[{i}]"), *x, -m, m)?;
+        }
         finite("control.setpoint_yaw_deg", c.setpoint_yaw_deg)?;
         in_range("control.max_tilt_deg", c.max_tilt_deg, 1.0, 80.0)?;
         positive("control.max_yaw_rate_deg_s", c.max_yaw_rate_deg_s)?;

@@ -13,7 +13,8 @@ use crate::real::Real;
 use crate::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
 
 /// Largest |position| (m), |velocity| (m/s) and |body rate| (rad/s) before a vehicle counts as diverged.
-const MAX_POSITION_M: f64 = 1.0e6;
+/// `MAX_POSITION_M` is also the world's bound on set-points (validate.rs).
+pub const MAX_POSITION_M: f64 = 1.0e6;
 const MAX_SPEED_MPS: f64 = 1.0e3;
 const MAX_BODY_RATE_RAD_S: f64 = 1.0e4;
 

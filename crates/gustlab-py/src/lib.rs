@@ -64,9 +64,14 @@ impl Batch {
     /// Batch(config_json, n, seed, first_run_index=0, threads=0)
     #[new]
     #[pyo3(signature = (config_json, n, seed, first_run_index = 0, threads = 0))]
-    fn new(config_json: &str, n: usize, seed: u64, first_run_index: u64, threads: usize) -> PyResult<Self> {
-        let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
-        let inner = CoreBatch::new(&cfg, n, seed, first_run_index, threads).map_err(config_err)?;
+    fn new(py: Python<'_>, config_json: &str, n: usize, seed: u64, first_run_index: u64, threads: usize) -> PyResult<Self> {
+        // GIL released: building the model can take long, and a server keeps streaming meanwhile.
+        let inner = py
+            .detach(|| {
+                let cfg = SimConfig::from_json(config_json)?;
+                CoreBatch::new(&cfg, n, seed, first_run_index, threads)
+            })
+            .map_err(config_err)?;
         Ok(Self { inner })
     }
 
@@ -192,11 +197,12 @@ impl Batch {
     }
 
     /// Replace the control configuration (the `control` section as JSON) between steps.
-    fn set_control_json(&mut self, control_json: &str) -> PyResult<()> {
+    fn set_control_json(&mut self, py: Python<'_>, control_json: &str) -> PyResult<()> {
         let de = &mut serde_json::Deserializer::from_str(control_json);
         let c: ControlConfig = serde_path_to_error::deserialize(de)
             .map_err(|e| config_err(ConfigError::new(format!("control.{}", e.path()), e.inner().to_string())))?;
-        self.inner.set_control(c).map_err(config_err)
+        let inner = &mut self.inner;
+        py.detach(|| inner.set_control(c)).map_err(config_err) // rebuilds the model (GIL released)
     }
 
     /// Set-points, shape (N, 4): x, y, z (m, world), yaw (rad).
@@ -343,10 +349,12 @@ fn default_config_json() -> String {
 
 /// Parse and validate a configuration without building a batch; raises CoreConfigError.
 #[pyfunction]
-fn validate_config_json(config_json: &str) -> PyResult<()> {
-    let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
-    gustlab_core::model::VehicleModel::new(&cfg).map_err(config_err)?;
-    Ok(())
+fn validate_config_json(py: Python<'_>, config_json: &str) -> PyResult<()> {
+    py.detach(|| {
+        let cfg = SimConfig::from_json(config_json)?;
+        gustlab_core::model::VehicleModel::new(&cfg).map(|_| ())
+    })
+    .map_err(config_err)
 }
 
 #[pymodule]

@@ -71,7 +71,7 @@ def inactive_status() -> P.ReplayStatus:
                           rows=0, run_index=None, runs=[], airframe="", model=None, missing=[])
 
 
-def prepare_playback(data: bytes, name: str, run_index: int | None, current: P.ModelInfo) -> Playback:
+def prepare_playback(data: bytes | bytearray, name: str, run_index: int | None, current: P.ModelInfo) -> Playback:
     """Parse a replay file and pick the vehicle to draw: the scenario the file carries (Parquet
     written by gustlab), else the current vehicle. Raises ReplayFileError. (CPU work: call it off
     the event loop.)"""

@@ -61,7 +61,29 @@ class Session:
 
     # -- building ------------------------------------------------------------------------------
     def _build(self, scenario: Scenario) -> None:
-        sim = Simulator(scenario, n=1, threads=1)  # raises ConfigError; the old vehicle stays
+        self._use(Simulator(scenario, n=1, threads=1))  # raises ConfigError; the old vehicle stays
+
+    @staticmethod
+    def vehicle_for(scenario: Scenario, settings: P.Settings) -> Simulator:
+        """The vehicle an Apply of ``settings`` builds (touches no session: the server runs it in
+        another thread, then hands it to :meth:`adopt`). Raises ConfigError."""
+        return Simulator(apply_settings(scenario, settings), n=1, threads=1)
+
+    def adopt(self, sim: Simulator, persist: bool = True) -> list[Any]:
+        """Fly ``sim`` (from :meth:`vehicle_for`) from now on; the replies of the Apply.
+        ``persist=False``: the caller calls :meth:`persist` (the server does, off its event loop)."""
+        self._use(sim)
+        c = sim.scenario.control
+        self.sim.set_setpoint(c.setpoint_position_m, c.setpoint_yaw_deg)
+        self.rows = []
+        if persist:
+            self.persist()
+        if self.replay is not None:  # the page now shows the new live vehicle
+            self.replay = None
+            return [inactive_status(), self.hello()]
+        return [self.hello()]
+
+    def _use(self, sim: Simulator) -> None:
         self.sim = sim
         self.channels = sim.channels(True)
         col = {c: i for i, c in enumerate(self.channels)}
@@ -198,15 +220,7 @@ class Session:
             self.time_scale = msg.value
             return []
         if isinstance(msg, P.ApplySettings):
-            new = apply_settings(sc, msg.settings)
-            self._build(new)
-            self.sim.set_setpoint(new.control.setpoint_position_m, new.control.setpoint_yaw_deg)
-            self.rows = []
-            self.persist()
-            if self.replay is not None:  # the page now shows the new live vehicle
-                self.replay = None
-                return [inactive_status(), self.hello()]
-            return [self.hello()]
+            return self.adopt(self.vehicle_for(sc, msg.settings))
         if isinstance(msg, P.RecordCommand):
             if msg.action == "start":
                 self.rows, self.recording = [], True
