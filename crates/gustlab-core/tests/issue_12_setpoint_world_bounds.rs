@@ -28,6 +28,10 @@ fn setpoints_outside_the_world_name_the_component_and_the_bound() {
         let err = with_setpoint(sp).validate().unwrap_err();
         assert_eq!(err.field, field);
         let finite = sp.iter().all(|x| x.is_finite());
-        assert!(!finite || err.message.contains("allowed -1000000 ..= 1000000"), "{}", err.message);
+        assert!(
+            !finite || err.message.contains("allowed -1000000 ..= 1000000"),
+            "{}",
+            err.message
+        );
     }
 }

@@ -64,7 +64,14 @@ impl Batch {
     /// Batch(config_json, n, seed, first_run_index=0, threads=0)
     #[new]
     #[pyo3(signature = (config_json, n, seed, first_run_index = 0, threads = 0))]
-    fn new(py: Python<'_>, config_json: &str, n: usize, seed: u64, first_run_index: u64, threads: usize) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        config_json: &str,
+        n: usize,
+        seed: u64,
+        first_run_index: u64,
+        threads: usize,
+    ) -> PyResult<Self> {
         // GIL released: building the model can take long, and a server keeps streaming meanwhile.
         let inner = py
             .detach(|| {
