@@ -101,9 +101,21 @@ impl Batch {
     /// Batch(config_json, n, seed, first_run_index=0, threads=0)
     #[new]
     #[pyo3(signature = (config_json, n, seed, first_run_index = 0, threads = 0))]
-    fn new(config_json: &str, n: usize, seed: u64, first_run_index: u64, threads: usize) -> PyResult<Self> {
-        let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
-        let inner = CoreBatch::new(&cfg, n, seed, first_run_index, threads).map_err(config_err)?;
+    fn new(
+        py: Python<'_>,
+        config_json: &str,
+        n: usize,
+        seed: u64,
+        first_run_index: u64,
+        threads: usize,
+    ) -> PyResult<Self> {
+        // GIL released: building the model can take long, and a server keeps streaming meanwhile.
+        let inner = py
+            .detach(|| {
+                let cfg = SimConfig::from_json(config_json)?;
+                CoreBatch::new(&cfg, n, seed, first_run_index, threads)
+            })
+            .map_err(config_err)?;
         Ok(Self { inner })
     }
 
@@ -243,11 +255,12 @@ impl Batch {
     }
 
     /// Replace the control configuration (the `control` section as JSON) between steps.
-    fn set_control_json(&mut self, control_json: &str) -> PyResult<()> {
+    fn set_control_json(&mut self, py: Python<'_>, control_json: &str) -> PyResult<()> {
         let de = &mut serde_json::Deserializer::from_str(control_json);
         let c: ControlConfig = serde_path_to_error::deserialize(de)
             .map_err(|e| config_err(ConfigError::new(format!("control.{}", e.path()), e.inner().to_string())))?;
-        self.inner.set_control(c).map_err(config_err)
+        let inner = &mut self.inner;
+        py.detach(|| inner.set_control(c)).map_err(config_err) // rebuilds the model (GIL released)
     }
 
     /// Set-points, shape (N, 4): x, y, z (m, world), yaw (rad).
@@ -400,15 +413,18 @@ fn vehicle_state_bytes() -> usize {
 
 /// Parse and validate a configuration without building a batch; raises CoreConfigError.
 /// `build_model = False` stops after the field checks (`SimConfig::validate`), before the
-/// model-level ones (lift, hover speed, rotor layout).
+/// model-level ones (lift, hover speed, rotor layout). The GIL is released meanwhile.
 #[pyfunction]
 #[pyo3(signature = (config_json, build_model = true))]
-fn validate_config_json(config_json: &str, build_model: bool) -> PyResult<()> {
-    let cfg = SimConfig::from_json(config_json).map_err(config_err)?;
-    if build_model {
-        gustlab_core::model::VehicleModel::new(&cfg).map_err(config_err)?;
-    }
-    Ok(())
+fn validate_config_json(py: Python<'_>, config_json: &str, build_model: bool) -> PyResult<()> {
+    py.detach(|| {
+        let cfg = SimConfig::from_json(config_json)?;
+        if build_model {
+            gustlab_core::model::VehicleModel::new(&cfg)?;
+        }
+        Ok(())
+    })
+    .map_err(config_err)
 }
 
 /// The configuration schema as JSON (fields, kinds, units, ranges, defaults, docs, controllers).
