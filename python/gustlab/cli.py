@@ -261,7 +261,7 @@ def _headline_findings(info: dict) -> list[str]:
         parts = []
         for axis in dict.fromkeys(a["axis"] for a in fams):
             sub = [a for a in fams if a["axis"] == axis]
-            sig = [a for a in sub if a["kruskal_wallis"]["significant"]]
+            sig = [a for a in sub if a["omnibus"]["significant"]]
             if len(sub) == 1:
                 parts.append(sub[0]["finding"])
             else:

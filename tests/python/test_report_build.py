@@ -57,7 +57,7 @@ def test_report_files_contain_a_finding_per_measure_axis_and_panel(built):
         assert html.escape(text, quote=True) in page
     for m in MEASURES:
         assert f"figures/{m}__rotors__by_fidelity.png" in md  # figures linked relative
-    assert "Kruskal–Wallis tests" in md and "p (Holm)" in md and "median [95 % CI]" in md
+    assert "Tests across groups" in md and "p (Holm)" in md and "median [95 % CI]" in md
 
 
 def test_findings_say_significant_for_pos_and_not_for_att(built):
@@ -73,9 +73,9 @@ def test_findings_say_significant_for_pos_and_not_for_att(built):
 
 def test_crashed_runs_are_counted_and_excluded(built):
     folder, info = built
-    assert "Excluded crashed runs: 2 at rotors = 3." in _finding(info, "delta_pos_m", "rotors", "thesis")
-    assert "Excluded crashed runs: 1 at rotors = 4." in _finding(info, "delta_att_rad_s", "rotors", "physical")
-    assert "Excluded crashed runs" not in _finding(info, "delta_pos_m", "fidelity", 6)
+    assert "Excluded runs that did not hold: 2 crashed at rotors = 3." in _finding(info, "delta_pos_m", "rotors", "thesis")
+    assert "Excluded runs that did not hold: 1 crashed at rotors = 4." in _finding(info, "delta_att_rad_s", "rotors", "physical")
+    assert "Excluded runs" not in _finding(info, "delta_pos_m", "fidelity", 6)
     a = next(a for a in info["analyses"]
              if a["measure"] == "delta_pos_m" and a["axis"] == "rotors" and a["panel"] == "thesis")
     g3 = a["groups"][0]
@@ -110,8 +110,9 @@ def test_report_json_has_all_numbers_and_is_strict_json(built):
     assert data["statistic"] == "mean" and data["alpha"] == 0.05
     assert data["bootstrap"] == {"method": "percentile", "resamples": 9999, "seed": stats.BOOTSTRAP_SEED}
     a = data["analyses"][0]
-    assert set(a["kruskal_wallis"]) >= {"h", "p", "df", "epsilon_sq", "magnitude", "status", "significant"}
-    assert set(a["pairwise"][0]) >= {"a", "b", "u", "p", "p_holm", "r", "magnitude"}
+    assert a["design"] == "independent" and a["omnibus"]["test"] == "Kruskal–Wallis"
+    assert set(a["omnibus"]) >= {"statistic", "p", "df", "effect", "effect_name", "magnitude", "status", "significant"}
+    assert set(a["pairwise"][0]) >= {"test", "a", "b", "statistic", "p", "p_holm", "effect", "magnitude"}
     assert len(a["pairwise"]) == 15
     assert data["statistic_phrase"]["delta_pos_m"] == "per-run mean of δ_pos over the 30 s window (5–35 s)"
 
@@ -155,7 +156,7 @@ def test_no_variation_and_too_few_runs_are_reported_not_raised(tmp_path):
     info = build_report(folder)
     att = info["findings"][0]
     assert att.startswith("The effect of rotor count on δ_att cannot be tested (fewer than 2 groups with ≥ 2 runs")
-    assert "too few runs at rotors = 4, 5" in att and "Excluded crashed runs: 3 at rotors = 4, 3 at rotors = 5." in att
+    assert "too few runs at rotors = 4, 5" in att and "Excluded runs that did not hold: 3 crashed at rotors = 4; 3 crashed at rotors = 5." in att
     flat = write_study(tmp_path / "flat2", {"rotors": [3, 4, 5]}, runs_per_cell=4, deltas=deltas)
     att2 = build_report(flat)["findings"][0]
     assert "cannot be tested: no variation (all 12 runs give δ_att = 0 rad/s)" in att2

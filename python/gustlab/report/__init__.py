@@ -19,6 +19,7 @@ from typing import Any
 from .analysis import Analysis, analyse, orientations
 from .findings import finding
 from .load import MEASURES, ReportInputError, StudyData, load_study
+from .extras import draw_extras, extra_numbers
 from .plots import draw_all, statistic_phrase
 from .render import write_all
 from . import stats
@@ -53,6 +54,7 @@ def _header(data: StudyData) -> str:
     if w:
         bits.append(f"window {w[0]:g}–{w[1]:g} s")
     bits.append(f"statistic: per-run {data.statistic}")
+    bits.append("design: paired (common random numbers)" if data.design == "paired" else "design: independent")
     axes = "; ".join(f"{a.name} ∈ {{{', '.join(str(v) for v in a.labels)}}}" for a in data.axes)
     if axes:
         bits.append(f"axes: {axes}")
@@ -62,10 +64,12 @@ def _header(data: StudyData) -> str:
     return ", ".join(bits) + "."
 
 
-def build_report(out_dir: str | Path, *, statistic: str | None = None) -> dict[str, Any]:
+def build_report(out_dir: str | Path, *, statistic: str | None = None, within_flight: bool = False
+                 ) -> dict[str, Any]:
     """Build the report of the study in ``out_dir``; returns paths, findings and all numbers.
 
-    ``statistic`` overrides study.json["statistic"] (one of gustlab.stats.STAT_NAMES).
+    ``statistic`` overrides study.json["statistic"] (one of gustlab.stats.STAT_NAMES);
+    ``within_flight`` adds, per group, a box of one flight's samples (thesis style).
     Raises :class:`ReportInputError` (a GustlabError) for a missing/malformed study folder and
     :class:`gustlab.errors.ConfigError` for bad options (statistic, measures).
     """
@@ -82,8 +86,9 @@ def build_report(out_dir: str | Path, *, statistic: str | None = None) -> dict[s
             families.append(fam)
     analyses = [a for fam in families for a in fam]
 
-    figures = draw_all(families, folder / "figures", data.statistic, data.window_s)
-    for fig in figures:
+    figures = draw_all(families, folder / "figures", data.statistic, data.window_s, data, within_flight)
+    extra_figures = draw_extras(data, folder / "figures")
+    for fig in figures + extra_figures:
         fig["png_rel"] = fig["png"].relative_to(folder).as_posix()
         fig["svg_rel"] = fig["svg"].relative_to(folder).as_posix()
 
@@ -91,7 +96,7 @@ def build_report(out_dir: str | Path, *, statistic: str | None = None) -> dict[s
     title = str(study.get("name") or study.get("title") or folder.name)
     phrase = {m.column: statistic_phrase(data.statistic, m.symbol, data.window_s) for m in data.measures}
     ctx = {"title": title, "header": _header(data), "notes": notes, "analyses": analyses, "figures": figures,
-           "phrase": phrase}
+           "phrase": phrase, "extras": extra_numbers(data), "extra_figures": extra_figures, "folder": folder}
     numbers = {
         "title": title, "folder": str(folder), "statistic": data.statistic, "statistic_phrase": phrase,
         "alpha": stats.ALPHA, "confidence": stats.CONFIDENCE,
@@ -99,10 +104,12 @@ def build_report(out_dir: str | Path, *, statistic: str | None = None) -> dict[s
         "measures": [m.column for m in data.measures],
         "axes": [{"name": a.name, "labels": list(a.labels)} for a in data.axes],
         "runs": data.n_rows, "notes": notes,
-        "figures": [{k: v for k, v in f.items() if k not in ("png", "svg")} for f in figures],
+        "figures": [{k: v for k, v in f.items() if k not in ("png", "svg")} for f in figures + extra_figures],
         "analyses": [a.to_dict() for a in analyses],
+        "design": data.design,
+        **extra_numbers(data),
     }
     paths = write_all(folder, ctx, _jsonable(numbers))
-    return {**paths, "figures": figures, "findings": [a.finding for a in analyses],
+    return {**paths, "figures": figures + extra_figures, "findings": [a.finding for a in analyses],
             "analyses": _jsonable([a.to_dict() for a in analyses]), "notes": notes,
             "statistic": data.statistic, "measures": [m.column for m in data.measures]}

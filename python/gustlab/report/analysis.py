@@ -8,34 +8,45 @@ from typing import Any
 
 import numpy as np
 
-from . import stats
+from . import design_stats, stats
 from .load import Axis, Measure, StudyData
 
 
 @dataclass
 class Group:
     label: Any
-    values: np.ndarray  # the finite δ statistic of the runs that did not crash
+    values: np.ndarray  # the finite δ statistic of the runs that held (status ok)
     runs: int  # all runs in the group
     crashed: int  # status 1 (or crashed flag)
     diverged: int  # status 2
     nonfinite: int  # ok runs whose statistic is NaN/inf (e.g. an empty window)
     median: stats.MedianCI
+    run_index: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # of each value
+    lost_station: int = 0  # status 3
+    saturated: int = 0  # status 4
+    unsettled: int = 0  # ok runs whose offset still drifted in the window
+    parts: dict[str, float] = field(default_factory=dict)  # medians of offset, fluctuation, baseline
 
     @property
     def n(self) -> int:
         return int(self.values.size)
 
     @property
+    def lost(self) -> int:
+        """Runs that did not hold: crashed, diverged, lost station or saturated."""
+        return self.crashed + self.diverged + self.lost_station + self.saturated
+
+    @property
     def excluded(self) -> int:
-        return self.crashed + self.diverged + self.nonfinite
+        return self.lost + self.nonfinite
 
     def to_dict(self) -> dict[str, Any]:
         return {"label": self.label, "n": self.n, "runs": self.runs, "crashed": self.crashed,
-                "diverged": self.diverged, "nonfinite": self.nonfinite,
+                "diverged": self.diverged, "lost_station": self.lost_station, "saturated": self.saturated,
+                "unsettled": self.unsettled, "nonfinite": self.nonfinite,
                 "median": self.median.median, "ci_low": self.median.low, "ci_high": self.median.high,
                 "ci_method": self.median.method,
-                "q1": _q(self.values, 0.25), "q3": _q(self.values, 0.75)}
+                "q1": _q(self.values, 0.25), "q3": _q(self.values, 0.75), **self.parts}
 
 
 def _q(x: np.ndarray, q: float) -> float:
@@ -51,10 +62,11 @@ class Analysis:
     panel_axis: Axis | None
     panel: Any  # a label of panel_axis, or None
     groups: list[Group]
-    kruskal: stats.KruskalResult
-    pairs: list[stats.PairResult]
+    omnibus: design_stats.Omnibus
+    pairs: list[design_stats.Pair]
     finding: str = ""
     pooled_axes: list[str] = field(default_factory=list)
+    design: str = design_stats.INDEPENDENT_DESIGN
 
     @property
     def key(self) -> str:
@@ -66,8 +78,8 @@ class Analysis:
     def to_dict(self) -> dict[str, Any]:
         return {"measure": self.measure.column, "axis": self.axis.name,
                 "panel_axis": self.panel_axis.name if self.panel_axis else None, "panel": self.panel,
-                "pooled_axes": self.pooled_axes,
-                "groups": [g.to_dict() for g in self.groups], "kruskal_wallis": self.kruskal.to_dict(),
+                "pooled_axes": self.pooled_axes, "design": self.design,
+                "groups": [g.to_dict() for g in self.groups], "omnibus": self.omnibus.to_dict(),
                 "pairwise": [p.to_dict() for p in self.pairs], "finding": self.finding}
 
 
@@ -86,17 +98,33 @@ def _mask(values: list[Any], label: Any) -> np.ndarray:
     return np.array([isinstance(v, bool) == lb and v == label for v in values], dtype=bool)
 
 
+def _median(x: np.ndarray) -> float:
+    x = x[np.isfinite(x)]
+    return float(np.median(x)) if x.size else float("nan")
+
+
 def make_group(data: StudyData, measure: Measure, mask: np.ndarray, label: Any) -> Group:
-    col = data.columns[f"{measure.column}_{data.statistic}"]
+    col = data.columns[measure.value_column(data.statistic)]
     status = data.columns["status"]
     crashed_flag = data.columns["crashed"]
     diverged = mask & (status == 2)
-    crashed = mask & ~diverged & (crashed_flag | (status == 1) | ((status != 0) & (status != 2)))
-    ok = mask & ~diverged & ~crashed
+    lost = mask & (status == 3)
+    saturated = mask & (status == 4)
+    crashed = mask & ~diverged & ~lost & ~saturated & (crashed_flag | (status != 0))
+    ok = mask & (status == 0) & ~crashed_flag
     vals = col[ok]
-    finite = vals[np.isfinite(vals)]
+    fin = np.isfinite(vals)
+    finite = vals[fin]
+    runs = data.columns["run_index"][ok][fin].astype(np.int64)
+    settled = data.columns.get("settled")
+    unsettled = int((ok & ~settled).sum()) if settled is not None else 0
+    parts = {}
+    for key, name in measure.part_columns(data.statistic).items():
+        if name in data.columns:
+            parts[key] = _median(np.asarray(data.columns[name], float)[ok])
     return Group(label, finite, int(mask.sum()), int(crashed.sum()), int(diverged.sum()),
-                 int(vals.size - finite.size), stats.median_ci(finite))
+                 int(vals.size - finite.size), stats.median_ci(finite), runs, int(lost.sum()),
+                 int(saturated.sum()), unsettled, parts)
 
 
 def analyse(data: StudyData, measure: Measure, axis: Axis, panel_axis: Axis | None,
@@ -116,10 +144,10 @@ def analyse(data: StudyData, measure: Measure, axis: Axis, panel_axis: Axis | No
         pm = everyone if panel_vals is None else _mask(panel_vals, panel)
         groups = [make_group(data, measure, pm & _mask(axis_vals, lab), lab) for lab in labels]
         groups = [g for g in groups if g.runs > 0 or g.label in axis.labels]
-        fam = {g.label: g.values for g in groups}
-        kw = stats.kruskal_wallis(fam)
-        pairs = stats.pairwise_mann_whitney(fam)
-        out.append(Analysis(measure, axis, panel_axis, panel, groups, kw, pairs, pooled_axes=list(pooled)))
+        design = data.design if not pooled else design_stats.INDEPENDENT_DESIGN
+        omni, pairs = design_stats.compare({g.label: (g.run_index, g.values) for g in groups}, design)
+        out.append(Analysis(measure, axis, panel_axis, panel, groups, omni, pairs, pooled_axes=list(pooled),
+                            design=design))
     return out
 
 

@@ -61,13 +61,17 @@ def _med(g: Group, a: Analysis) -> str:
 def excluded_clause(groups: list[Group], a: Analysis) -> str:
     parts = []
     for g in groups:
-        c = g.crashed + g.diverged
-        if c:
-            parts.append(f"{c} at {a.axis.fmt(g.label)}")
+        bits = [f"{k} {w}" for k, w in ((g.crashed + g.diverged, "crashed"), (g.lost_station, "lost station"),
+                                        (g.saturated, "saturated")) if k]
+        if bits:
+            parts.append(f"{' and '.join(bits)} at {a.axis.fmt(g.label)}")
     nonfinite = sum(g.nonfinite for g in groups)
-    text = f" Excluded crashed runs: {', '.join(parts)}." if parts else ""
+    text = f" Excluded runs that did not hold: {'; '.join(parts)}." if parts else ""
     if nonfinite:
         text += f" {nonfinite} run(s) without a finite {a.measure.symbol} excluded."
+    unsettled = sum(g.unsettled for g in groups)
+    if unsettled:
+        text += f" {unsettled} run(s) had not settled (offset still drifting in the window)."
     return text
 
 
@@ -91,32 +95,63 @@ def finding(a: Analysis) -> str:
     return text[:1].upper() + text[1:]
 
 
+def parts_clause(a: Analysis, tested: list[Group]) -> str:
+    """" Zero-wind baseline 0.366 → 0.49 m; offset … ; fluctuation … (medians)." when recorded."""
+    if not tested or not tested[0].parts:
+        return ""
+    g0, g1 = tested[0], tested[-1]
+    bits = []
+    for key, name in (("baseline", "zero-wind baseline"), ("offset", "offset"), ("fluctuation", "fluctuation")):
+        v0, v1 = g0.parts.get(key, math.nan), g1.parts.get(key, math.nan)
+        if math.isfinite(v0) or math.isfinite(v1):
+            bits.append(f"{name} {fmt_num(v0)}" + (f" → {fmt_num(v1)}" if g1 is not g0 else ""))
+    if not bits:
+        return ""
+    ends = f" ({a.axis.fmt(g0.label)} → {format_label(g1.label)})" if g1 is not g0 else ""
+    return f" Medians{ends}: " + "; ".join(bits) + f" {a.measure.unit}."
+
+
+def _numbers(a: Analysis) -> str:
+    o = a.omnibus
+    stat = {"Friedman": "χ²", "Wilcoxon signed-rank": "T", "Kruskal–Wallis": "H"}.get(o.test, "statistic")
+    paired = f", {o.n} paired runs" if a.design == "paired" else ""
+    return (f"{o.test} {stat} = {o.statistic:.3g}, p = {fmt_p(o.p)}, {o.effect_name} = {o.effect:.2f}, "
+            f"{o.magnitude}{paired}")
+
+
 def _sentence(a: Analysis) -> str:
-    kw = a.kruskal
+    o = a.omnibus
     sym = a.measure.symbol
     tested = [g for g in a.groups if g.n >= stats.MIN_TEST_N]
     crashed = excluded_clause(a.groups, a)
     head = f"{_at(a)}{_subject(a)}"
-    if kw.status == "no variation":
+    if o.status == "deterministic":
+        values = ", ".join(f"{fmt_num(g.median.median)} ({a.axis.fmt(g.label)})" for g in tested)
+        return (f"{_at(a)}{a.axis.title} and {sym}: deterministic: no test (the runs of each group are identical; "
+                f"{sym} = {values} {a.measure.unit}).{parts_clause(a, tested)}{crashed}")
+    if o.status == "no variation":
         value = fmt_num(tested[0].median.median) if tested else "n/a"
         return (f"{_at(a)}the effect of {a.axis.title} on {sym} cannot be tested: no variation "
-                f"(all {kw.n} runs give {sym} = {value} {a.measure.unit}).{crashed}")
-    if kw.status != "ok":
+                f"(all {o.n} runs give {sym} = {value} {a.measure.unit}).{crashed}")
+    if o.status != "ok":
         small = [format_label(g.label) for g in a.groups if g.n < stats.MIN_TEST_N]
         why = f"fewer than 2 groups with ≥ {stats.MIN_TEST_N} runs"
         if small:
             why += f"; too few runs at {a.axis.name} = " + ", ".join(small)
         return f"{_at(a)}the effect of {a.axis.title} on {sym} cannot be tested ({why}).{crashed}"
-    numbers = f"Kruskal–Wallis H = {kw.h:.3g}, p = {fmt_p(kw.p)}, ε² = {kw.epsilon_sq:.2f}, {kw.magnitude}"
+    numbers = _numbers(a)
     skipped = ""
-    if kw.excluded_groups:
+    if o.excluded_groups:
         skipped = (f" Not tested (fewer than {stats.MIN_TEST_N} runs): "
-                   + ", ".join(a.axis.fmt(x) for x in kw.excluded_groups) + ".")
-    if kw.significant:
+                   + ", ".join(a.axis.fmt(x) for x in o.excluded_groups) + ".")
+    if o.significant:
         testable = [p for p in a.pairs if p.status == "ok"]
         sig = sum(p.significant for p in testable)
+        test = testable[0].test if testable else "pairwise"
         return (f"{head} has a significant effect on {sym} ({numbers}); {_trend(a, tested)}; "
-                f"{sig} of {len(testable)} pairs differ (Mann–Whitney, Holm-adjusted).{skipped}{crashed}")
+                f"{sig} of {len(testable)} pairs differ ({test}, Holm-adjusted).{parts_clause(a, tested)}"
+                f"{skipped}{crashed}")
     meds = [g.median.median for g in tested]
     return (f"{head} has no significant effect on {sym} ({numbers}); medians range from "
-            f"{fmt_num(min(meds))} to {fmt_num(max(meds))} {a.measure.unit}.{skipped}{crashed}")
+            f"{fmt_num(min(meds))} to {fmt_num(max(meds))} {a.measure.unit}.{parts_clause(a, tested)}"
+            f"{skipped}{crashed}")

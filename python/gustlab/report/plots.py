@@ -1,5 +1,6 @@
 """Box-whisker figures of the report (thesis Figs. 19–24): one figure per measure and compared
-axis; with a second varying axis one panel per label of it, side by side, sharing the y axis.
+axis; with a second varying axis one panel per label of it, side by side, each with its own y axis
+(fidelities differ by 10×). Axis labels come from the config schema's units.
 
 Uses matplotlib's object API with the Agg canvas only (no pyplot, no display, no global backend
 switch). Boxes: quartiles and median; whiskers: Tukey, the most extreme runs within 1.5·IQR of the
@@ -13,12 +14,12 @@ from pathlib import Path
 from typing import Any
 
 import matplotlib
+import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..output import atomic_path
 from .analysis import Analysis
-from .load import AXIS_UNITS, format_label
 
 PNG_DPI = 120
 
@@ -31,10 +32,10 @@ def statistic_phrase(statistic: str, symbol: str, window_s: tuple[float, float] 
     return f"per-run {statistic} of {symbol} over the {b - a:.3g} s window ({a:.3g}–{b:.3g} s)"
 
 
-def _tick(g) -> str:
-    text = f"{format_label(g.label)}\nn={g.n}"
-    if g.crashed or g.diverged:
-        text += f"\n{g.crashed + g.diverged} crashed"
+def _tick(g, axis) -> str:
+    text = axis.tick(g.label) + f"\nn={g.n}"
+    if g.lost:
+        text += f"\n{g.lost} lost"
     return text
 
 
@@ -44,40 +45,97 @@ def figure_name(analyses: list[Analysis]) -> str:
     return name + (f"__by_{a.panel_axis.name}" if a.panel_axis is not None else "")
 
 
-def box_figure(analyses: list[Analysis], statistic: str, window_s: tuple[float, float] | None) -> Figure:
-    """The figure of one measure × axis: one panel per analysis (per label of the panel axis)."""
+def _within_flight(data: Any, an: Analysis, g, measure) -> dict[str, float] | None:
+    """Box statistics of one flight (the lowest run index that held): the samples of that flight."""
+    if data is None or not measure.per_run_statistic or g.run_index.size == 0:
+        return None
+    cols = data.columns
+    run = int(g.run_index.min())
+    mask = (cols["run_index"] == run) & (cols["status"] == 0)
+    for ax, lab in ((an.axis, g.label), (an.panel_axis, an.panel)):
+        if ax is not None:
+            mask &= np.array([v == lab and isinstance(v, bool) == isinstance(lab, bool)
+                              for v in cols[ax.column]], dtype=bool)
+    idx = np.flatnonzero(mask)
+    if idx.size == 0:
+        return None
+    k = idx[0]
+    name = measure.column
+    try:
+        return {"med": cols[f"{name}_median"][k], "q1": cols[f"{name}_q1"][k], "q3": cols[f"{name}_q3"][k],
+                "whislo": cols[f"{name}_whisker_low"][k], "whishi": cols[f"{name}_whisker_high"][k],
+                "fliers": [], "label": f"run {run}"}
+    except KeyError:
+        return None
+
+
+def box_figure(analyses: list[Analysis], statistic: str, window_s: tuple[float, float] | None,
+               data: Any = None, within_flight: bool = False) -> Figure:
+    """The figure of one measure × axis: one panel per analysis (per label of the panel axis), each
+    with its own y axis; per group the box of the per-run values, the median's bootstrap CI (bar to
+    the right), the zero-wind baseline (×) and, with ``within_flight``, one flight's samples (grey box)."""
     first = analyses[0]
     m, axis = first.measure, first.axis
     k = len(analyses)
-    width = max(4.0, min(3.2 + 0.45 * len(first.groups), 7.0)) if k == 1 else \
-        min(2.0 + k * (0.9 + 0.42 * len(first.groups)), 26.0)
-    fig = Figure(figsize=(width, 4.4), layout="constrained")
+    per_group = 0.55 + (0.35 if within_flight else 0.0)
+    width = max(4.2, min(3.4 + per_group * len(first.groups), 8.0)) if k == 1 else \
+        min(1.6 + k * (1.2 + per_group * len(first.groups)), 26.0)
+    fig = Figure(figsize=(width, 4.6), layout="constrained")
     FigureCanvasAgg(fig)
-    axes = fig.subplots(1, k, sharey=True, squeeze=False)[0]
-    unit = AXIS_UNITS.get(axis.name)
-    xlabel = axis.title + (f" ({unit})" if unit else "")
+    axes = fig.subplots(1, k, sharey=False, squeeze=False)[0]
+    shown_baseline = False
     for ax, an in zip(axes, analyses):
-        data = [g.values for g in an.groups]
-        positions = list(range(1, len(data) + 1))
-        ax.boxplot(data, positions=positions, whis=1.5, showfliers=True, widths=0.6,
+        data_v = [g.values for g in an.groups]
+        positions = np.arange(1, len(data_v) + 1, dtype=float)
+        box_pos = positions - (0.17 if within_flight else 0.0)
+        ax.boxplot(data_v, positions=box_pos, whis=1.5, showfliers=True, widths=0.36 if within_flight else 0.5,
                    medianprops={"color": "#c0392b", "linewidth": 1.6},
-                   flierprops={"marker": "o", "markersize": 3.5, "markerfacecolor": "none",
+                   flierprops={"marker": "o", "markersize": 3.0, "markerfacecolor": "none",
                                "markeredgecolor": "#555555"})
+        for x, g in zip(box_pos, an.groups):
+            med = g.median
+            if np.isfinite(med.low) and np.isfinite(med.high):
+                ax.errorbar([x + (0.25 if not within_flight else 0.2)], [med.median],
+                            yerr=[[med.median - med.low], [med.high - med.median]], fmt="o", color="#1f4e99",
+                            markersize=3, capsize=3, linewidth=1.2)
+            b = g.parts.get("baseline", float("nan"))
+            if np.isfinite(b):
+                ax.plot([x], [b], marker="x", color="#2a9d3f", markersize=7, linestyle="none")
+                shown_baseline = True
+        if within_flight:
+            stats_ = [_within_flight(data, an, g, m) for g in an.groups]
+            have = [(p + 0.2, st) for p, st in zip(positions, stats_) if st is not None]
+            if have:
+                ax.bxp([st for _, st in have], positions=[p for p, _ in have], widths=0.22, showfliers=False,
+                       boxprops={"color": "#888888"}, whiskerprops={"color": "#888888"},
+                       capprops={"color": "#888888"}, medianprops={"color": "#888888"})
         ax.set_xticks(positions)
-        ax.set_xticklabels([_tick(g) for g in an.groups], fontsize=8)
-        ax.set_xlabel(xlabel)
+        ax.set_xticklabels([_tick(g, axis) for g in an.groups], fontsize=7.5)
+        ax.set_xlim(0.4, len(data_v) + 0.6)
+        ax.set_xlabel(axis.label)
         ax.grid(axis="y", color="#dddddd", linewidth=0.6)
         ax.set_axisbelow(True)
-        kw = an.kruskal
-        verdict = f"KW p = {_p(kw.p)}" if kw.status == "ok" else kw.status
+        ax.set_ylabel(f"{m.tex} [{m.unit}]")
+        o = an.omnibus
+        verdict = f"{_short(o.test)} p = {_p(o.p)}" if o.status == "ok" else o.status.replace("deterministic",
+                                                                                              "deterministic: no test")
         if an.panel_axis is not None:
-            ax.set_title(f"{an.panel_axis.name} = {format_label(an.panel)}\n{verdict}", fontsize=9)
+            ax.set_title(f"{an.panel_axis.label_of(an.panel)}\n{verdict}", fontsize=9)
         else:
             ax.set_title(verdict, fontsize=9)
-    axes[0].set_ylabel(f"{m.tex} ({m.unit})")
-    fig.suptitle(f"{m.symbol} ({m.what}) against {axis.title}: "
-                 f"{statistic_phrase(statistic, m.tex, window_s)}", fontsize=10)
+    note = "box: per-run values; bar: median, 95 % bootstrap CI"
+    if shown_baseline:
+        note += "; ×: zero-wind baseline"
+    if within_flight:
+        note += "; grey: one flight's samples"
+    fig.suptitle(f"{m.tex} ({m.what}) against {axis.title}: {statistic_phrase(statistic, m.tex, window_s)}"
+                 if m.per_run_statistic else f"{m.tex} ({m.what}) against {axis.title}", fontsize=10)
+    fig.supxlabel(note, fontsize=7.5, color="#555555")
     return fig
+
+
+def _short(test: str) -> str:
+    return {"Kruskal–Wallis": "KW", "Friedman": "Friedman", "Wilcoxon signed-rank": "Wilcoxon"}.get(test, test)
 
 
 def _p(p: float) -> str:
@@ -98,12 +156,13 @@ def save_figure(fig: Figure, folder: Path, name: str) -> dict[str, Path]:
 
 
 def draw_all(families: list[list[Analysis]], folder: Path, statistic: str,
-             window_s: tuple[float, float] | None) -> list[dict[str, Any]]:
+             window_s: tuple[float, float] | None, data: Any = None, within_flight: bool = False
+             ) -> list[dict[str, Any]]:
     """Draw and save every figure; returns [{measure, axis, panel_axis, png, svg}] (paths)."""
     folder.mkdir(parents=True, exist_ok=True)
     figures = []
     for fam in families:
-        fig = box_figure(fam, statistic, window_s)
+        fig = box_figure(fam, statistic, window_s, data, within_flight)
         name = figure_name(fam)
         paths = save_figure(fig, folder, name)
         a = fam[0]

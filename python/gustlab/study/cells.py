@@ -22,7 +22,8 @@ from ..config import Scenario, load_preset, load_scenario
 from ..config.loading import read_toml_file, scenario_from_dict
 from ..config.overrides import _set, parse_key
 from ..errors import ConfigError, Problem, format_value
-from .spec import Axis, StudyFile, StudySettings
+from .options import SINE_AXIS, cell_options, sine_axis
+from .spec import Axis, SineSweep, StudyFile, StudySettings
 
 #: Config paths the study itself sets (from its protocol and window); an axis may not sweep them.
 PROTOCOL_PATHS = ("run", "run.duration_s", "run.measure_start_s", "run.seed",
@@ -56,6 +57,7 @@ class Cell:
     labels: dict[str, Any]
     settings: dict[str, Any]
     scenario: Scenario = field(repr=False)
+    options: dict[str, Any] = field(default_factory=dict, repr=False)  # per-run measure options (JSON-able)
 
     def describe(self) -> str:
         return ", ".join(f"{k}={format_value(v)}" for k, v in self.labels.items()) or "base"
@@ -70,6 +72,7 @@ class Study:
     axes: tuple[ResolvedAxis, ...]
     cells: tuple[Cell, ...]
     source: str | None = None
+    sine: SineSweep | None = None  # the [sine_wind] table, if any
 
     @property
     def n_runs(self) -> int:
@@ -91,6 +94,9 @@ class Study:
             "protocol": s.protocol,
             "window_s": list(self.window_s),
             "measures": list(s.measures),
+            "design": s.design,
+            "baseline": s.baseline,
+            "options": [c.options for c in self.cells],
             "axes": [{"name": a.name, "paths": list(a.paths), "labels": list(a.labels)} for a in self.axes],
             "cells": [_digest(_scenario_key(c.scenario)) for c in self.cells],
         }
@@ -107,7 +113,9 @@ class Study:
             "window_s": list(self.window_s),
             "base": self.base.to_dict(),
             "axes": [a.to_dict() for a in self.axes],
-            "cells": [{"cell": c.index, "labels": c.labels, "overrides": c.settings} for c in self.cells],
+            "cells": [{"cell": c.index, "labels": c.labels, "overrides": c.settings, "options": c.options}
+                      for c in self.cells],
+            "sine_wind": self.sine.to_dict() if self.sine is not None else None,
         }
 
 
@@ -138,8 +146,12 @@ def study_from_dict(data: Mapping[str, Any], *, base_dir: Path | None = None) ->
     spec = StudyFile.model_validate(dict(data))
     base = _load_base(spec, base_dir or Path.cwd())
     axes = _resolve_axes(spec.axis, base)
-    cells = _build_cells(spec.study, base, axes, spec.axis)
-    return Study(settings=spec.study, base=base, axes=axes, cells=cells)
+    raw_axes = spec.axis
+    if spec.sine_wind is not None:
+        raw, resolved = sine_axis(spec.sine_wind, base, spec.study, [a.name for a in axes])
+        axes, raw_axes = (*axes, resolved), (*raw_axes, raw)
+    cells = _build_cells(spec.study, base, axes, raw_axes, spec.sine_wind)
+    return Study(settings=spec.study, base=base, axes=axes, cells=cells, sine=spec.sine_wind)
 
 
 def _load_base(spec: StudyFile, base_dir: Path) -> Scenario:
@@ -262,8 +274,8 @@ def _apply_protocol(data: dict[str, Any], s: StudySettings) -> None:
     data["initial"] = init
 
 
-def _build_cells(s: StudySettings, base: Scenario, axes: tuple[ResolvedAxis, ...], raw: tuple[Axis, ...]
-                 ) -> tuple[Cell, ...]:
+def _build_cells(s: StudySettings, base: Scenario, axes: tuple[ResolvedAxis, ...], raw: tuple[Axis, ...],
+                 sine: SineSweep | None = None) -> tuple[Cell, ...]:
     problems: list[Problem] = []
     cells: list[Cell] = []
     base_data = base.to_dict()
@@ -297,7 +309,9 @@ def _build_cells(s: StudySettings, base: Scenario, axes: tuple[ResolvedAxis, ...
                                                f"rejected by the engine: {msg}"), where, index, cell_text))
             continue
         problems.extend(_window_problems(sc, s, index, cell_text))
-        cells.append(Cell(index, steps, labels, settings, sc))
+        options, opt_problems = cell_options(sc, s, sine, labels.get(SINE_AXIS) if sine else None, index, cell_text)
+        problems.extend(opt_problems)
+        cells.append(Cell(index, steps, labels, settings, sc, options))
     if problems:
         unique: list[Problem] = []
         for p in problems:

@@ -14,9 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from ..results import MEASURES
-from ..stats import STAT_NAMES
 from .cells import Study
+from .flight_rows import fly, measure_columns, windless
 
 _ARROW_TYPES = {"bool": "bool_", "int": "int64", "float": "float64", "string": "string"}
 
@@ -48,14 +47,25 @@ def results_schema(study: Study) -> "pyarrow.Schema":  # noqa: F821
     """Column names and types of results.parquet (and of every part)."""
     import pyarrow as pa
 
+    st = study.settings
     fields = [pa.field("cell", pa.int64())]
     fields += [pa.field(axis_column(a.name), getattr(pa, _ARROW_TYPES[a.label_type])()) for a in study.axes]
     fields += [pa.field("seed", pa.int64()), pa.field("run_index", pa.int64()),
                pa.field("status", pa.uint8()), pa.field("crashed", pa.bool_()),
                pa.field("crash_time_s", pa.float64())]
-    fields += [pa.field(f"{m}_{s}", pa.float64()) for m in MEASURES for s in STAT_NAMES]
-    fields += [pa.field(c, pa.float64()) for c in ("energy_j", "mean_power_w", "hover_power_w", "mass_kg")]
+    kinds = {"float": pa.float64(), "bool": pa.bool_(), "int": pa.int64()}
+    fields += [pa.field(name, kinds[kind]) for name, kind in
+               measure_columns(bool(st.event_metrics), study.sine is not None, st.baseline)]
+    fields += [pa.field(c, pa.float64()) for c in ("energy_j", "mean_power_w", "hover_power_w", "mass_kg",
+                                                   "station_radius_m")]
     return pa.schema(fields)
+
+
+def cell_seed(study: Study, cell: int) -> int:
+    """The seed of a cell's runs: the study seed (paired design: common random numbers across
+    cells) or seed + cell index (independent design)."""
+    s = study.settings
+    return s.seed + (cell if s.design == "independent" else 0)
 
 
 def chunk_task(study: Study, chunk: Chunk, threads: int) -> dict[str, Any]:
@@ -69,7 +79,9 @@ def chunk_task(study: Study, chunk: Chunk, threads: int) -> dict[str, Any]:
         "labels": dict(cell.labels),
         "label_types": {a.name: a.label_type for a in study.axes},
         "scenario": cell.scenario.to_dict(),
-        "seed": study.settings.seed,
+        "seed": cell_seed(study, chunk.cell),
+        "options": cell.options,
+        "baseline": study.settings.baseline,
         "start": chunk.start,
         "count": chunk.count,
         "threads": threads,
@@ -83,34 +95,38 @@ def run_chunk(task: dict[str, Any]) -> tuple["pyarrow.Table", float]:  # noqa: F
     from .. import __version__
     from ..config import load_scenario
     from ..errors import SimulationError
-    from ..sim import Simulator
 
     if task["gustlab_version"] != __version__:
         raise SimulationError(f"worker runs gustlab {__version__}, the study needs {task['gustlab_version']}")
     sc = load_scenario(task["scenario"])
     n = int(task["count"])
+    opts = task["options"]
     t0 = time.perf_counter()
-    sim = Simulator(sc, n=n, seed=int(task["seed"]), first_run_index=int(task["start"]), threads=int(task["threads"]))
-    result = sim.run(sc.run.duration_s, record="measures", measure_start_s=sc.run.measure_start_s)
+    per, info = fly(sc, n, int(task["seed"]), int(task["start"]), int(task["threads"]), opts)
+    if task["baseline"]:
+        calm, _ = fly(load_scenario(windless(task["scenario"])), 1, int(task["seed"]), int(task["start"]),
+                      int(task["threads"]), {**opts, "events": False, "sine": False})
+        # the controller's own settling shows in the windless flight, undisturbed by slow wind
+        per["settled"] = np.full(n, bool(calm["settled"][0]))
     wall = time.perf_counter() - t0
-    per = result.per_run()
-    state = sim.state
-    info = sim.model_info
-    status = per["status"]
     cols: dict[str, Any] = {"cell": pa.array(np.full(n, task["cell"], np.int64))}
     for name, kind in task["label_types"].items():
         cols[axis_column(name)] = pa.array([task["labels"][name]] * n, type=getattr(pa, _ARROW_TYPES[kind])())
     cols["seed"] = pa.array(np.full(n, task["seed"], np.int64))
-    cols["run_index"] = pa.array(per["run_index"].astype(np.int64))
-    cols["status"] = pa.array(status.astype(np.uint8), type=pa.uint8())  # 0 ok, 1 crashed, 2 diverged
+    cols["run_index"] = pa.array(np.arange(int(task["start"]), int(task["start"]) + n, dtype=np.int64))
+    cols["status"] = pa.array(per["status"].astype(np.uint8), type=pa.uint8())  # see flight_metrics.STATUS_NAMES
     cols["crashed"] = pa.array(per["crashed"].astype(bool))
-    cols["crash_time_s"] = pa.array(np.where(status != 0, np.asarray(state["status_time_s"], float), np.nan))
-    for m in MEASURES:
-        for s in STAT_NAMES:
-            cols[f"{m}_{s}"] = pa.array(np.asarray(per[f"{m}_{s}"], np.float64))
+    cols["crash_time_s"] = pa.array(per["crash_time_s"])
+    for name, kind in measure_columns(bool(opts["events"]), bool(opts["sine"]), bool(task["baseline"])):
+        if name.startswith("baseline_"):
+            value = calm[name[len("baseline_"):]][0]
+            cols[name] = pa.array(np.full(n, value, np.int64 if kind == "int" else np.float64))
+        else:
+            cols[name] = pa.array(np.asarray(per[name], bool if kind == "bool" else np.float64))
     energy = np.asarray(per["energy_j"], np.float64)
     cols["energy_j"] = pa.array(energy)
     cols["mean_power_w"] = pa.array(energy / sc.run.duration_s)
     cols["hover_power_w"] = pa.array(np.full(n, float(info["hover_power_w"])))
     cols["mass_kg"] = pa.array(np.full(n, float(info["mass_kg"])))
+    cols["station_radius_m"] = pa.array(np.full(n, float(opts["station_radius_m"])))
     return pa.table(cols), wall

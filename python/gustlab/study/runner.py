@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from .cells import Study
+from .flight_metrics import STATUS_NAMES
 from .chunks import chunk_task, plan_chunks, results_schema
 from .store import StudyStore
 
@@ -100,6 +101,8 @@ def run_study(study: Study, out_dir: str | Path, *, workers: int | None = None, 
         "duration_s": study.settings.duration_s,
         "statistic": study.settings.statistic,
         "measures": list(study.settings.measures),
+        "design": study.settings.design,  # "paired": cells share common random numbers (the report pairs runs)
+        "status_names": {str(k): v for k, v in STATUS_NAMES.items()},
         "status": "running",
         "runs_total": study.n_runs,
         "runs_done": session["runs_on_disk"],

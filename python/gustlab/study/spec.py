@@ -38,10 +38,11 @@ from typing import Any, Literal
 
 from pydantic import model_validator
 
-from ..config._base import USIZE_MAX, Float, Int, Section, Str, cross_error, field
+from ..config._base import USIZE_MAX, Bool, Float, Int, Section, Str, cross_error, field
 from ..results import MEASURES
 
 Protocol = Literal["thesis", "clean"]
+Design = Literal["paired", "independent"]
 Statistic = Literal["mean", "median", "p95", "max", "rms"]
 Measure = Literal["delta_att_rad_s", "delta_alt_m", "delta_pos_m"]
 
@@ -140,6 +141,32 @@ class StudySettings(Section):
                                           allowed="a list of " + ", ".join(f'"{m}"' for m in MEASURES))
     statistic: Statistic = field("mean", "Per-run summary the report compares", "–")
     batch_size: Int = field(256, "Most vehicles per engine call (and per Dask task)", "–", ge=1, le=100_000)
+    design: Design = field("paired", '"paired": run i of every cell flies the wind of (seed, i) (common random '
+                                     'numbers; paired tests); "independent": cell k uses seed + k (unpaired '
+                                     'tests)', "–")
+    baseline: Bool = field(True, "Also fly every cell with the wind removed (zero-wind baseline columns)", "–")
+    station_radius_m: Float | None = field(None, "A run farther than this from the set-point in the window is "
+                                                 "lost-station (default: max(2 m, 20 × arm length))", "m", gt=0.0)
+    saturation_max_s: Float = field(2.0, "A run at the tilt limit or with a rotor at a speed limit for longer "
+                                         "than this in one stretch of the window is saturated", "s", gt=0.0)
+    settle_tolerance_m: Float = field(0.02, "Settled: the mean altitude and horizontal position errors of the "
+                                            "window's two halves differ by at most this", "m", gt=0.0)
+    event_s: Float | Literal["gust"] | None = field(None, 'Event the event metrics align to: "gust" (the start '
+                                                          "of each cell's first gust wind component) or a time",
+                                                    "s", allowed='"gust" or a time in the window')
+    event_metrics: tuple[Measure, ...] = field((), "Measures reported aligned to the event: peak, time of the "
+                                                   "peak, recovery time (needs event_s)", "–",
+                                               allowed="a list of " + ", ".join(f'"{m}"' for m in MEASURES))
+    recovery_fraction: Float = field(0.1, "Recovered: δ back within the pre-event level + this fraction of the "
+                                          "peak's rise", "–", gt=0.0, lt=1.0)
+
+    @model_validator(mode="after")
+    def _events(self) -> "StudySettings":
+        if self.event_metrics and self.event_s is None:
+            raise cross_error([("event_metrics", list(self.event_metrics),
+                                'event metrics with an event: set study.event_s ("gust" or a time in s)',
+                                "no event given")])
+        return self
 
     @model_validator(mode="after")
     def _measures(self) -> "StudySettings":
@@ -159,6 +186,27 @@ class StudySettings(Section):
         return self.settle + self.measure_s
 
 
+class SineSweep(Section):
+    """``[sine_wind]``: a sinusoidal wind added to every cell, one cell per frequency (an axis
+    ``frequency_hz``); the report gives gain and phase of the position error per frequency."""
+
+    frequencies_hz: tuple[Float, ...] = field(..., "Frequencies of the sinusoidal wind (one axis label each)", "Hz",
+                                              allowed="a non-empty list of frequencies > 0")
+    amplitude_mps: Float = field(1.0, "Amplitude of the sinusoidal wind", "m/s", gt=0.0, le=50.0)
+    direction_deg: Float = field(0.0, "Azimuth the wind blows toward, CCW from +x world", "deg")
+
+    @model_validator(mode="after")
+    def _freqs(self) -> "SineSweep":
+        problems = _check_values(self.frequencies_hz, "frequencies_hz")
+        problems += [(f"frequencies_hz[{i}]", f, "a frequency > 0", None)
+                     for i, f in enumerate(self.frequencies_hz) if not f > 0]
+        if len(set(self.frequencies_hz)) != len(self.frequencies_hz):
+            problems.append(("frequencies_hz", list(self.frequencies_hz), "distinct frequencies", "repeated"))
+        if problems:
+            raise cross_error(problems)
+        return self
+
+
 class StudyFile(Section):
     """A whole study file: ``[study]``, optional inline ``[base]``, ``[[axis]]`` tables."""
 
@@ -167,6 +215,8 @@ class StudyFile(Section):
                                         allowed="a scenario table")
     axis: tuple[Axis, ...] = field((), "Sweep axes (Cartesian product, in file order)", "–",
                                    allowed="a list of [[axis]] tables")
+    sine_wind: SineSweep | None = field(None, "Sinusoidal wind swept over frequency (an extra last axis "
+                                              "frequency_hz)", "table")
 
     @model_validator(mode="after")
     def _base(self) -> "StudyFile":
