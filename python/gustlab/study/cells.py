@@ -150,8 +150,20 @@ def study_from_dict(data: Mapping[str, Any], *, base_dir: Path | None = None) ->
     if spec.sine_wind is not None:
         raw, resolved = sine_axis(spec.sine_wind, base, spec.study, [a.name for a in axes])
         axes, raw_axes = (*axes, resolved), (*raw_axes, raw)
+    _check_envelope_axis(spec.study, axes)
     cells = _build_cells(spec.study, base, axes, raw_axes, spec.sine_wind)
     return Study(settings=spec.study, base=base, axes=axes, cells=cells, sine=spec.sine_wind)
+
+
+def _check_envelope_axis(s: StudySettings, axes: tuple[ResolvedAxis, ...]) -> None:
+    if s.envelope_axis is None:
+        return
+    numeric = [a.name for a in axes if a.label_type in ("int", "float")]
+    if s.envelope_axis not in numeric:
+        names = ", ".join(f'"{n}"' for n in numeric) or "none (no axis has numeric labels)"
+        known = any(a.name == s.envelope_axis for a in axes)
+        raise ConfigError("study.envelope_axis", s.envelope_axis, f"the name of an axis with numeric labels: {names}",
+                          reason="its labels are not numbers" if known else "no such axis")
 
 
 def _load_base(spec: StudyFile, base_dir: Path) -> Scenario:

@@ -154,15 +154,21 @@ def event_metrics(t_s: np.ndarray, delta: np.ndarray, event_s: float, end_s: flo
 
 
 def periods_window(t_s: np.ndarray, frequency_hz: float, start_s: float, end_s: float) -> np.ndarray:
-    """Mask of the samples of the largest whole number of periods of ``frequency_hz`` that ends at
-    ``end_s`` and starts no earlier than ``start_s`` (empty if not even one period fits)."""
+    """Mask of the last samples up to ``end_s`` that span the largest whole number of periods of
+    ``frequency_hz`` fitting in [start_s, end_s] (empty if not even one period fits)."""
     t = np.asarray(t_s, float)
-    dt = float(t[1] - t[0]) if t.size > 1 else 0.0
+    out = np.zeros(t.shape, bool)
+    if t.size < 2:
+        return out
+    dt = float(t[1] - t[0])
     periods = math.floor((end_s - start_s) * frequency_hz + 1e-9)
-    if periods < 1:
-        return np.zeros(t.shape, bool)
-    first = end_s - periods / frequency_hz
-    return (t > first + 0.5 * dt - 1e-12) & (t <= end_s + 1e-12) if dt > 0 else np.zeros(t.shape, bool)
+    inside = np.flatnonzero(t <= end_s + 1e-9 * max(1.0, abs(end_s)))
+    if periods < 1 or inside.size == 0:
+        return out
+    last = int(inside[-1])
+    count = int(round(periods / (frequency_hz * dt)))
+    out[max(0, last - count + 1):last + 1] = True
+    return out
 
 
 def complex_amplitude(t_s: np.ndarray, x: np.ndarray, frequency_hz: float) -> np.ndarray:

@@ -157,6 +157,9 @@ class StudySettings(Section):
     event_metrics: tuple[Measure, ...] = field((), "Measures reported aligned to the event: peak, time of the "
                                                    "peak, recovery time (needs event_s)", "–",
                                                allowed="a list of " + ", ".join(f'"{m}"' for m in MEASURES))
+    envelope_axis: Str | None = field(None, "Axis (numeric labels, e.g. the mean wind speed) whose critical value "
+                                            "per design the report gives: the highest label at which ≥ 95 % of runs "
+                                            "hold station", "–", allowed="the name of an axis with numeric labels")
     recovery_fraction: Float = field(0.1, "Recovered: δ back within the pre-event level + this fraction of the "
                                           "peak's rise", "–", gt=0.0, lt=1.0)
 
