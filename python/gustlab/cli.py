@@ -73,11 +73,14 @@ def _build_parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("report", help="figures, statistics and findings of a study's results",
                          description="Read DIR/study.json and DIR/results.parquet (the output of 'gustlab study') "
                                      "and write DIR/figures/*.png|svg, DIR/report.md, DIR/report.html and "
-                                     "DIR/report.json: box plots per measure and axis, Kruskal–Wallis and "
-                                     "pairwise Mann–Whitney tests (Holm), effect sizes, bootstrap CIs of medians.")
+                                     "DIR/report.json: box plots per measure and axis, tests that fit the design "
+                                     "(paired Friedman / Wilcoxon under common random numbers, else Kruskal–Wallis "
+                                     "/ Mann–Whitney; Holm), effect sizes, bootstrap CIs of medians.")
     rep.add_argument("dir", metavar="DIR", help="output folder of 'gustlab study FILE --out DIR'")
     rep.add_argument("--statistic", metavar="NAME",
                      help="per-run statistic to compare (default: study.json's, else mean), e.g. median or p95")
+    rep.add_argument("--within-flight", action="store_true",
+                     help="draw beside each group's box of per-run values a box of one flight's samples (thesis style)")
     study = sub.add_parser("study", help="run a study (sweep axes × seeds) into a results table",
                            formatter_class=argparse.RawDescriptionHelpFormatter,
                            description="Run every cell × seed of a study TOML file as batches in the engine and "
@@ -242,7 +245,7 @@ def _cmd_report(args: argparse.Namespace) -> int:
               f"'gustlab study FILE --out DIR')", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
-        info = build_report(folder, statistic=args.statistic)
+        info = build_report(folder, statistic=args.statistic, within_flight=args.within_flight)
     except ReportInputError as err:
         print(f"gustlab: error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -147,3 +147,15 @@ def test_critical_level_with_a_spread_threshold_brackets_the_truth():
 def test_critical_level_is_nan_when_even_the_calmest_level_fails():
     levels = np.array([0.0, 5.0])
     assert math.isnan(critical_level(levels, np.array([0.5, 0.2])))
+
+
+def test_rejection_bandwidth_of_a_known_band_pass_gain():
+    from gustlab.report.extras import _bandwidth
+
+    f = np.logspace(-2, 2, 81)
+    b = _bandwidth(f, f / (1 + f ** 2))  # peak 1/2 at 1 Hz; within 3 dB on [√2 − 1, √2 + 1]
+    assert b["peak_hz"] == pytest.approx(1.0) and b["peak_gain"] == pytest.approx(0.5)
+    assert b["bandwidth_hz"] == pytest.approx(math.sqrt(2) - 1, rel=2e-3)
+    assert b["band_high_hz"] == pytest.approx(math.sqrt(2) + 1, rel=2e-3)
+    unresolved = _bandwidth(f[40:], (f / (1 + f ** 2))[40:])  # the sweep starts at the peak
+    assert math.isnan(unresolved["bandwidth_hz"]) and "not resolved" in unresolved["bandwidth_text"]

@@ -87,7 +87,8 @@ def test_crashed_runs_are_counted_and_excluded(built):
     assert g3["median"] == pytest.approx(float(np.median(ok)))
     assert g3["ci_low"] <= g3["median"] <= g3["ci_high"] < 1.0
     md = (folder / "report.md").read_text(encoding="utf-8")
-    assert re.search(r"\| 3 \| [^|]+ \| 10 \| 2 \| 0 \| 12 \|", md)
+    # label | median [CI] | offset | fluctuation | baseline | n | crashed | diverged | lost | saturated | unsettled | runs
+    assert re.search(r"\| 3 \| [^|]+ \| — \| — \| — \| 10 \| 2 \| 0 \| 0 \| 0 \| 0 \| 12 \|", md)
 
 
 def test_html_is_self_contained(built):

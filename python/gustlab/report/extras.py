@@ -9,10 +9,11 @@ rejection bandwidth).
   the same at every level), otherwise each level's runs independently; :data:`ENVELOPE_RESAMPLES`
   resamples, fixed seed.
 * **Frequency response**: per design and frequency the median gain (position error along the wind
-  per m/s of wind) with its bootstrap CI and the median phase. **Rejection bandwidth**: the lowest
-  frequency at which the median gain reaches 1/√2 of its largest value over the sweep (−3 dB of the
-  worst case), interpolated linearly in log f – log gain between sweep points; below it the
-  controller holds the wind's effect down. "≤ f_min" when the first frequency already exceeds it.
+  per m/s of wind) with its bootstrap CI and the median phase; the peak gain and the band where the
+  median gain is within 3 dB of it (≥ peak/√2, edges interpolated linearly in log f – log gain). The
+  band's lower edge is the **rejection bandwidth**: below it the controller's integral action holds
+  the wind's effect down; above the upper edge the vehicle's inertia filters the wind. An edge the
+  sweep does not reach is reported as "not resolved".
 """
 
 from __future__ import annotations
@@ -114,20 +115,38 @@ def envelope(data: StudyData) -> list[dict[str, Any]]:
     return out
 
 
-def _bandwidth(freqs: np.ndarray, gains: np.ndarray) -> tuple[float, str]:
+def _crossing(f: np.ndarray, g: np.ndarray, j: int, level: float) -> float:
+    """Frequency between sweep points j−1 and j where the gain crosses ``level`` (log-log linear)."""
+    x0, x1, y0, y1 = np.log(f[j - 1]), np.log(f[j]), np.log(g[j - 1]), np.log(g[j])
+    return float(np.exp(x0 + (np.log(level) - y0) * (x1 - x0) / (y1 - y0)))
+
+
+def _bandwidth(freqs: np.ndarray, gains: np.ndarray) -> dict[str, Any]:
+    """Peak of the gain and the band within 3 dB of it; the band's lower edge is the rejection
+    bandwidth (NaN edges, "≤ f_min" / "≥ f_max", when the sweep does not reach the crossing)."""
     g = np.asarray(gains, float)
     f = np.asarray(freqs, float)
     ok = np.isfinite(g) & (g > 0)
     f, g = f[ok], g[ok]
     if f.size < 2:
-        return float("nan"), "n/a"
-    level = g.max() / math.sqrt(2.0)
-    if g[0] >= level:
-        return float(f[0]), f"≤ {f[0]:g} Hz"
-    j = int(np.argmax(g >= level))
-    x0, x1, y0, y1 = np.log(f[j - 1]), np.log(f[j]), np.log(g[j - 1]), np.log(g[j])
-    fb = float(np.exp(x0 + (np.log(level) - y0) * (x1 - x0) / (y1 - y0)))
-    return fb, f"{fb:.3g} Hz"
+        return {"peak_hz": float("nan"), "peak_gain": float("nan"), "bandwidth_hz": float("nan"),
+                "bandwidth_text": "n/a", "band_high_hz": float("nan"), "band_high_text": "n/a"}
+    k = int(np.argmax(g))
+    level = g[k] / math.sqrt(2.0)
+    below = np.flatnonzero(g[:k] < level)
+    if below.size:
+        lo = _crossing(f, g, int(below[-1]) + 1, level)
+        lo_text = f"{lo:.3g} Hz"
+    else:
+        lo, lo_text = float("nan"), f"≤ {f[0]:g} Hz (not resolved)"
+    above = np.flatnonzero(g[k + 1:] < level)
+    if above.size:
+        hi = _crossing(f, g, k + 1 + int(above[0]), level)
+        hi_text = f"{hi:.3g} Hz"
+    else:
+        hi, hi_text = float("nan"), f"≥ {f[-1]:g} Hz (not resolved)"
+    return {"peak_hz": float(f[k]), "peak_gain": float(g[k]), "bandwidth_hz": lo, "bandwidth_text": lo_text,
+            "band_high_hz": hi, "band_high_text": hi_text}
 
 
 def frequency_response(data: StudyData) -> list[dict[str, Any]]:
@@ -151,8 +170,7 @@ def frequency_response(data: StudyData) -> list[dict[str, Any]]:
         phases = np.degrees(np.unwrap(np.radians([r["phase_deg"] for r in rows])))
         for r, p in zip(rows, phases):
             r["phase_unwrapped_deg"] = float(p)
-        fb, text = _bandwidth(freqs, gains)
-        out.append({"design": labels, "points": rows, "bandwidth_hz": fb, "bandwidth_text": text})
+        out.append({"design": labels, "points": rows, **_bandwidth(freqs, gains)})
     return out
 
 
@@ -201,7 +219,8 @@ def draw_extras(data: StudyData, folder: Path) -> list[dict[str, Any]]:
             lo = np.array([p["gain_ci_low"] for p in b["points"]])
             hi = np.array([p["gain_ci_high"] for p in b["points"]])
             line = ax_g.errorbar(f, g, yerr=[np.nan_to_num(g - lo), np.nan_to_num(hi - g)], marker="o", markersize=3,
-                                 capsize=2, label=f"{_design_text(b['design'])} (bandwidth {b['bandwidth_text']})")
+                                 capsize=2, label=f"{_design_text(b['design'])} (peak {b['peak_hz']:g} Hz, 3 dB band "
+                                       f"{b['bandwidth_text'].split(' (')[0]} – {b['band_high_text'].split(' (')[0]})")
             ax_p.plot(f, [p["phase_unwrapped_deg"] for p in b["points"]], marker="o", markersize=3,
                       color=line[0].get_color())
         ax_g.set_xscale("log")

@@ -17,11 +17,14 @@ import matplotlib
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
 
 from ..output import atomic_path
 from .analysis import Analysis
 
 PNG_DPI = 120
+#: Group medians further apart than this ratio get a log y axis.
+LOG_RATIO = 8.0
 
 
 def statistic_phrase(statistic: str, symbol: str, window_s: tuple[float, float] | None) -> str:
@@ -109,13 +112,19 @@ def box_figure(analyses: list[Analysis], statistic: str, window_s: tuple[float, 
                 ax.bxp([st for _, st in have], positions=[p for p, _ in have], widths=0.22, showfliers=False,
                        boxprops={"color": "#888888"}, whiskerprops={"color": "#888888"},
                        capprops={"color": "#888888"}, medianprops={"color": "#888888"})
+        meds = [g.median.median for g in an.groups if g.n and np.isfinite(g.median.median)]
+        positive = all(np.all(g.values > 0) for g in an.groups if g.n)
+        if meds and positive and min(meds) > 0 and max(meds) / min(meds) > LOG_RATIO:
+            ax.set_yscale("log")  # groups an order of magnitude apart: a linear axis flattens the small ones
+            ax.yaxis.set_minor_formatter(NullFormatter())
         ax.set_xticks(positions)
         ax.set_xticklabels([_tick(g, axis) for g in an.groups], fontsize=7.5)
         ax.set_xlim(0.4, len(data_v) + 0.6)
         ax.set_xlabel(axis.label)
         ax.grid(axis="y", color="#dddddd", linewidth=0.6)
         ax.set_axisbelow(True)
-        ax.set_ylabel(f"{m.tex} [{m.unit}]")
+        if ax is axes[0]:
+            ax.set_ylabel(f"{m.tex} [{m.unit}]")  # the same quantity in every panel; each has its own scale
         o = an.omnibus
         verdict = f"{_short(o.test)} p = {_p(o.p)}" if o.status == "ok" else o.status.replace("deterministic",
                                                                                               "deterministic: no test")

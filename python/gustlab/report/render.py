@@ -134,9 +134,10 @@ def _extra_sections(ctx: dict[str, Any]) -> list[tuple[str, list[str], list[list
             for p in b["points"]:
                 ci = f"[{fmt_num(p['gain_ci_low'])}, {fmt_num(p['gain_ci_high'])}]"
                 rows.append([d, f"{p['frequency_hz']:g}", fmt_num(p["gain"]), ci, f"{p['phase_unwrapped_deg']:.1f}",
-                             str(p["n"]), b["bandwidth_text"]])
+                             str(p["n"]), f"{b['peak_hz']:g} Hz", b["bandwidth_text"], b["band_high_text"]])
         out.append(("Frequency response to a sinusoidal wind (position error along the wind)",
-                    ["design", "f (Hz)", "gain (m per m/s)", "95 % CI", "phase (°)", "n", "rejection bandwidth"],
+                    ["design", "f (Hz)", "gain (m per m/s)", "95 % CI", "phase (°)", "n", "peak at",
+                     "rejection bandwidth (3 dB band, low edge)", "3 dB band, high edge"],
                     rows, "bode"))
     return [(t, h, r, figs[f]["png_rel"] if f in figs else None) for t, h, r, f in out]
 
