@@ -74,6 +74,12 @@ _SUFFIX_UNITS = {"_deg": "°", "_mps": "m/s", "_hz": "Hz", "_s": "s", "_kg": "kg
 _UNIT_TEXT = {"deg": "°", "–": "", "-": ""}
 
 
+def _short_path(path: str) -> str:
+    """``airframe.yaw_servo.enabled`` → ``yaw_servo``; ``control.rate_hz`` → ``rate_hz``."""
+    parts = path.split(".")
+    return parts[-2] if parts[-1] == "enabled" and len(parts) > 1 else parts[-1]
+
+
 def schema_unit(path: str) -> str:
     """Unit of a config path from the scenario schema ("" if dimensionless or unknown)."""
     from ..config import Scenario
@@ -129,7 +135,7 @@ class Axis:
         text = AXIS_SYMBOLS.get(self.name, self.title)
         if self.unit and self.numeric:
             text += f" [{self.unit}]"
-        comp = [p.rsplit(".", 1)[-1] for p in self.companions]
+        comp = [_short_path(p) for p in self.companions]
         if comp:
             text += " (with " + ", ".join(comp) + ")"
         return text
@@ -142,7 +148,10 @@ class Axis:
         bits = []
         for p in self.companions:
             vals = self.values[p]
-            if j < len(vals) and not isinstance(vals[j], (list, dict)):
+            if j < len(vals) and isinstance(vals[j], bool):
+                if vals[j]:  # a switch: name it where it is on
+                    bits.append(_short_path(p))
+            elif j < len(vals) and not isinstance(vals[j], (list, dict)):
                 u = schema_unit(p)
                 bits.append(format_label(vals[j]) + (f" {u}" if u and u != "°" else u))
         return ", ".join(bits)
