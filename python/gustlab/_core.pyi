@@ -37,6 +37,17 @@ class Batch:
         """Shape (N, 4): thrust (N, body z), torques (N·m, body)."""
     def clear_commands(self) -> None: ...
     def reset(self) -> None: ...
+    def reset_vehicles(
+        self,
+        indices: npt.NDArray[np.uint64],
+        seeds: npt.NDArray[np.uint64],
+        run_indices: npt.NDArray[np.uint64],
+        body: npt.NDArray[np.float64],
+        setpoints: npt.NDArray[np.float64],
+    ) -> None:
+        """indices, seeds, run_indices (K,); body (K, 13): p_W, v_W, q_WB (w x y z), w_B; setpoints (K, 4)."""
+    def kinematics(self) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.uint8]]:
+        """(body (N, 13): p_W m, v_W m/s, q_WB w x y z, w_B rad/s; status (N,) uint8)."""
     def model_info(self) -> dict[str, Any]: ...
 
 def default_config_json() -> str: ...

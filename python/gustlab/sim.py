@@ -102,6 +102,12 @@ class Simulator:
         return self._batch.time_s
 
     @property
+    def batch(self) -> _core.Batch:
+        """The engine batch itself, for callers that check their own arrays and need no unit
+        conversion in a tight loop (the Gymnasium environments)."""
+        return self._batch
+
+    @property
     def model_info(self) -> dict[str, Any]:
         """Derived quantities: mass_kg, inertia_B_kg_m2 (3, 3), rotor_position_B_m (n, 3),
         rotor_axis_B (n, 3), rotor_spin (n,), hover_speed_rad_s, hover_thrust_per_rotor_n,

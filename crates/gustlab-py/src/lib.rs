@@ -14,7 +14,8 @@ use gustlab_core::batch::Batch as CoreBatch;
 use gustlab_core::config::{ControlConfig, SimConfig};
 use gustlab_core::control::{ManualInput, Setpoint};
 use gustlab_core::error::ConfigError;
-use gustlab_core::math::Vec3;
+use gustlab_core::math::{Quat, Quaternion, Vec3};
+use gustlab_core::vehicle;
 use gustlab_core::state::OpenLoop;
 use gustlab_core::telemetry::{self, Layout};
 
@@ -296,6 +297,85 @@ impl Batch {
     /// Back to the initial state with the same seeds.
     fn reset(&mut self) {
         self.inner.reset();
+    }
+
+    /// Restart the vehicles `indices` (K,) as fresh runs: each from the configured initial state
+    /// with the random streams of (`seeds[k]`, `run_indices[k]`) and its own clock at 0, then the
+    /// given body state `body` (K, 13): position (m, world), velocity (m/s, world), attitude
+    /// q_WB (w, x, y, z; normalised here), body rates (rad/s); and hold set-point `setpoints`
+    /// (K, 4): x, y, z (m, world), yaw (rad). The other vehicles are untouched.
+    fn reset_vehicles(
+        &mut self,
+        indices: PyReadonlyArray1<'_, u64>,
+        seeds: PyReadonlyArray1<'_, u64>,
+        run_indices: PyReadonlyArray1<'_, u64>,
+        body: PyReadonlyArray2<'_, f64>,
+        setpoints: PyReadonlyArray2<'_, f64>,
+    ) -> PyResult<()> {
+        let k = indices.shape()[0];
+        let n = self.inner.len();
+        for (what, shape) in [("seeds", seeds.shape()), ("run_indices", run_indices.shape())] {
+            if shape != [k] {
+                return Err(shape_err(what, format!("({k},)"), shape));
+            }
+        }
+        for (what, arr, cols) in [("body", &body, 13), ("setpoints", &setpoints, 4)] {
+            if arr.shape() != [k, cols] {
+                return Err(shape_err(what, format!("({k}, {cols})"), arr.shape()));
+            }
+        }
+        let (idx, seeds, runs) = (indices.as_array(), seeds.as_array(), run_indices.as_array());
+        let (b, sp) = (body.as_array(), setpoints.as_array());
+        if let Some(&bad) = idx.iter().find(|&&i| i as usize >= n) {
+            return Err(PyValueError::new_err(format!("indices: got {bad}; allowed 0 <= index < {n}")));
+        }
+        if b.iter().chain(sp.iter()).any(|x| !x.is_finite()) {
+            return Err(PyValueError::new_err("body, setpoints: got non-finite entries; allowed finite numbers"));
+        }
+        for r in 0..k {
+            let q = Quaternion::new(b[[r, 6]], b[[r, 7]], b[[r, 8]], b[[r, 9]]);
+            if q.norm() == 0.0 {
+                return Err(PyValueError::new_err(format!("body[{r}]: got a zero quaternion; allowed a non-zero one")));
+            }
+        }
+        let m = self.inner.model();
+        let mut fresh = Vec::with_capacity(k);
+        for r in 0..k {
+            let mut st = vehicle::initial_state(m, seeds[r], runs[r]);
+            st.body.p_W = Vec3::new(b[[r, 0]], b[[r, 1]], b[[r, 2]]);
+            st.body.v_W = Vec3::new(b[[r, 3]], b[[r, 4]], b[[r, 5]]);
+            st.body.q_WB = Quat::new_normalize(Quaternion::new(b[[r, 6]], b[[r, 7]], b[[r, 8]], b[[r, 9]])).into_inner();
+            st.body.w_B = Vec3::new(b[[r, 10]], b[[r, 11]], b[[r, 12]]);
+            st.on_ground = m.cfg.ground.enabled && st.body.p_W.z <= 0.0;
+            st.inputs.setpoint = Setpoint {
+                p_W: Vec3::new(sp[[r, 0]], sp[[r, 1]], sp[[r, 2]]),
+                yaw_rad: sp[[r, 3]],
+            };
+            fresh.push(st);
+        }
+        let states = self.inner.states_mut();
+        for (r, st) in fresh.into_iter().enumerate() {
+            states[idx[r] as usize] = st;
+        }
+        Ok(())
+    }
+
+    /// The body states and status codes in one copy each: `(body, status)` with body (N, 13) =
+    /// position (m, world), velocity (m/s, world), q_WB (w, x, y, z), body rates (rad/s), and
+    /// status (N,) uint8 (0 ok, 1 crashed, 2 diverged). The lean read of `state()` for stepping loops.
+    fn kinematics<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u8>>)> {
+        let st = self.inner.states();
+        let mut out = Vec::with_capacity(st.len() * 13);
+        for s in st {
+            let (b, q) = (&s.body, s.body.attitude());
+            out.extend_from_slice(&[b.p_W.x, b.p_W.y, b.p_W.z, b.v_W.x, b.v_W.y, b.v_W.z]);
+            out.extend_from_slice(&[q.w, q.i, q.j, q.k, b.w_B.x, b.w_B.y, b.w_B.z]);
+        }
+        let status: Vec<u8> = st.iter().map(|s| s.status as u8).collect();
+        Ok((PyArray1::from_vec(py, out).reshape([st.len(), 13])?, PyArray1::from_vec(py, status)))
     }
 
     /// Derived model quantities (mass, inertia, rotor geometry, hover figures).
