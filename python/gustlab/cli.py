@@ -3,6 +3,7 @@
     gustlab presets                       built-in scenarios, one line each
     gustlab fly --preset thesis-quad --seconds 30 --seed 1 --out runs/q1
     gustlab fly --config my.toml --set airframe.rotors=6 --set airframe.tilt_deg=20 --csv
+    gustlab fly --policy runs/ppo-hover/policy.npz --episodes 16     a trained Gymnasium policy
     gustlab validate my.toml              check a scenario file without running it
     gustlab bench                         engine throughput (release build), written to benchmarks/results/
     gustlab study studies/thesis-tilt.toml --out runs/tilt     sweep × seeds → results.parquet (resumable)
@@ -49,6 +50,9 @@ def _build_parser() -> argparse.ArgumentParser:
     src = fly.add_mutually_exclusive_group()
     src.add_argument("--preset", metavar="NAME", help="built-in scenario (see 'gustlab presets'); default thesis-quad")
     src.add_argument("--config", metavar="FILE", help="scenario TOML file (may 'extends' a preset)")
+    src.add_argument("--policy", metavar="FILE", help="fly a saved Gymnasium policy (.npz, see gustlab.envs.policies) "
+                                                      "in its environment for --episodes episodes")
+    fly.add_argument("--episodes", type=int, default=8, metavar="N", help="with --policy: episodes (seeds seed..seed+N-1); default 8")
     fly.add_argument("--set", metavar="KEY=VALUE", action="append", default=[], dest="overrides",
                      help="override a config value, e.g. airframe.rotors=6 or wind[0].intensity=2 (repeatable)")
     fly.add_argument("--seconds", type=float, metavar="S", help="flight time, s (default: the scenario's run.duration_s)")
@@ -191,6 +195,8 @@ def _cmd_fly(args: argparse.Namespace) -> int:
     from .output import with_scenario_metadata, write_json, write_table
     from .sim import Simulator
 
+    if args.policy:
+        return _fly_policy(args)
     sc = _scenario(args)
     if args.vehicles < 1:
         raise ConfigError("--vehicles", args.vehicles, "an integer ≥ 1")
@@ -214,6 +220,25 @@ def _cmd_fly(args: argparse.Namespace) -> int:
         if args.out:
             print(f"wrote {Path(args.out) / 'telemetry.parquet'}" + (" (+ .csv)" if args.csv else "") +
                   f" and {Path(args.out) / 'summary.json'}")
+    return EXIT_OK
+
+
+def _fly_policy(args: argparse.Namespace) -> int:
+    from .envs.fly_policy import fly_policy, print_policy_summary
+    from .output import write_json
+
+    if args.overrides or args.seconds is not None or args.csv or args.telemetry_hz is not None or args.vehicles != 1:
+        raise ConfigError("--policy", args.policy, "with --episodes, --seed, --threads, --json and --out only "
+                          "(the policy file fixes the environment)")
+    summary = fly_policy(args.policy, episodes=args.episodes, seed=args.seed or 0, threads=args.threads)
+    if args.out:
+        write_json(Path(args.out) / "summary.json", summary)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print_policy_summary(summary)
+        if args.out:
+            print(f"wrote {Path(args.out) / 'summary.json'}")
     return EXIT_OK
 
 
