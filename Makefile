@@ -1,7 +1,7 @@
 # The targets are exactly what the README and CI run.
 PYTHON ?= python3
 
-.PHONY: install serve fly test test-rust test-python bench
+.PHONY: install serve fly test test-rust test-python bench wheel wheel-smoke
 install:
 	$(PYTHON) -m pip install -q -e ".[test]"
 
@@ -24,3 +24,14 @@ test: test-rust test-python
 bench: install
 	gustlab bench
 	cargo bench -p gustlab-core --bench step
+
+# An abi3 manylinux wheel (CPython >= 3.11, web bundle and presets inside) in dist/: installs with
+# pip on a machine without Rust.
+wheel:
+	$(PYTHON) -m pip install -q "maturin>=1.7,<2"
+	rm -f dist/gustlab-*.whl
+	$(PYTHON) -m maturin build --release --interpreter $(PYTHON) --out dist
+
+# Install that wheel into a fresh virtual environment and smoke-test it from outside the source tree.
+wheel-smoke: wheel
+	PYTHON=$(PYTHON) bash .ci/wheel_smoke.sh
