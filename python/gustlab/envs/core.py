@@ -176,38 +176,66 @@ class EpisodeBatch:
 
         After :meth:`advance` pass its actions and which rows took a step (``stepped``, all when
         None); rows not stepped (just reset) get reward 0 and neither flag. ``a`` None: a reset's
-        observation only (reward and flags zero)."""
+        observation only (reward and flags zero).
+
+        One code for both widths (:mod:`.frames`): with N = 1 every quantity is a Python float or
+        bool (a few microseconds), otherwise an array (N,) of the rows."""
         body, status = self.batch.kinematics()
-        c, s = self.cos_psi, self.sin_psi
-        p_T = frames.turn_z(c, -s, body[:, 0:3])
-        v_T = frames.turn_z(c, -s, body[:, 3:6])
-        w_B = body[:, 10:13]
-        reward = np.zeros(self.n)
-        terminated = np.zeros(self.n, dtype=bool)
-        truncated = np.zeros(self.n, dtype=bool)
-        task = self.task
-        e_T = p_T - self.targets_T[self._rows, self.target_index]
-        if a is not None:
+        task, one = self.task, self.n == 1
+        if one:
+            cols, sqrt = body[0].tolist(), math.sqrt
+            c, s = float(self.cos_psi[0]), float(self.sin_psi[0])
+            crashed: Any = bool(status[0])
+            index: Any = int(self.target_index[0])
+            steps: Any = int(self.steps[0])
+            live: Any = True if stepped is None else bool(stepped[0])
+        else:
+            cols, sqrt = list(body.T), np.sqrt
+            c, s = self.cos_psi, self.sin_psi
+            crashed, index, steps = status != 0, self.target_index, self.steps
             live = np.ones(self.n, dtype=bool) if stepped is None else stepped
-            self.last_action[live] = a[live]
-            reward = step_reward(task, e_T, v_T, w_B)
-            failed = (status != 0) | out_of_arena(task, p_T)
-            reward -= failed * task.crash_penalty
+        p_T = (*frames.turn_back(c, s, cols[0], cols[1]), cols[2])
+        v_T = (*frames.turn_back(c, s, cols[3], cols[4]), cols[5])
+        w_B = tuple(cols[10:13])
+        e_T = self._error(p_T, index, one)
+        reward: Any = 0.0
+        terminated: Any = False
+        truncated: Any = False
+        if a is not None:
+            np.copyto(self.last_action, a, where=np.reshape(live, (-1, 1)))
+            reward = step_reward(task, e_T, v_T, w_B, sqrt)
+            failed = crashed | out_of_arena(task, p_T, sqrt)
+            reward = reward - failed * task.crash_penalty
             terminated = failed
             if task.waypoints:
-                reached = live & (norm3(e_T) < task.waypoint_radius_m)
-                reward += reached * task.waypoint_bonus
-                self.target_index += reached
-                done = self.target_index >= task.waypoints
-                terminated = terminated | done
-                np.minimum(self.target_index, task.waypoints - 1, out=self.target_index)
-                e_T = p_T - self.targets_T[self._rows, self.target_index]
-            self.steps += live
-            truncated = ~terminated & (self.steps >= self.max_steps)
-            reward = np.where(live, reward, 0.0)
-            terminated &= live
-            truncated &= live
-        r_TB = frames.rotation_in_task_frame(c, s, frames.rotation_rows(body[:, 6:10]))
-        obs = np.concatenate([e_T, v_T, r_TB, w_B, self.last_action], axis=1)
-        obs = np.clip(obs, -self._high, self._high).astype(np.float32)
-        return obs, reward, terminated, truncated
+                reached = live & (norm3(e_T, sqrt) < task.waypoint_radius_m)
+                reward = reward + reached * task.waypoint_bonus
+                index = index + reached
+                terminated = terminated | (index >= task.waypoints)
+                index = min(index, task.waypoints - 1) if one else np.minimum(index, task.waypoints - 1)
+                e_T = self._error(p_T, index, one)
+            steps = steps + live
+            truncated = (terminated ^ True) & (steps >= self.max_steps)
+            reward = (reward if live else 0.0) if one else np.where(live, reward, 0.0)
+            terminated = terminated & live
+            truncated = truncated & live
+            self.target_index[:] = index
+            self.steps[:] = steps
+        r_TB = frames.rotation_in_task_frame(c, s, frames.rotation_rows(*cols[6:10]))
+        if one:
+            obs = np.array([[*e_T, *v_T, *r_TB, *w_B, *self.last_action[0].tolist()]])
+            flags = np.array([reward]), np.array([terminated]), np.array([truncated])
+        else:
+            obs = np.concatenate([np.stack([*e_T, *v_T, *r_TB, *w_B], axis=1), self.last_action], axis=1)
+            flags = (np.broadcast_to(reward, (self.n,)).astype(float), np.broadcast_to(terminated, (self.n,)).copy(),
+                     np.broadcast_to(truncated, (self.n,)).copy())
+        np.clip(obs, -self._high, self._high, out=obs)
+        return (obs.astype(np.float32), *flags)
+
+    def _error(self, p_T: tuple[Any, ...], index: Any, one: bool) -> tuple[Any, ...]:
+        """Position − current target (columns)."""
+        if one:
+            t = self.targets_T[0, index].tolist()
+            return (p_T[0] - t[0], p_T[1] - t[1], p_T[2] - t[2])
+        t = self.targets_T[self._rows, index]
+        return (p_T[0] - t[:, 0], p_T[1] - t[:, 1], p_T[2] - t[:, 2])

@@ -1,8 +1,10 @@
-"""Frame helpers of the environments, written element-wise over N rows.
+"""Frame helpers of the environments, written once for two widths.
 
-Every function works on arrays shaped (N, …) with plain element-wise numpy arithmetic (no matmul,
-no einsum; the sines and cosines are taken once per episode with :mod:`math`): a row's result then depends on that row alone, whatever N, so one environment and
-row i of a vector of environments compute the same bits.
+The functions take *columns*: each argument is either a Python float (one environment) or a
+numpy array (N,) (one entry per environment), and use + − × only (the sines and cosines are
+taken once per episode with :mod:`math`). Python floats and numpy float64 arrays round these
+operations the same way (IEEE double), so one environment and row i of a vector of environments
+compute the same bits, and a row's result never depends on the other rows.
 
 Frames: W is the engine's world frame (z up). T is an episode's *task frame*: W turned by
 ``psi_rad`` about z. The environments randomise the wind direction by drawing ``psi_rad`` per
@@ -14,8 +16,7 @@ turn about z, so this is the same physics as a turned wind.
 from __future__ import annotations
 
 import math
-
-import numpy as np
+from typing import Any
 
 
 def quat_wxyz_from_rpy(roll_rad: float, pitch_rad: float, yaw_rad: float) -> tuple[float, float, float, float]:
@@ -31,38 +32,25 @@ def quat_wxyz_from_rpy(roll_rad: float, pitch_rad: float, yaw_rad: float) -> tup
     )
 
 
-def turn_z(cos_psi: np.ndarray, sin_psi: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """Vectors (N, 3) turned by ψ about z, given cos ψ and sin ψ (N,): Rz(ψ) v. Pass −sin ψ to
-    turn back (world → task frame)."""
-    out = np.empty_like(v)
-    out[:, 0] = cos_psi * v[:, 0] - sin_psi * v[:, 1]
-    out[:, 1] = sin_psi * v[:, 0] + cos_psi * v[:, 1]
-    out[:, 2] = v[:, 2]
-    return out
+def turn_back(cos_psi: Any, sin_psi: Any, x: Any, y: Any) -> tuple[Any, Any]:
+    """The x, y components of Rz(−ψ) v, world → task frame (z is unchanged)."""
+    return cos_psi * x + sin_psi * y, cos_psi * y - sin_psi * x
 
 
-def rotation_rows(q_wxyz: np.ndarray) -> np.ndarray:
-    """Rotation matrices R_WB of unit quaternions (N, 4), flattened row-major to (N, 9)."""
-    w, x, y, z = q_wxyz[:, 0], q_wxyz[:, 1], q_wxyz[:, 2], q_wxyz[:, 3]
-    out = np.empty((q_wxyz.shape[0], 9))
-    out[:, 0] = 1 - 2 * (y * y + z * z)
-    out[:, 1] = 2 * (x * y - w * z)
-    out[:, 2] = 2 * (x * z + w * y)
-    out[:, 3] = 2 * (x * y + w * z)
-    out[:, 4] = 1 - 2 * (x * x + z * z)
-    out[:, 5] = 2 * (y * z - w * x)
-    out[:, 6] = 2 * (x * z - w * y)
-    out[:, 7] = 2 * (y * z + w * x)
-    out[:, 8] = 1 - 2 * (x * x + y * y)
-    return out
+def rotation_rows(w: Any, x: Any, y: Any, z: Any) -> tuple[Any, ...]:
+    """The rotation matrix R_WB of a unit quaternion (w, x, y, z), row-major (9 entries)."""
+    return (
+        1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+        2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+        2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y),
+    )
 
 
-def rotation_in_task_frame(cos_psi: np.ndarray, sin_psi: np.ndarray, r_WB_rows: np.ndarray) -> np.ndarray:
-    """R_TB = Rz(−ψ) R_WB for row-major (N, 9) matrices: rows 0 and 1 turned back, row 2 kept."""
-    c, s = cos_psi[:, None], sin_psi[:, None]
-    out = np.empty_like(r_WB_rows)
-    row0, row1 = r_WB_rows[:, 0:3], r_WB_rows[:, 3:6]
-    out[:, 0:3] = c * row0 + s * row1
-    out[:, 3:6] = c * row1 - s * row0
-    out[:, 6:9] = r_WB_rows[:, 6:9]
-    return out
+def rotation_in_task_frame(cos_psi: Any, sin_psi: Any, r_WB: tuple[Any, ...]) -> tuple[Any, ...]:
+    """R_TB = Rz(−ψ) R_WB (row-major, 9 entries): rows 0 and 1 turned back, row 2 kept."""
+    c, s = cos_psi, sin_psi
+    return (
+        c * r_WB[0] + s * r_WB[3], c * r_WB[1] + s * r_WB[4], c * r_WB[2] + s * r_WB[5],
+        c * r_WB[3] - s * r_WB[0], c * r_WB[4] - s * r_WB[1], c * r_WB[5] - s * r_WB[2],
+        r_WB[6], r_WB[7], r_WB[8],
+    )

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 import math
-from typing import Any
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
@@ -127,21 +127,23 @@ def gust_rejection(gust_mps: float = 6.0, start_s: float = 1.0, rise_time_s: flo
 TASKS = {"HoverInWind": hover_in_wind, "Waypoints": waypoints, "GustRejection": gust_rejection}
 
 
-def norm3(v: np.ndarray) -> np.ndarray:
-    """Row norms (N,) of (N, 3), summed in a fixed order (the same bits whatever N)."""
-    return np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2])
+def norm3(v: Sequence[Any], sqrt: Callable[[Any], Any]) -> Any:
+    """The norm of a 3-vector given as columns (floats or arrays (N,), see :mod:`.frames`),
+    summed in a fixed order; ``sqrt`` is ``math.sqrt`` or ``np.sqrt`` (both correctly rounded)."""
+    return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
 
 
-def step_reward(task: Task, e_T: np.ndarray, v_T: np.ndarray, w_B: np.ndarray) -> np.ndarray:
-    """The shaping part of the reward, (N,), from errors (N, 3) (see the module doc)."""
+def step_reward(task: Task, e_T: Sequence[Any], v_T: Sequence[Any], w_B: Sequence[Any], sqrt: Callable[[Any], Any]) -> Any:
+    """The shaping part of the reward (see the module doc), of columns."""
     return (
         1.0
-        - norm3(e_T) / task.arena_radius_m
-        - VELOCITY_WEIGHT_S_PER_M * norm3(v_T)
-        - RATE_WEIGHT_S_PER_RAD * norm3(w_B)
+        - norm3(e_T, sqrt) / task.arena_radius_m
+        - VELOCITY_WEIGHT_S_PER_M * norm3(v_T, sqrt)
+        - RATE_WEIGHT_S_PER_RAD * norm3(w_B, sqrt)
     )
 
 
-def out_of_arena(task: Task, p_T: np.ndarray) -> np.ndarray:
-    """(N,) whether positions (N, 3) are outside the arena sphere."""
-    return norm3(p_T - task.centre_T) > task.arena_radius_m
+def out_of_arena(task: Task, p_T: Sequence[Any], sqrt: Callable[[Any], Any]) -> Any:
+    """Whether positions (columns) are outside the arena sphere."""
+    c = task.centre_T
+    return norm3((p_T[0] - c[0], p_T[1] - c[1], p_T[2] - c[2]), sqrt) > task.arena_radius_m
