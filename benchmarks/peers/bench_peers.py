@@ -27,7 +27,9 @@ ROOT = HERE.parents[1]
 OUT = ROOT / "benchmarks" / "results" / "peers.md"
 RAW = HERE / ".raw"
 PY = {"main": str(HERE / ".venv" / "bin" / "python"), "cf": str(HERE / ".venv-cf" / "bin" / "python")}
-VENV = {"gustlab": "main", "rotorpy": "main", "rotorpy-batched": "main", "pyflyt": "main", "crazyflow": "cf"}
+VENV = {"gustlab": "main", "rotorpy": "main", "rotorpy-batched": "main", "pyflyt": "main", "crazyflow": "cf",
+        "gustlab-env": "main", "pyflyt-env": "main", "crazyflow-env": "cf"}
+ENV_GROUP = "Gymnasium environments, hover (vehicle-steps/s = env-steps/s)"
 
 BATCH_N = (1, 100, 1000, 10000)
 
@@ -106,6 +108,20 @@ def batch_groups(quick: bool) -> list[dict]:
     return groups
 
 
+def env_groups(quick: bool) -> list[dict]:
+    """gustlab's Gymnasium envs against the peers' on a hover task (issue 17: the vector env at
+    N = 4,096 ≥ 20× the faster peer env)."""
+    n, vsteps, ssteps = (256, 20, 500) if quick else (4096, 100, 5000)
+    return [{"name": ENV_GROUP, "runs": [
+        {"key": f"gl-env-{n}", "sim": "gustlab-env", "kw": {"n": n, "steps": vsteps},
+         "label": f"native vector env, N = {n}, one engine call per step"},
+        {"key": "gl-env-1", "sim": "gustlab-env", "kw": {"n": 1, "steps": ssteps}, "label": "one env, gym.make"},
+        {"key": "pyflyt-env-1", "sim": "pyflyt-env", "kw": {"steps": ssteps // 5}, "label": "PyFlyt QuadX hover, one env"},
+        {"key": f"cf-env-{n}", "sim": "crazyflow-env", "kw": {"n": n, "steps": vsteps},
+         "label": f"crazyflow vector env, N = {n}"},
+    ]}]
+
+
 def run_one(run: dict) -> dict:
     py = PY[VENV[run["sim"]]]
     load0 = os.getloadavg()
@@ -131,13 +147,14 @@ def main() -> int:
     ap.add_argument("--table-from", default="", help="rewrite the table from a saved .raw/*.json without running")
     args = ap.parse_args()
     reps = 1 if args.quick else args.reps
-    groups = single_groups(args.quick) + batch_groups(args.quick)
+    groups = single_groups(args.quick) + batch_groups(args.quick) + env_groups(args.quick)
     if args.only:
         groups = [g for g in groups if any(s in g["name"] for s in args.only.split(","))]
     if args.table_from:
         saved = json.loads(Path(args.table_from).read_text())
         names = {g["name"]: g for g in saved["groups"]}
-        groups = [dict(g, **names[g["name"]]) for g in single_groups(False) + batch_groups(False) if g["name"] in names]
+        groups = [dict(g, **names[g["name"]]) for g in single_groups(False) + batch_groups(False) + env_groups(False)
+                  if g["name"] in names]
         reps = 1 + max(r["rep"] for r in saved["results"])
         started = Path(args.table_from).stem.removeprefix("peers-")
         write_table(groups, saved["results"], reps, started, Path(args.out), False)
@@ -209,6 +226,9 @@ PARTNER = {
 
 def partner(key: str, group: str = "") -> tuple[str, str]:
     """(RK4 1 kHz partner, like-for-like partner) keys for a peer row."""
+    if group == ENV_GROUP:  # the peer env against gustlab's vector env and its one env
+        vec = next((f"gl-env-{k.rsplit('-', 1)[1]}" for k in [key] if key.startswith("cf-env-")), "gl-env-4096")
+        return vec, "gl-env-1"
     if key in PARTNER and not group.startswith("batch"):
         return "gl-rk4-1ms", PARTNER[key]
     n = key.rsplit("-", 1)[-1]
@@ -373,6 +393,13 @@ def targets(results: list[dict]) -> list[str]:
         best, k = max(cands)
         row("10,000 vehicles vs RotorPy batched (faster thread setting)", 50, v(g, "gl-rk4-1ms-10000"),
             v(g, "gl-si-10ms-10000"), best, k)
+    g = ENV_GROUP
+    cands = [(v(g, k), k) for k in ("pyflyt-env-1", "cf-env-4096")]
+    cands = [c for c in cands if c[0] is not None]
+    if cands:
+        best, k = max(cands)
+        row("Gymnasium vector env N = 4,096 vs the faster peer env", 20, v(g, "gl-env-4096"), v(g, "gl-env-1"), best,
+            f"{k} (env-steps/s; second column: gustlab's one env)")
     return ["## Targets (ratios of the medians above)", "",
             "| target | needed | gustlab RK4 1 ms, pid / peer | gustlab like-for-like / peer | verdict |",
             "|---|---|---|---|---|", *rows]

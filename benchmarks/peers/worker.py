@@ -25,6 +25,12 @@ def main() -> int:
         from adapters.pyflyt_adapter import bench as fn
     elif sim == "crazyflow":
         from adapters.crazyflow_adapter import bench as fn
+    elif sim == "gustlab-env":
+        from adapters.env_adapters import bench_gustlab as fn
+    elif sim == "pyflyt-env":
+        from adapters.env_adapters import bench_pyflyt as fn
+    elif sim == "crazyflow-env":
+        from adapters.env_adapters import bench_crazyflow as fn
     else:
         raise SystemExit(f"unknown simulator {sim!r}")
     out = fn(**kwargs)
