@@ -16,6 +16,9 @@ use crate::state::{OpenLoop, VehicleState};
 use crate::telemetry::{self, Layout};
 use crate::vehicle;
 
+/// Batches up to this size step on the calling thread (they are one rayon task anyway).
+const SMALL_BATCH: usize = 8;
+
 /// A batch of vehicles.
 pub struct Batch {
     model: VehicleModel,
@@ -112,6 +115,18 @@ impl Batch {
         let m = &self.model;
         let states = &mut self.states;
         let kernel = self.kernel;
+        if states.len() <= SMALL_BATCH {
+            // One task either way: run it on the calling thread. Handing it to the pool costs a
+            // thread wake-up, far more than a few vehicles' steps (a Gymnasium env steps N = 1
+            // by 10 steps per call). The same per-vehicle and per-group code, so the same bits.
+            match kernel {
+                Kernel::Scalar => states.iter_mut().for_each(|st| vehicle::step_n(m, st, steps)),
+                _ => states
+                    .chunks_mut(LANES)
+                    .for_each(|group| lanes::step_group(kernel, m, group, steps)),
+            }
+            return;
+        }
         self.pool.install(|| match kernel {
             Kernel::Scalar => states
                 .par_iter_mut()
