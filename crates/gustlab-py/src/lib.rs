@@ -15,9 +15,9 @@ use gustlab_core::config::{ControlConfig, SimConfig};
 use gustlab_core::control::{ManualInput, Setpoint};
 use gustlab_core::error::ConfigError;
 use gustlab_core::math::{Quat, Quaternion, Vec3};
-use gustlab_core::vehicle;
 use gustlab_core::state::OpenLoop;
 use gustlab_core::telemetry::{self, Layout};
+use gustlab_core::vehicle;
 
 create_exception!(
     _core,
@@ -327,15 +327,21 @@ impl Batch {
         let (idx, seeds, runs) = (indices.as_array(), seeds.as_array(), run_indices.as_array());
         let (b, sp) = (body.as_array(), setpoints.as_array());
         if let Some(&bad) = idx.iter().find(|&&i| i as usize >= n) {
-            return Err(PyValueError::new_err(format!("indices: got {bad}; allowed 0 <= index < {n}")));
+            return Err(PyValueError::new_err(format!(
+                "indices: got {bad}; allowed 0 <= index < {n}"
+            )));
         }
         if b.iter().chain(sp.iter()).any(|x| !x.is_finite()) {
-            return Err(PyValueError::new_err("body, setpoints: got non-finite entries; allowed finite numbers"));
+            return Err(PyValueError::new_err(
+                "body, setpoints: got non-finite entries; allowed finite numbers",
+            ));
         }
         for r in 0..k {
             let q = Quaternion::new(b[[r, 6]], b[[r, 7]], b[[r, 8]], b[[r, 9]]);
             if q.norm() == 0.0 {
-                return Err(PyValueError::new_err(format!("body[{r}]: got a zero quaternion; allowed a non-zero one")));
+                return Err(PyValueError::new_err(format!(
+                    "body[{r}]: got a zero quaternion; allowed a non-zero one"
+                )));
             }
         }
         let m = self.inner.model();
@@ -344,7 +350,8 @@ impl Batch {
             let mut st = vehicle::initial_state(m, seeds[r], runs[r]);
             st.body.p_W = Vec3::new(b[[r, 0]], b[[r, 1]], b[[r, 2]]);
             st.body.v_W = Vec3::new(b[[r, 3]], b[[r, 4]], b[[r, 5]]);
-            st.body.q_WB = Quat::new_normalize(Quaternion::new(b[[r, 6]], b[[r, 7]], b[[r, 8]], b[[r, 9]])).into_inner();
+            st.body.q_WB =
+                Quat::new_normalize(Quaternion::new(b[[r, 6]], b[[r, 7]], b[[r, 8]], b[[r, 9]])).into_inner();
             st.body.w_B = Vec3::new(b[[r, 10]], b[[r, 11]], b[[r, 12]]);
             st.on_ground = m.cfg.ground.enabled && st.body.p_W.z <= 0.0;
             st.inputs.setpoint = Setpoint {
@@ -363,10 +370,7 @@ impl Batch {
     /// The body states and status codes in one copy each: `(body, status)` with body (N, 13) =
     /// position (m, world), velocity (m/s, world), q_WB (w, x, y, z), body rates (rad/s), and
     /// status (N,) uint8 (0 ok, 1 crashed, 2 diverged). The lean read of `state()` for stepping loops.
-    fn kinematics<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u8>>)> {
+    fn kinematics<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u8>>)> {
         let st = self.inner.states();
         let mut out = Vec::with_capacity(st.len() * 13);
         for s in st {
@@ -375,7 +379,10 @@ impl Batch {
             out.extend_from_slice(&[q.w, q.i, q.j, q.k, b.w_B.x, b.w_B.y, b.w_B.z]);
         }
         let status: Vec<u8> = st.iter().map(|s| s.status as u8).collect();
-        Ok((PyArray1::from_vec(py, out).reshape([st.len(), 13])?, PyArray1::from_vec(py, status)))
+        Ok((
+            PyArray1::from_vec(py, out).reshape([st.len(), 13])?,
+            PyArray1::from_vec(py, status),
+        ))
     }
 
     /// Derived model quantities (mass, inertia, rotor geometry, hover figures).
