@@ -71,8 +71,9 @@ def test_time_limit_truncates():
     env = _env("GustRejection")
     steps = env.episodes.max_steps
     assert steps == 500  # 5 s at 100 Hz
+    hold, obs = PositionHold.for_env(env), env.reset(seed=0)[0]
     for t in range(steps):
-        obs, r, term, trunc, _ = env.step(PositionHold.for_env(env)(obs) if t else np.zeros(4))
+        obs, r, term, trunc, _ = env.step(hold(obs))
         assert not term
         assert trunc == (t == steps - 1)
 

@@ -102,6 +102,7 @@ def test_same_step_autoreset_equals_singles_reset_at_once():
     singles = [GustlabEnv("HoverInWind", **kw) for _ in range(n)]
     obs, _ = venv.reset()
     s_obs = [env.reset(seed=3 + i)[0] for i, env in enumerate(singles)]
+    assert all(np.array_equal(obs[i], s_obs[i]) for i in range(n))
     ends = 0
     for t in range(steps):
         obs, rew, term, trunc, info = venv.step(actions[t])

@@ -86,13 +86,14 @@ class ActionScaling:
             raise ActionError(f"action: got {type(action).__name__} that is not a numeric array ({err}); allowed an array of shape {want}") from None
         if a.shape != want:
             raise ActionError(f"action: got shape {a.shape}; allowed shape {want} ({self.mode} mode)")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             bad = np.argwhere(~np.isfinite(a))[0]
             raise ActionError(f"action[{_index(bad)}]: got {a[tuple(bad)]}; allowed finite numbers in [-1, 1]")
-        if not clip and (np.any(a < -1.0) or np.any(a > 1.0)):
+        if not clip and ((a < -1.0).any() or (a > 1.0).any()):
             bad = np.argwhere((a < -1.0) | (a > 1.0))[0]
             raise ActionError(f"action[{_index(bad)}]: got {float(a[tuple(bad)])!r}; allowed -1 <= a <= 1 (clip_actions=False)")
-        return np.clip(a, -1.0, 1.0).reshape(-1, self.size)
+        # np.minimum/np.maximum: np.clip's wrapper costs more than the work for one env
+        return np.minimum(np.maximum(a, -1.0), 1.0).reshape(-1, self.size)
 
     def rotor_speeds_rad_s(self, a: np.ndarray, gain: np.ndarray) -> np.ndarray:
         """(N, n) rotor speed commands of ``rotor_speeds`` actions (N, n)."""
@@ -103,5 +104,5 @@ class ActionScaling:
         ``attitude`` actions (N, 4)."""
         h = self.hover_thrust_fraction
         out = a.copy()
-        out[:, 0] = np.clip(gain * (h + a[:, 0] * min(h, 1.0 - h)), 0.0, 1.0)
+        out[:, 0] = np.minimum(np.maximum(gain * (h + a[:, 0] * min(h, 1.0 - h)), 0.0), 1.0)
         return out

@@ -229,7 +229,7 @@ class EpisodeBatch:
             obs = np.concatenate([np.stack([*e_T, *v_T, *r_TB, *w_B], axis=1), self.last_action], axis=1)
             flags = (np.broadcast_to(reward, (self.n,)).astype(float), np.broadcast_to(terminated, (self.n,)).copy(),
                      np.broadcast_to(truncated, (self.n,)).copy())
-        np.clip(obs, -self._high, self._high, out=obs)
+        np.minimum(np.maximum(obs, -self._high, out=obs), self._high, out=obs)
         return (obs.astype(np.float32), *flags)
 
     def _error(self, p_T: tuple[Any, ...], index: Any, one: bool) -> tuple[Any, ...]:
