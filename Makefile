@@ -1,7 +1,7 @@
 # The targets are exactly what the README and CI run.
 PYTHON ?= python3
 
-.PHONY: help install serve fly test test-rust test-python lint lint-rust lint-python lint-web bench
+.PHONY: help install serve fly test test-rust test-python lint lint-rust lint-python lint-web bench wheel wheel-smoke
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/  make \1\t\2/' | expand -t 24
 
@@ -42,3 +42,14 @@ lint-python: install  ## ruff, mypy on python/gustlab, stubtest of the _core.pyi
 
 lint-web:  ## tsc --noEmit over web/src (installs the page's npm packages)
 	cd web && npm ci --no-audit --no-fund --loglevel=error && npx tsc --noEmit
+
+# An abi3 manylinux wheel (CPython >= 3.11, web bundle and presets inside) in dist/: installs with
+# pip on a machine without Rust.
+wheel:  ## an abi3 wheel in dist/ (engine, presets, web bundle inside): pip-installs without Rust
+	$(PYTHON) -m pip install -q "maturin>=1.7,<2"
+	rm -f dist/gustlab-*.whl
+	$(PYTHON) -m maturin build --release --interpreter $(PYTHON) --out dist
+
+# Install that wheel into a fresh virtual environment and smoke-test it from outside the source tree.
+wheel-smoke: wheel  ## install that wheel into a fresh venv and smoke-test it outside the tree
+	PYTHON=$(PYTHON) bash .ci/wheel_smoke.sh

@@ -37,6 +37,9 @@ pub fn telemetry_bytes(n: usize, samples: usize, width: usize) -> Option<u64> {
         .checked_mul(std::mem::size_of::<f64>() as u64)
 }
 
+/// Batches up to this size step on the calling thread (they are one rayon task anyway).
+const SMALL_BATCH: usize = 8;
+
 /// A batch of vehicles.
 pub struct Batch {
     model: VehicleModel,
@@ -180,6 +183,18 @@ impl Batch {
         let m = &self.model;
         let states = &mut self.states;
         let kernel = self.kernel;
+        if states.len() <= SMALL_BATCH {
+            // One task either way: run it on the calling thread. Handing it to the pool costs a
+            // thread wake-up, far more than a few vehicles' steps (a Gymnasium env steps N = 1
+            // by 10 steps per call). The same per-vehicle and per-group code, so the same bits.
+            match kernel {
+                Kernel::Scalar => states.iter_mut().for_each(|st| vehicle::step_n(m, st, steps)),
+                _ => states
+                    .chunks_mut(LANES)
+                    .for_each(|group| lanes::step_group(kernel, m, group, steps)),
+            }
+            return;
+        }
         self.pool.install(|| match kernel {
             Kernel::Scalar => states
                 .par_iter_mut()
