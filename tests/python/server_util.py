@@ -15,10 +15,10 @@ from gustlab.server.app import create_app
 
 
 @contextmanager
-def running_server(persist_path: Path | None = None, preset: str = "thesis-quad") -> Iterator[str]:
-    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app."""
+def running_server(persist_path: Path | None = None, preset: str = "thesis-quad", port: int = 0) -> Iterator[str]:
+    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app (``port`` 0: a free one)."""
     app = create_app(load_preset(preset), persist_path=persist_path)
-    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", ws="websockets-sansio",
+    config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning", ws="websockets-sansio",
                             ws_max_size=1 << 20, lifespan="off")
     server = uvicorn.Server(config)
     thread = threading.Thread(target=server.run, daemon=True)

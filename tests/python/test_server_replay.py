@@ -115,7 +115,7 @@ def test_page_recording_csv_replays_on_the_current_vehicle(tmp_path):
         s.tick(k * 0.02)
     data = s.recording_bytes("csv")
     pb = prepare_playback(data, "gustlab-recording.csv", None, s.hello().model)
-    assert pb.data.rows == 29 and pb.data.run_index is None
+    assert pb.data.rows == 58 and pb.data.run_index == 0  # 0.58 s at run.telemetry_hz = 100, fly schema
     assert pb.model.rotors == 4 and "current vehicle" in pb.airframe
     pb_parquet = prepare_playback(s.recording_bytes("parquet"), "gustlab-recording.parquet", None, s.hello().model)
     assert "from the file: thesis-quad" in pb_parquet.airframe

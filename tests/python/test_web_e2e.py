@@ -10,6 +10,7 @@ import pytest
 from playwright.sync_api import expect, sync_playwright
 
 from server_util import fly_telemetry, running_server
+from web_util import focus_view
 
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                  "--enable-unsafe-swiftshader"]
@@ -64,7 +65,7 @@ def test_page_loads_and_the_vehicle_hovers(page):
 
 def test_key_presses_move_the_vehicle(page):
     x0 = js(page, "gustlab.state.p_W[0]")
-    page.locator("#view canvas").click(position={"x": 200, "y": 500})
+    focus_view(page)
     page.keyboard.down("w")
     time.sleep(1.5)
     page.keyboard.up("w")
@@ -105,8 +106,8 @@ def test_apply_six_rotors_redraws_six_arms_and_changes_the_physics(page):
 
 def test_pid_slider_changes_the_gains_the_server_uses(page):
     page.locator("#panel-pid summary").click()
-    page.locator("#pid-altitude-kp").fill("3")
-    page.wait_for_function("gustlab.control.thesis_pid.altitude.kp === 3", timeout=5_000)
+    page.locator("#pid-altitude-kp").fill("1")  # log scale: one decade above the starting gain 2
+    page.wait_for_function("gustlab.control.thesis_pid.altitude.kp === 20", timeout=5_000)
     page.locator("#pidn-position-kd").fill("40")
     page.locator("#pidn-position-kd").press("Enter")
     page.wait_for_function("gustlab.control.thesis_pid.position.kd === 40", timeout=5_000)

@@ -1,38 +1,61 @@
-// The page: one session, the 3D view, the HUD and the panels. No physics here: the page
-// draws the streamed State and sends inputs.
+// The page: one session, the 3D view, the HUD, the plots and the panels. No physics here: the
+// page draws the streamed State and sends inputs.
 import "./style.css";
+import { comparePanel } from "./compare";
 import { Connection } from "./connection";
-import { readAxes } from "./input";
+import { Hud } from "./hud";
+import { firstPad, padPresses } from "./input";
 import { controlPanel, pidPanel, settingsPanel, statsPanel } from "./panels";
-import { Plots } from "./plots";
-import type { ControlState, Hello, ReplayStatus, State } from "./protocol";
-import { type CameraMode, View, eulerDeg } from "./scene";
+import { Pilot } from "./pilot";
+import { Plots, VEHICLE_COLOURS, type Sample } from "./plots";
+import type { CompareStatus, ControlState, Hello, ReplayStatus, State } from "./protocol";
+import { type CameraMode, View } from "./scene";
 
 const view = new View(document.getElementById("view")!);
 const conn = new Connection(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`);
-const hud = document.getElementById("hud")!;
+const hud = new Hud(document.getElementById("hud")!);
 const errorBox = document.getElementById("error")!;
+const linkBox = document.getElementById("link")!;
+const crashBox = document.getElementById("crash")!;
 const CAMERAS: CameraMode[] = ["pursuit", "orbit", "onboard"];
+const pilot = new Pilot(conn);
 
 const app = {
-  conn, view,
+  conn, view, hud, pilot,
   hello: null as Hello | null,
   state: null as State | null,
   control: null as ControlState | null,
   replay: null as ReplayStatus | null,
+  compare: null as CompareStatus | null,
+  /** Compare mode: the latest state of each design (index = design). */
+  compareStates: [] as State[],
   fps: 0,
   latencyMs: [] as number[],
   errors: [] as string[],
   states: 0,
+  /** The last state before a crash (what the crash notice reports). */
+  lastOk: null as State | null,
+  get setpoint(): [number, number, number] { return pilot.setpoint; },
+  plots: null as unknown as Plots,
 };
 (window as unknown as { gustlab: typeof app }).gustlab = app;
 
 const setCamera = (m: CameraMode) => { view.cameraMode = m; (document.getElementById("camera") as HTMLSelectElement).value = m; };
+const nextCamera = () => setCamera(CAMERAS[(CAMERAS.indexOf(view.cameraMode) + 1) % CAMERAS.length]);
 const showControl = controlPanel(conn, setCamera);
 const showSettings = settingsPanel(conn);
 const showPid = pidPanel(conn);
 const stats = statsPanel(conn, () => app.hello?.session ?? null, (f, m) => showError(f, m));
-const plots = new Plots(stats.plots);
+// The plots share one row under the view: five across the width the side panel leaves.
+const plotSize = (): [number, number] => {
+  const panel = document.getElementById("panels")!;
+  const free = window.innerWidth - (panel.classList.contains("collapsed") || window.innerWidth <= 760 ? 0 : panel.offsetWidth);
+  return [Math.max(150, Math.floor((free - 16) / 5) - 4), window.innerHeight < 600 ? 80 : 100];
+};
+const plots = new Plots(document.getElementById("plots")!, ...plotSize());
+window.addEventListener("resize", () => plots.resize(...plotSize()));
+app.plots = plots;
+const compare = comparePanel(conn, (f, m) => showError(f, m));
 
 let errorTimer = 0;
 function showError(field: string, message: string): void {
@@ -44,31 +67,44 @@ function showError(field: string, message: string): void {
 }
 errorBox.addEventListener("click", () => (errorBox.hidden = true));
 
-let setpoint: [number, number, number] = [0, 0, 15];
-let seq = 0;
-const pending = new Map<number, number>(); // seq → send time (ms)
+// A lost server stays visible until the page is connected again (a new session: its Hello redraws).
+conn.onLink((l, detail) => {
+  linkBox.hidden = l === "open";
+  linkBox.textContent = detail;
+  if (l === "open") pilot.restart();
+  if (app.state) hud.show(app.state, hudExtras());
+});
 
 conn.on((m) => {
   switch (m.type) {
     case "hello":
       app.hello = m;
-      if (!app.replay?.active) view.build(m.model);
+      app.compare = null;
+      if (!app.replay?.active) view.build([m.model]);
+      plots.build(1, []);
       showSettings(m.settings, m.wind_types);
       setControl(m.control);
-      plots.clear();
+      compare.show(null);
       break;
     case "state": {
       const prev = app.state;
       app.state = m;
       app.states++;
+      if (m.status === "ok") app.lastOk = m;
       if (prev && m.t_s < prev.t_s) view.clearTrail();
-      for (const [s, t] of pending) {
-        if (m.input_seq >= s) { app.latencyMs.push(performance.now() - t); pending.delete(s); }
+      for (const [s, t] of pilot.pending) {
+        if (m.input_seq >= s) { app.latencyMs.push(performance.now() - t); pilot.pending.delete(s); }
       }
-      plots.push(m);
+      if (!app.compare) plots.push([sample(m)]);
       stats.replay.tick(m);
       break;
     }
+    case "compare_state":
+      app.compareStates = m.states;
+      plots.push(m.states.map(sample));
+      compare.table(m);
+      break;
+    case "compare_status": showCompare(m); break;
     case "control": setControl(m.control); break;
     case "error": showError(m.field, m.message); break;
     case "recording": stats.recording(m); break;
@@ -77,14 +113,27 @@ conn.on((m) => {
   }
 });
 
+const sample = (s: State): Sample => ({ s, setpoint: pilot.setpoint, yawSetpointDeg: app.control?.setpoint_yaw_deg ?? 0 });
+
+function showCompare(c: CompareStatus): void {
+  app.compare = c.active ? c : null;
+  app.compareStates = [];
+  view.ghosts = c.ghosts;
+  const models = c.active ? c.designs.map((d) => d.model) : app.hello ? [app.hello.model] : [];
+  view.build(models, c.active ? c.designs.map((_, i) => parseInt(VEHICLE_COLOURS[i % VEHICLE_COLOURS.length].slice(1), 16)) : [null]);
+  view.clearTrail();
+  plots.build(c.active ? c.designs.length : 1, c.designs.map((d) => d.name));
+  compare.show(c.active ? c : null);
+}
+
 // A replay draws the file's vehicle (or the current one); leaving it redraws the live vehicle.
 function showReplay(r: ReplayStatus): void {
   const prev = app.replay;
   app.replay = r;
   const key = (s: ReplayStatus | null) => (s?.active ? `${s.source}|${s.rows}|${s.run_index}|${s.t_start_s}` : "");
   if (key(r) !== key(prev)) {
-    if (r.active && r.model) view.build(r.model);
-    else if (app.hello) view.build(app.hello.model);
+    if (r.active && r.model) view.build([r.model]);
+    else if (app.hello) view.build([app.hello.model]);
     view.clearTrail();
     plots.clear();
   }
@@ -93,66 +142,59 @@ function showReplay(r: ReplayStatus): void {
 
 function setControl(c: ControlState): void {
   app.control = c;
-  setpoint = [...c.setpoint_position_m];
+  pilot.adopt(c);
   showControl(c);
   showPid(c);
 }
 
+const togglePause = () => {
+  if (app.replay?.active) conn.send({ type: "replay", action: app.state?.paused ? "play" : "pause" });
+  else conn.send({ type: "sim", action: app.state?.paused ? "resume" : "pause" });
+};
+const reset = () => conn.send({ type: "sim", action: "reset" });
 window.addEventListener("keydown", (e) => {
-  if ((e.target as HTMLElement)?.tagName === "INPUT") return;
-  if (e.key === " ") {
-    if (app.replay?.active) conn.send({ type: "replay", action: app.state?.paused ? "play" : "pause" });
-    else conn.send({ type: "sim", action: app.state?.paused ? "resume" : "pause" });
-    e.preventDefault();
-  }
-  if (e.key === "Backspace") conn.send({ type: "sim", action: "reset" });
-  if (e.key.toLowerCase() === "c") setCamera(CAMERAS[(CAMERAS.indexOf(view.cameraMode) + 1) % CAMERAS.length]);
+  const tag = (e.target as HTMLElement)?.tagName;
+  if (tag === "INPUT" || tag === "SELECT") return;
+  if (e.key === " ") { togglePause(); e.preventDefault(); }
+  if (e.key === "Backspace") { reset(); e.preventDefault(); }
+  if (e.key.toLowerCase() === "c") nextCamera();
 });
+crashBox.addEventListener("click", reset);
 
-// Inputs: keys/gamepad → set-point (keep position) or sticks, sent at most 30 times a second.
-let lastSent = 0, lastSticks = "", lastSetpointSent = 0;
-function sendInputs(dt: number): void {
-  const c = app.control;
-  if (!c || !conn.open || app.replay?.active) return; // the live simulation waits during a replay
-  const a = readAxes();
-  const now = performance.now();
-  if (c.keep_position && (a.fwd || a.left || (c.keep_altitude && a.up))) {
-    setpoint = [setpoint[0] + 3 * a.fwd * dt, setpoint[1] + 3 * a.left * dt,
-      Math.max(0, setpoint[2] + (c.keep_altitude ? 2 * a.up * dt : 0))];
-    if (now - lastSetpointSent > 50) { lastSetpointSent = now; conn.send({ type: "setpoint", position_m: setpoint, yaw_deg: c.setpoint_yaw_deg }); }
+function padActions(): void {
+  for (const a of padPresses()) {
+    if (a === "reset") reset();
+    else if (a === "camera") nextCamera();
+    else if (a === "pause") togglePause();
+    else if (app.control) conn.send({ type: "modes", [a]: !app.control[a] });
   }
-  const sticks = {
-    thrust: c.keep_altitude ? 0 : Math.max(0, Math.min(1, 0.55 + 0.45 * a.up)),
-    pitch: c.keep_position ? 0 : 0.5 * a.fwd,
-    roll: c.keep_position ? 0 : -0.5 * a.left,
-    yaw_rate: a.yaw,
-  };
-  const key = JSON.stringify(sticks);
-  if (key !== lastSticks || now - lastSent > 250) {
-    if (key === lastSticks && now - lastSent < 250) return;
-    lastSticks = key; lastSent = now;
-    seq++;
-    pending.set(seq, now);
-    if (pending.size > 50) pending.delete(pending.keys().next().value as number);
-    conn.send({ type: "manual", ...sticks, seq });
-  }
+  const pad = firstPad();
+  const box = document.getElementById("pad-status");
+  const text = pad ? `gamepad connected: ${pad.id.slice(0, 40)}` : "no gamepad (press a button on it to connect)";
+  if (box && box.textContent !== text) { box.textContent = text; box.className = pad ? "ok" : ""; }
 }
 
-function updateHud(s: State, fps: number): void {
-  const [r, p, y] = eulerDeg(s.q_WB_wxyz);
-  const wind = Math.hypot(s.wind_v_W[0], s.wind_v_W[1]);
-  const wdir = (Math.atan2(s.wind_v_W[1], s.wind_v_W[0]) * 180) / Math.PI;
-  const lat = app.latencyMs.length ? app.latencyMs[app.latencyMs.length - 1].toFixed(0) + " ms" : "–";
-  hud.innerHTML =
-    (s.replay ? `<b id="hud-replay">REPLAY</b> ${app.replay?.source ?? ""}<br>` : "") +
-    `<b>t</b> ${s.t_s.toFixed(2)} s ${s.paused ? "<b>PAUSED</b>" : ""} ×${s.time_scale} · ${s.status}<br>` +
-    `<b>altitude</b> <span id="hud-alt">${s.p_W[2].toFixed(2)}</span> m · <b>speed</b> ${Math.hypot(...s.v_W).toFixed(2)} m/s<br>` +
-    `<b>attitude</b> roll ${r.toFixed(1)}° pitch ${p.toFixed(1)}° yaw ${y.toFixed(1)}°<br>` +
-    `<b>wind</b> ${wind.toFixed(2)} m/s toward ${wdir.toFixed(0)}° · vertical ${s.wind_v_W[2].toFixed(2)}<br>` +
-    `<b>thrust</b> ${s.rotor_thrust_n.map((t) => t.toFixed(2)).join(" ")} N<br>` +
-    `<span class="small">grid 1 m (bold 10 m) · ${fps.toFixed(0)} fps · input ${lat}</span>`;
-  stats.live.textContent =
-    `δ_att ${s.delta_att_rad_s.toFixed(3)} rad/s · δ_alt ${s.delta_alt_m.toFixed(3)} m · δ_pos ${s.delta_pos_m.toFixed(3)} m`;
+function hudExtras() {
+  const lat = app.latencyMs.length ? app.latencyMs[app.latencyMs.length - 1] : null;
+  return { fps: app.fps, latencyMs: lat, link: conn.link, replaySource: app.replay?.source ?? null,
+    label: app.compare ? `compare: ${app.compare.designs[0].name}` : "" };
+}
+
+function showCrash(s: State): void {
+  const crashed = s.status !== "ok" && !s.replay;
+  crashBox.hidden = !crashed;
+  if (!crashed) return;
+  const o = app.lastOk;
+  const what = s.status === "crashed" ? "Crashed" : "Diverged (the state left the valid range)";
+  const how = o ? ` after t = ${o.t_s.toFixed(2)} s: ${Math.hypot(...o.v_W).toFixed(1)} m/s at ${o.p_W[2].toFixed(1)} m altitude` : "";
+  const text = `${what}${how}. Press Backspace, the pad's Back button or click here to reset.`;
+  if (crashBox.textContent !== text) crashBox.textContent = text;
+}
+
+/** The air velocity the streaks show: the air velocity, plus the thesis force as the air speed whose drag equals it. */
+function streakAir(s: State): [number, number, number] {
+  const k = app.hello?.wind_force_to_air_mps_per_n ?? 0;
+  return [0, 1, 2].map((i) => s.wind_v_W[i] + k * s.wind_force_W_n[i]) as [number, number, number];
 }
 
 let last = performance.now(), frames = 0, fpsT = last, hudT = 0;
@@ -161,13 +203,32 @@ function frame(now: number): void {
   last = now;
   frames++;
   if (now - fpsT > 1000) { app.fps = (frames * 1000) / (now - fpsT); frames = 0; fpsT = now; }
-  sendInputs(dt);
-  if (app.state) {
-    view.update(app.state, setpoint, dt);
+  padActions();
+  if (app.control && conn.open && !app.replay?.active) pilot.tick(app.control, now);
+  const s = app.state;
+  if (s) {
+    const states = app.compare && app.compareStates.length === view.drawings.length ? app.compareStates : [s];
+    view.update(states, pilot.setpoint, streakAir(states[0]), dt);
     // The HUD is text: 10 Hz is plenty and keeps DOM layout out of most frames.
-    if (now - hudT > 100) { hudT = now; updateHud(app.state, app.fps); }
+    if (now - hudT > 100) {
+      hudT = now;
+      hud.show(states[0], hudExtras());
+      showCrash(states[0]);
+      stats.live.textContent = `δ_att ${s.delta_att_rad_s.toFixed(3)} rad/s · δ_alt ${s.delta_alt_m.toFixed(3)} m · δ_pos ${s.delta_pos_m.toFixed(3)} m`;
+    }
   }
   view.render();
   requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);
+
+// Layout: the side panel and the plot dock collapse (narrow screens start with both closed).
+const narrow = window.matchMedia("(max-width: 760px)").matches;
+const toggle = (id: string, btnId: string, cls: string, closed: boolean) => {
+  const target = document.getElementById(id)!, btn = document.getElementById(btnId)!;
+  const set = (c: boolean) => { target.classList.toggle(cls, c); btn.setAttribute("aria-expanded", String(!c)); };
+  set(closed);
+  btn.addEventListener("click", () => { set(!target.classList.contains(cls)); plots.resize(...plotSize()); });
+};
+toggle("panels", "panel-toggle", "collapsed", narrow);
+toggle("plots-dock", "plots-toggle", "collapsed", narrow);

@@ -1,7 +1,8 @@
 // The four panels: Control, Settings, PID tuning, Statistics. They only send messages.
 import type { Connection } from "./connection";
 import { el, num, row } from "./dom";
-import { KEYS } from "./input";
+import { KEYS, PAD_BUTTONS, invert, saveInvert } from "./input";
+import { logSlider } from "./logslider";
 import type { ControlState, Gains, RecordingStatus, Settings, WindType } from "./protocol";
 import { ReplayPanel } from "./replay";
 import type { CameraMode } from "./scene";
@@ -36,7 +37,17 @@ export function controlPanel(conn: Connection, onCamera: (m: CameraMode) => void
   cam.addEventListener("change", () => onCamera(cam.value as CameraMode));
   b.append(row("time scale", scale), row("camera", cam));
   b.append(el("table", { class: "keys" }, ...KEYS.map(([k, d]) => el("tr", {}, el("td", {}, el("kbd", {}, k)), el("td", {}, d)))),
-    el("p", { class: "note" }, "Gamepad: left stick yaw/up-down, right stick roll/pitch."));
+    el("p", { class: "note" }, "Gamepad: left stick yaw/up-down, right stick roll/pitch; " +
+      PAD_BUTTONS.map(([, , d]) => d).join(", ") + "."),
+    el("p", { class: "note", id: "pad-status" }, "no gamepad"));
+  const inv = el("div", { class: "buttons" }, "invert pad:");
+  for (const k of ["fwd", "left", "up", "yaw"] as const) {
+    const box = el("input", { id: `pad-invert-${k}`, type: "checkbox" });
+    box.checked = invert[k];
+    box.addEventListener("change", () => { invert[k] = box.checked; saveInvert(); });
+    inv.append(el("label", {}, box, k));
+  }
+  b.append(inv);
   return (c) => {
     for (const [k, box] of toggles) box.checked = c[k];
     if (document.activeElement?.id?.startsWith("sp-") !== true) {
@@ -79,7 +90,7 @@ export function pidPanel(conn: Connection): (c: ControlState) => void {
   const gains = el("div", { id: "pid-gains" });
   b.append(row("controller", pick), gains);
   let builtFor = "";
-  const inputs = new Map<string, [HTMLInputElement, HTMLInputElement]>();
+  const inputs = new Map<string, [ReturnType<typeof logSlider>, HTMLInputElement]>();
   return (c) => {
     pick.value = c.controller;
     const ctl = c.controller === "pid" ? "pid" : "thesis_pid";
@@ -94,14 +105,12 @@ export function pidPanel(conn: Connection): (c: ControlState) => void {
         gains.append(el("h4", {}, loop));
         for (const k of ["kp", "ki", "kd"] as const) {
           const v = g[k];
-          const max = Math.max(1, 4 * v);
-          const slider = el("input", { id: `pid-${loop}-${k}`, type: "range", min: "0", max: String(max), step: String(max / 400) });
           const box = num(`pidn-${loop}-${k}`, v, "any", 0);
-          slider.value = String(v);
           const send = (x: number) => conn.send({ type: "gains", controller: ctl, loop: loop as "position", [k]: x });
-          slider.addEventListener("input", () => { box.value = slider.value; send(+slider.value); });
-          box.addEventListener("change", () => { slider.value = box.value; send(+box.value); });
-          gains.append(row(k, slider, box));
+          // A log scale over 0.01×–100× of the gain the session started with (a zero gain: of 1).
+          const slider = logSlider(`pid-${loop}-${k}`, v > 0 ? v : 1, v, (x) => { box.value = String(x); send(x); });
+          box.addEventListener("change", () => { slider.set(+box.value); send(+box.value); });
+          gains.append(row(k, slider.input, box));
           inputs.set(`${loop}.${k}`, [slider, box]);
         }
       }
@@ -109,10 +118,9 @@ export function pidPanel(conn: Connection): (c: ControlState) => void {
     for (const [loop, g] of Object.entries(loops) as [string, Gains][]) {
       for (const k of ["kp", "ki", "kd"] as const) {
         const pair = inputs.get(`${loop}.${k}`);
-        if (pair && document.activeElement !== pair[0] && document.activeElement !== pair[1]) {
+        if (pair && document.activeElement !== pair[0].input && document.activeElement !== pair[1]) {
           pair[1].value = String(g[k]);
-          if (+pair[0].max < g[k]) pair[0].max = String(2 * g[k]);
-          pair[0].value = String(g[k]);
+          pair[0].set(g[k]);
         }
       }
     }
@@ -120,7 +128,7 @@ export function pidPanel(conn: Connection): (c: ControlState) => void {
 }
 
 export function statsPanel(conn: Connection, session: () => string | null, onError: (field: string, message: string) => void):
-  { live: HTMLElement; plots: HTMLElement; recording: (r: RecordingStatus) => void; replay: ReplayPanel } {
+  { live: HTMLElement; recording: (r: RecordingStatus) => void; replay: ReplayPanel } {
   const b = body("panel-stats");
   const live = el("div", { id: "live" });
   const start = el("button", { id: "rec-start" }, "Record");
@@ -130,12 +138,10 @@ export function statsPanel(conn: Connection, session: () => string | null, onErr
   const csv = el("a", { id: "dl-csv", download: "gustlab-recording.csv" }, "CSV");
   const pq = el("a", { id: "dl-parquet", download: "gustlab-recording.parquet" }, "Parquet");
   const status = el("span", { id: "rec-status" }, "not recording");
-  const plots = el("div", { id: "plots" });
   b.append(live, el("div", { class: "buttons" }, start, stop, status), el("div", {}, "download: ", csv, " · ", pq));
   const replay = new ReplayPanel(b, conn, session, onError);
-  b.append(plots);
   return {
-    live, plots, replay,
+    live, replay,
     recording: (r) => {
       status.textContent = r.active ? "recording…" : `${r.rows} rows recorded`;
       csv.href = r.csv_url;

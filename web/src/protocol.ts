@@ -68,6 +68,38 @@ export interface ControlState {
   setpoint_yaw_deg: number;
   pid: Record<string, Gains>;
   thesis_pid: Record<string, Gains>;
+  /** Thrust stick 0..1 that hovers with this controller (the page centres its thrust there when keep altitude is off) */
+  hover_thrust_stick: number;
+}
+
+/** One design of compare mode: the current scenario with these changes (omitted = unchanged). */
+export interface Design {
+  /** Label in the table, plots and 3D view */
+  name: string;
+  rotors?: number | null;
+  tilt_deg?: number | null;
+  arm_length_m?: number | null;
+  payload_kg?: number | null;
+  controller?: "thesis-pid" | "pid" | null;
+}
+
+/**  */
+export interface CompareDesignInfo {
+  name: string;
+  controller: string;
+  rotors: number;
+  mass_kg: number;
+  model: ModelInfo;
+}
+
+/** A design's δ statistics since compare mode started (samples at the recording rate). */
+export interface DeltaStats {
+  samples: number;
+  delta_att_rms_rad_s: number;
+  delta_alt_rms_m: number;
+  delta_pos_rms_m: number;
+  delta_pos_max_m: number;
+  status: "ok" | "crashed" | "diverged";
 }
 
 /** Hold set-point (used by the position/altitude loops). */
@@ -168,6 +200,20 @@ export interface ReplaySpeed {
   value: number;
 }
 
+/** Fly 2–6 designs together in one wind realisation (same seed and run index), drawn side by
+ * side (or as ghosts on one set-point). The sticks, set-point and holds act on all of them. */
+export interface CompareStart {
+  type: "compare";
+  designs: Design[];
+  /** Draw all on one set-point, the others translucent */
+  ghosts?: boolean;
+}
+
+/** Leave compare mode (back to the single vehicle, paused as it was). */
+export interface CompareStop {
+  type: "compare_stop";
+}
+
 /** Round-trip probe; answered with Pong carrying the same id. */
 export interface Ping {
   type: "ping";
@@ -187,6 +233,10 @@ export interface Hello {
   control: ControlState;
   channels: string[];
   wind_types: WindType[];
+  /** Air speed whose drag equals 1 N of wind force, m/s per N (thesis fidelity: 1/(m·c)); the page moves its wind streaks with it */
+  wind_force_to_air_mps_per_n: number;
+  /** Recordings are sampled at this fixed rate (run.telemetry_hz) */
+  recording_hz: number;
 }
 
 /** One streamed sample (about 60 per second). */
@@ -205,6 +255,8 @@ export interface State {
   rotor_thrust_n: number[];
   /** Wind at the vehicle, world [m/s] */
   wind_v_W: [number, number, number];
+  /** Wind force on the vehicle, world [N] (the thesis wind in thesis fidelity; else zero) */
+  wind_force_W_n: [number, number, number];
   delta_att_rad_s: number;
   delta_alt_m: number;
   delta_pos_m: number;
@@ -264,6 +316,24 @@ export interface ReplayStatus {
   missing: string[];
 }
 
+/** Compare mode started (active) or left. */
+export interface CompareStatus {
+  type: "compare_status";
+  active: boolean;
+  ghosts: boolean;
+  designs: CompareDesignInfo[];
+  /** The one wind realisation all designs fly (seed, run index) */
+  seed: number;
+  run_index: number;
+}
+
+/** One streamed sample of every design (same time), with their running δ statistics. */
+export interface CompareState {
+  type: "compare_state";
+  states: State[];
+  stats: DeltaStats[];
+}
+
 /**  */
 export interface Pong {
   type: "pong";
@@ -271,5 +341,5 @@ export interface Pong {
   t_s: number;
 }
 
-export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | Ping;
-export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | Pong;
+export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | Ping;
+export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | CompareStatus | CompareState | Pong;

@@ -2,67 +2,62 @@
 // simulation's z-up world frame W into three.js's y-up frame; inside it, coordinates are W.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { addEnvironment } from "./environment";
 import type { ModelInfo, State } from "./protocol";
+import { VehicleDrawing } from "./vehicle3d";
+import { WindField } from "./windfield";
 
 export type CameraMode = "orbit" | "pursuit" | "onboard";
-const TRAIL_POINTS = 2000;
+/** Compare mode: designs drawn side by side (this far apart in y) or as ghosts on one set-point. */
+export const SIDE_BY_SIDE_M = 2.0;
 
 export class View {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
   readonly world = new THREE.Group();
-  readonly camera = new THREE.PerspectiveCamera(55, 1, 0.02, 2000);
+  readonly camera = new THREE.PerspectiveCamera(55, 1, 0.02, 3000);
   readonly controls: OrbitControls;
+  readonly windField = new WindField();
   cameraMode: CameraMode = "pursuit";
-  vehicle = new THREE.Group();
-  arms: THREE.Mesh[] = [];
-  private props: { mesh: THREE.Object3D; spin: number }[] = [];
-  private thrustBars: THREE.Mesh[] = [];
-  private model: ModelInfo | null = null;
-  private wind: THREE.ArrowHelper;
-  private setpoint: THREE.Mesh;
-  private trail: THREE.Line;
-  private trailPos = new Float32Array(TRAIL_POINTS * 3);
-  private trailCount = 0;
-  private propAngle = 0;
+  /** The drawn vehicles: one, or one per design in compare mode (the first is the camera's). */
+  drawings: VehicleDrawing[] = [];
+  ghosts = false;
+  private windArrow: THREE.ArrowHelper;
+  private setpoint: THREE.Group;
+  private setpointBall: THREE.Mesh;
+  private setpointLine: THREE.Line;
   /** t_s of the State last drawn (tests compare the drawn pose with the file at this time). */
   drawnT_s = NaN;
+  /** True when WebGL runs in software (the view is drawn at reduced resolution). */
+  readonly software: boolean;
+  /** The air velocity the streaks moved with in the last frame, W m/s. */
+  streakAir_W_mps: [number, number, number] = [0, 0, 0];
 
   constructor(host: HTMLElement) {
     // No MSAA: with software WebGL (headless, VMs) it costs more than the whole scene.
     this.renderer = new THREE.WebGLRenderer({ antialias: false, powerPreference: "high-performance" });
-    this.renderer.setPixelRatio(1);
+    this.software = isSoftwareGl(this.renderer);
+    // Software WebGL (SwiftShader, llvmpipe) pays per pixel: draw at 75 % resolution there.
+    this.renderer.setPixelRatio(this.software ? 0.75 : 1);
     host.appendChild(this.renderer.domElement);
-    this.scene.background = new THREE.Color(0xdfe8f0);
     this.world.rotation.x = -Math.PI / 2; // W z-up → three y-up
     this.scene.add(this.world);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(10, 30, 10);
     this.scene.add(sun);
+    addEnvironment(this.scene, this.world);
 
-    // Ground grid in the W xy plane: 1 m cells inside a 10 m grid, 200 m across.
-    for (const [size, div, c1, c2] of [[200, 200, 0xb8c4cc, 0xc8d2d8], [200, 20, 0x7f8c96, 0x7f8c96]] as const) {
-      const g = new THREE.GridHelper(size, div, c1, c2);
-      g.rotation.x = Math.PI / 2; // GridHelper lies in its xz plane; W ground is xy
-      g.position.z = size === 200 && div === 20 ? 0.002 : 0;
-      this.world.add(g);
-    }
-    const axes = new THREE.AxesHelper(2); // x red, y green, z blue (W)
-    this.world.add(axes);
-
-    this.wind = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, 0x1f77b4, 0.3, 0.15);
-    this.world.add(this.wind);
-    this.setpoint = new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12),
-      new THREE.MeshBasicMaterial({ color: 0x2ca02c, wireframe: true }));
+    this.windArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, 0x1f4e9b, 0.3, 0.15);
+    this.windArrow.name = "wind-arrow";
+    this.world.add(this.windArrow, this.windField.lines);
+    this.setpoint = new THREE.Group();
+    this.setpointBall = new THREE.Mesh(new THREE.SphereGeometry(1, 16, 12), new THREE.MeshBasicMaterial({ color: 0x2ca02c, wireframe: true }));
+    const lg = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(0, 0, 0), new THREE.Vector3(0, 0, -1)]);
+    this.setpointLine = new THREE.Line(lg, new THREE.LineDashedMaterial({ color: 0x2ca02c, dashSize: 0.5, gapSize: 0.3 }));
+    this.setpoint.add(this.setpointBall, this.setpointLine);
+    this.setpoint.name = "setpoint";
     this.world.add(this.setpoint);
-    const tg = new THREE.BufferGeometry();
-    tg.setAttribute("position", new THREE.BufferAttribute(this.trailPos, 3));
-    tg.setDrawRange(0, 0);
-    this.trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: 0xff7f0e }));
-    this.trail.frustumCulled = false;
-    this.world.add(this.trail);
-    this.world.add(this.vehicle);
 
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.enabled = false;
@@ -71,6 +66,11 @@ export class View {
     window.addEventListener("resize", () => this.resize());
   }
 
+  /** The first (camera's) vehicle; its arms and group (tests read them). */
+  get vehicle(): THREE.Group { return this.drawings[0]?.group ?? new THREE.Group(); }
+  get arms(): THREE.Mesh[] { return this.drawings[0]?.arms ?? []; }
+  get trailCount(): number { return this.drawings[0]?.trailCount ?? 0; }
+
   resize(): void {
     const w = window.innerWidth, h = window.innerHeight;
     this.renderer.setSize(w, h);
@@ -78,95 +78,51 @@ export class View {
     this.camera.updateProjectionMatrix();
   }
 
-  /** Rebuild the vehicle from the engine's model (n arms, tilted rotor axes, front arm red). */
-  build(model: ModelInfo): void {
-    this.model = model;
-    this.world.remove(this.vehicle);
-    this.vehicle = new THREE.Group();
-    this.arms = [];
-    this.props = [];
-    this.thrustBars = [];
-    const [bx, by, bz] = model.body_size_m;
-    const body = new THREE.Mesh(new THREE.BoxGeometry(bx, by, bz), new THREE.MeshStandardMaterial({ color: 0x333a40 }));
-    this.vehicle.add(body);
-    const up = new THREE.Vector3(0, 1, 0);
-    const radius = Math.max(0.04, 0.45 * Math.min(...model.rotor_position_B_m.map((p) => Math.hypot(p[0], p[1]))) *
-      Math.sin(Math.PI / Math.max(3, model.rotors)) * 1.6);
-    model.rotor_position_B_m.forEach((p, k) => {
-      const hub = new THREE.Vector3(...p);
-      const len = Math.hypot(p[0], p[1]);
-      const arm = new THREE.Mesh(new THREE.CylinderGeometry(0.008, 0.008, len, 8),
-        new THREE.MeshStandardMaterial({ color: k === 0 ? 0xd62728 : 0x9aa4ad }));
-      arm.position.set(p[0] / 2, p[1] / 2, p[2] / 2);
-      arm.quaternion.setFromUnitVectors(up, new THREE.Vector3(p[0], p[1], 0).normalize());
-      arm.name = `arm${k + 1}`;
-      this.vehicle.add(arm);
-      this.arms.push(arm);
-      const axis = new THREE.Vector3(...model.rotor_axis_B[k]).normalize();
-      const rotor = new THREE.Group();
-      rotor.position.copy(hub);
-      rotor.quaternion.setFromUnitVectors(up, axis); // rotor group's +y = thrust axis
-      const disc = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 0.002, 24),
-        new THREE.MeshBasicMaterial({ color: model.rotor_spin[k] > 0 ? 0x6baed6 : 0xfdae6b, transparent: true, opacity: 0.35 }));
-      rotor.add(disc);
-      const prop = new THREE.Mesh(new THREE.BoxGeometry(2 * radius, 0.004, 0.012),
-        new THREE.MeshStandardMaterial({ color: 0x222222 }));
-      prop.position.y = 0.006;
-      rotor.add(prop);
-      const bar = new THREE.Mesh(new THREE.CylinderGeometry(0.006, 0.006, 1, 6), new THREE.MeshBasicMaterial({ color: 0x9467bd }));
-      rotor.add(bar);
-      this.props.push({ mesh: prop, spin: model.rotor_spin[k] });
-      this.thrustBars.push(bar);
-      this.vehicle.add(rotor);
-    });
-    this.world.add(this.vehicle);
-    this.trailCount = 0;
+  /** Rebuild the drawn vehicles from the engine's models (one per design, each in its colour). */
+  build(models: ModelInfo[], colours: (number | null)[] = [null]): void {
+    for (const d of this.drawings) d.removeFrom(this.world);
+    this.drawings = models.map((m, i) => new VehicleDrawing(m, colours[i] ?? null, this.ghosts && i > 0 ? 0.45 : 1));
+    for (const d of this.drawings) d.addTo(this.world);
+    const r = Math.max(0.06, 0.3 * (this.drawings[0]?.span_m ?? 0.2));
+    this.setpointBall.scale.setScalar(r);
   }
 
-  update(s: State, setpoint: [number, number, number], dtFrame: number): void {
-    const [w, x, y, z] = s.q_WB_wxyz;
+  /** Where design i is drawn relative to where it flies (side by side: spread in y). */
+  offset(i: number): [number, number, number] {
+    if (this.ghosts || this.drawings.length < 2) return [0, 0, 0];
+    return [0, (i - (this.drawings.length - 1) / 2) * -SIDE_BY_SIDE_M, 0];
+  }
+
+  /** Draw the states (one per drawn vehicle); `air_W_mps` moves the streaks. */
+  update(states: State[], setpoint: [number, number, number], air_W_mps: [number, number, number], dtFrame: number): void {
+    const s = states[0];
     this.drawnT_s = s.t_s;
-    this.vehicle.position.set(...s.p_W);
-    this.vehicle.quaternion.set(x, y, z, w);
-    const hover = this.model?.hover_thrust_per_rotor_n || 1;
-    this.propAngle += dtFrame * 25;
-    s.rotor_thrust_n.forEach((t, k) => {
-      const bar = this.thrustBars[k];
-      if (!bar) return;
-      const len = Math.max(0.001, 0.12 * t / hover); // 0.12 m per hover thrust
-      bar.scale.y = len;
-      bar.position.y = len / 2;
-      const p = this.props[k];
-      const rel = s.rotor_speed_rad_s[k] > 0 ? s.rotor_speed_rad_s[k] / 400 : Math.sqrt(Math.max(0, t / hover));
-      p.mesh.rotation.y = p.spin * this.propAngle * rel;
-    });
-    const wv = new THREE.Vector3(...s.wind_v_W);
-    const speed = wv.length();
-    this.wind.visible = speed > 0.01;
+    states.forEach((st, i) => this.drawings[i]?.update(st, dtFrame, this.offset(i)));
+    const p = this.vehicle.position;
+    const speed = Math.hypot(...air_W_mps);
+    this.windArrow.visible = speed > 0.01;
     if (speed > 0.01) {
-      this.wind.position.set(s.p_W[0], s.p_W[1], s.p_W[2] + 0.6);
-      this.wind.setDirection(wv.clone().normalize());
-      this.wind.setLength(0.3 + 0.2 * speed, 0.15, 0.08);
+      this.windArrow.position.set(p.x, p.y, p.z + 0.6);
+      this.windArrow.setDirection(new THREE.Vector3(...air_W_mps).normalize());
+      this.windArrow.setLength(0.3 + 0.2 * speed, 0.15, 0.08);
     }
-    this.setpoint.position.set(...setpoint);
+    this.streakAir_W_mps = air_W_mps;
+    this.windField.update([p.x, p.y, p.z], air_W_mps, dtFrame);
+    const o = this.offset(0);
+    this.setpoint.position.set(setpoint[0] + o[0], setpoint[1] + o[1], setpoint[2]);
+    this.setpointLine.scale.z = Math.max(0.01, setpoint[2]);
+    this.setpointLine.computeLineDistances();
     this.setpoint.visible = !s.replay; // a replay has no set-point to show
-    if (this.trailCount < TRAIL_POINTS) {
-      this.trailPos.set(s.p_W, 3 * this.trailCount++);
-    } else {
-      this.trailPos.copyWithin(0, 3);
-      this.trailPos.set(s.p_W, 3 * (TRAIL_POINTS - 1));
-    }
-    const g = this.trail.geometry;
-    g.setDrawRange(0, this.trailCount);
-    (g.attributes.position as THREE.BufferAttribute).needsUpdate = true;
   }
 
-  clearTrail(): void { this.trailCount = 0; }
+  clearTrail(): void { for (const d of this.drawings) d.clearTrail(); }
 
   render(): void {
     this.world.updateMatrixWorld();
     const pos = this.vehicle.getWorldPosition(new THREE.Vector3());
     this.controls.enabled = this.cameraMode === "orbit";
+    // On board, the pilot's own vehicle (its thrust bars, props) would block the view: hide it.
+    if (this.drawings[0]) this.drawings[0].group.visible = this.cameraMode !== "onboard";
     if (this.cameraMode === "orbit") {
       this.controls.target.copy(pos);
       this.controls.update();
@@ -178,7 +134,8 @@ export class View {
       if (flat.lengthSq() < 1e-6) flat.set(1, 0, 0);
       flat.normalize();
       if (this.cameraMode === "pursuit") {
-        this.camera.position.copy(pos).addScaledVector(flat, -1.6).add(new THREE.Vector3(0, 0.6, 0));
+        const back = 1.6 + 4 * (this.drawings[0]?.span_m ?? 0.2);
+        this.camera.position.copy(pos).addScaledVector(flat, -back).add(new THREE.Vector3(0, 0.4 * back, 0));
         this.camera.up.set(0, 1, 0);
         this.camera.lookAt(pos);
       } else {
@@ -190,6 +147,25 @@ export class View {
     }
     this.renderer.render(this.scene, this.camera);
   }
+
+  /** Fraction of a 9 × 9 grid of camera rays that hit a drawn vehicle within 2 m (a blocked view). */
+  ownVehicleCover(): number {
+    const ray = new THREE.Raycaster(undefined, undefined, 0, 2);
+    const targets = this.drawings.map((d) => d.group).filter((g) => g.visible);
+    let hits = 0;
+    for (let i = 0; i < 9; i++) for (let j = 0; j < 9; j++) {
+      ray.setFromCamera(new THREE.Vector2(-0.8 + 0.2 * i, -0.8 + 0.2 * j), this.camera);
+      if (ray.intersectObjects(targets, true).length) hits++;
+    }
+    return hits / 81;
+  }
+}
+
+function isSoftwareGl(r: THREE.WebGLRenderer): boolean {
+  const gl = r.getContext();
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+  return /swiftshader|llvmpipe|software/i.test(name);
 }
 
 /** Roll, pitch, yaw (Z-Y-X intrinsic) in degrees from a body → world quaternion (w, x, y, z). */

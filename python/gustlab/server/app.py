@@ -158,8 +158,8 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
                 replies = handle_text(session, text)
                 for reply in replies:
                     await send(reply)
-                if any(isinstance(r, P.Hello) for r in replies):
-                    state["scenario"] = session.sim.scenario  # new sessions start from the last Apply
+                if any(isinstance(r, (P.Hello, P.ControlUpdate)) for r in replies):
+                    state["scenario"] = session.sim.scenario  # a reload starts from the last Apply, gains and holds
         except WebSocketDisconnect:
             pass
         finally:

@@ -174,6 +174,35 @@ class ReplaySpeed(_Msg):
     value: float = Field(ge=0.1, le=10.0, allow_inf_nan=False)
 
 
+MAX_COMPARE_DESIGNS = 6
+
+
+class Design(_Msg):
+    """One design of compare mode: the current scenario with these changes (omitted = unchanged)."""
+
+    name: str = Field(min_length=1, max_length=40, description="Label in the table, plots and 3D view")
+    rotors: int | None = None
+    tilt_deg: Finite | None = None
+    arm_length_m: Finite | None = None
+    payload_kg: Finite | None = None
+    controller: Literal["thesis-pid", "pid"] | None = None
+
+
+class CompareStart(_Msg):
+    """Fly 2–6 designs together in one wind realisation (same seed and run index), drawn side by
+    side (or as ghosts on one set-point). The sticks, set-point and holds act on all of them."""
+
+    type: Literal["compare"]
+    designs: list[Design] = Field(min_length=2, max_length=MAX_COMPARE_DESIGNS)
+    ghosts: bool = Field(False, description="Draw all on one set-point, the others translucent")
+
+
+class CompareStop(_Msg):
+    """Leave compare mode (back to the single vehicle, paused as it was)."""
+
+    type: Literal["compare_stop"]
+
+
 class Ping(_Msg):
     """Round-trip probe; answered with Pong carrying the same id."""
 
@@ -183,7 +212,7 @@ class Ping(_Msg):
 
 ClientMessage = Annotated[
     Union[SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand, SetTimeScale, ApplySettings,
-          RecordCommand, ReplayControl, ReplayRecording, ReplaySeek, ReplaySpeed, Ping],
+          RecordCommand, ReplayControl, ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, Ping],
     Field(discriminator="type"),
 ]
 CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
@@ -220,6 +249,8 @@ class ControlState(_Msg):
     setpoint_yaw_deg: float
     pid: dict[str, Gains]
     thesis_pid: dict[str, Gains]
+    hover_thrust_stick: float = Field(description="Thrust stick 0..1 that hovers with this controller (the page centres "
+                                      "its thrust there when keep altitude is off)")
 
 
 class Hello(_Msg):
@@ -236,6 +267,10 @@ class Hello(_Msg):
     control: ControlState
     channels: list[str]
     wind_types: list[WindType]
+    wind_force_to_air_mps_per_n: float = Field(
+        description="Air speed whose drag equals 1 N of wind force, m/s per N (thesis fidelity: 1/(m·c)); "
+                    "the page moves its wind streaks with it")
+    recording_hz: float = Field(description="Recordings are sampled at this fixed rate (run.telemetry_hz)")
 
 
 class State(_Msg):
@@ -250,6 +285,8 @@ class State(_Msg):
     rotor_speed_rad_s: list[float]
     rotor_thrust_n: list[float]
     wind_v_W: tuple[float, float, float] = Field(description="Wind at the vehicle, world [m/s]")
+    wind_force_W_n: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="Wind force on the vehicle, world [N] (the thesis wind in thesis fidelity; else zero)")
     delta_att_rad_s: float
     delta_alt_m: float
     delta_pos_m: float
@@ -303,6 +340,44 @@ class ReplayStatus(_Msg):
     missing: list[str] = Field(description="Optional columns absent from the file (drawn as zero)")
 
 
+class CompareDesignInfo(_Msg):
+    name: str
+    controller: str
+    rotors: int
+    mass_kg: float
+    model: ModelInfo
+
+
+class CompareStatus(_Msg):
+    """Compare mode started (active) or left."""
+
+    type: Literal["compare_status"] = "compare_status"
+    active: bool
+    ghosts: bool
+    designs: list[CompareDesignInfo]
+    seed: int = Field(description="The one wind realisation all designs fly (seed, run index)")
+    run_index: int
+
+
+class DeltaStats(_Msg):
+    """A design's δ statistics since compare mode started (samples at the recording rate)."""
+
+    samples: int
+    delta_att_rms_rad_s: float
+    delta_alt_rms_m: float
+    delta_pos_rms_m: float
+    delta_pos_max_m: float
+    status: Literal["ok", "crashed", "diverged"]
+
+
+class CompareState(_Msg):
+    """One streamed sample of every design (same time), with their running δ statistics."""
+
+    type: Literal["compare_state"] = "compare_state"
+    states: list[State]
+    stats: list[DeltaStats]
+
+
 class Pong(_Msg):
     type: Literal["pong"] = "pong"
     id: int
@@ -310,13 +385,16 @@ class Pong(_Msg):
 
 
 ServerMessage = Annotated[
-    Union[Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, Pong], Field(discriminator="type")
+    Union[Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, CompareStatus, CompareState, Pong],
+    Field(discriminator="type")
 ]
 
 CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand,
                                               SetTimeScale, ApplySettings, RecordCommand, ReplayControl,
-                                              ReplayRecording, ReplaySeek, ReplaySpeed, Ping)
-SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, Pong)
-SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, Settings, ModelInfo, Gains, ControlState)
+                                              ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, Ping)
+SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus,
+                                              CompareStatus, CompareState, Pong)
+SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, Settings, ModelInfo, Gains, ControlState, Design,
+                                              CompareDesignInfo, DeltaStats)
 
 CLIENT_TAGS: frozenset[str] = frozenset(m.model_fields["type"].annotation.__args__[0] for m in CLIENT_MODELS)

@@ -1,4 +1,5 @@
-"""One interactive session: a Simulator of N = 1, stepped in real time, streamed as State.
+"""One interactive session: a Simulator of N = 1 (or one per design in compare mode), stepped in
+real time, streamed as State.
 
 No physics here: the session validates messages, maps them onto :class:`gustlab.Simulator`
 calls and turns telemetry samples into :class:`~.protocol.State` messages. Everything the
@@ -7,7 +8,6 @@ vehicle does is computed by the engine.
 
 from __future__ import annotations
 
-import io
 import secrets
 import time
 from pathlib import Path
@@ -17,27 +17,30 @@ import numpy as np
 
 from ..config import Scenario
 from ..errors import ConfigError, GustlabError
-from ..sim import STATUS_NAMES, Simulator
+from ..sim import Simulator
 from . import protocol as P
+from .compare import Compare
+from .flight import hover_thrust_stick, interactive
 from .playback import Playback, inactive_status, prepare_playback
+from .recorder import Recorder
+from .samples import SampleView
 from .settings import apply_settings, model_of, settings_of, wind_types
+from .wind_probe import WindProbe
 
 STREAM_HZ = 60.0
 """State messages per wall-clock second."""
 MAX_CATCH_UP_S = 0.1
 """Longest wall-clock gap simulated in one tick (a stalled loop does not cause a burst), s."""
-MAX_RECORD_ROWS = 60 * 3600
-"""A recording stops growing after an hour of samples at the stream rate."""
 
 
-def control_state(sc: Scenario) -> P.ControlState:
-    c = sc.control.to_dict()
+def control_state(sim: Simulator) -> P.ControlState:
+    c = sim.scenario.control.to_dict()
     loops = lambda d: {k: P.Gains(**v) for k, v in d.items() if isinstance(v, dict)}  # noqa: E731
     return P.ControlState(controller=c["controller"], keep_attitude=c["keep_attitude"],
                           keep_altitude=c["keep_altitude"], keep_position=c["keep_position"],
                           setpoint_position_m=tuple(c["setpoint_position_m"]),
                           setpoint_yaw_deg=c["setpoint_yaw_deg"], pid=loops(c["pid"]),
-                          thesis_pid=loops(c["thesis_pid"]))
+                          thesis_pid=loops(c["thesis_pid"]), hover_thrust_stick=hover_thrust_stick(sim))
 
 
 class Session:
@@ -52,45 +55,36 @@ class Session:
         self.input_seq = 0
         self._wall: float | None = None
         self._debt_s = 0.0
+        self.compare: Compare | None = None
         self._build(scenario)
-        self.recording = False
-        self.rows: list[np.ndarray] = []
         self.replay: Playback | None = None
         self.outbox: list[Any] = []
-        """Messages for the page that arose outside a WebSocket message (a replay upload)."""
+        """Messages for the page that arose outside a WebSocket message (a replay upload, compare states)."""
 
     # -- building ------------------------------------------------------------------------------
     def _build(self, scenario: Scenario) -> None:
-        sim = Simulator(scenario, n=1, threads=1)  # raises ConfigError; the old vehicle stays
+        sim = Simulator(interactive(scenario), n=1, threads=1)  # raises ConfigError; the old vehicle stays
         self.sim = sim
-        self.channels = sim.channels(True)
-        col = {c: i for i, c in enumerate(self.channels)}
-        n = sim.n_rotors
-        self._speed_cols = [col[f"rotor{k + 1}_speed_rad_s"] for k in range(n)]
-        self._thrust_cols = [col[f"rotor{k + 1}_thrust_n"] for k in range(n)]
-        self._col = col
-        self._sample = sim.step_sample(1)[0]
-        self.sim.reset()
-        self._sample = self._sample_now()
+        self.view = SampleView(sim)
+        self.channels = self.view.channels
+        self.probe = WindProbe(sim.scenario)
+        self.recorder = Recorder(sim)
+        self.compare = None
+        self._sample = self.view.now(sim, None)
 
-    def _sample_now(self) -> np.ndarray:
-        """A sample of the current state without stepping (rotor thrust/δ from the last sample)."""
-        st = self.sim.state
-        row = self._sample.copy() if hasattr(self, "_sample") else np.zeros(len(self.channels))
-        c = self._col
-        row[c["t_s"]] = st["t_s"]
-        row[[c["x_m"], c["y_m"], c["z_m"]]] = st["p_W"][0]
-        row[[c["vx_mps"], c["vy_mps"], c["vz_mps"]]] = st["v_W"][0]
-        row[[c["qw"], c["qx"], c["qy"], c["qz"]]] = st["q_WB_wxyz"][0]
-        row[[c["wx_rad_s"], c["wy_rad_s"], c["wz_rad_s"]]] = st["w_B"][0]
-        row[[c["wind_x_mps"], c["wind_y_mps"], c["wind_z_mps"]]] = st["wind_v_W"][0]
-        row[c["status"]] = st["status"][0]
-        return row
+    @property
+    def sims(self) -> list[Simulator]:
+        """The Simulators the pilot's inputs go to: the live one, or every design."""
+        return self.compare.sims if self.compare is not None else [self.sim]
 
     def hello(self) -> P.Hello:
-        return P.Hello(session=self.id, scenario_name=self.sim.scenario.meta.name, dt_s=self.sim.dt_s,
-                       stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(self.sim.scenario),
-                       control=control_state(self.sim.scenario), channels=self.channels, wind_types=wind_types())
+        sc = self.sim.scenario
+        c = sc.thesis_model.linear_damping_per_s
+        per_n = 1.0 / (float(self.sim.model_info["mass_kg"]) * c) if sc.fidelity == "thesis" and c > 0 else 0.0
+        return P.Hello(session=self.id, scenario_name=sc.meta.name, dt_s=self.sim.dt_s,
+                       stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(sc),
+                       control=control_state(self.sim), channels=self.channels, wind_types=wind_types(),
+                       wind_force_to_air_mps_per_n=per_n, recording_hz=self.recorder.hz)
 
     def persist(self) -> None:
         """Write the current scenario (settings, gains, modes) as TOML in the CLI schema."""
@@ -117,48 +111,64 @@ class Session:
             steps = int(self._debt_s / self.sim.dt_s + 1e-9)
             if steps >= 1:
                 self._debt_s -= steps * self.sim.dt_s
-                self._sample = self.sim.step_sample(steps)[0]
-                self._record()
+                self._advance(steps)
+        if self.compare is not None:
+            msg = self.compare.message(self.probe.force_W_n(), self.paused, self.time_scale, self.input_seq)
+            self.outbox.append(msg)
+            return msg.states[0]
         return self.state_message()
 
-    def _record(self) -> None:
-        if self.recording and len(self.rows) < MAX_RECORD_ROWS:
-            self.rows.append(self._sample.copy())
+    def _advance(self, steps: int) -> None:
+        """``steps`` physics steps, cut at the recording grid (every 1/run.telemetry_hz s) so a
+        recording has a fixed rate whatever the stream's timing."""
+        while steps > 0:
+            k = min(steps, self.recorder.steps_to_next)
+            at_sample = k == self.recorder.steps_to_next
+            if self.compare is not None:
+                self.compare.step(k, at_sample)
+            else:
+                self._sample = self.sim.step_sample(k)[0]
+            self.probe.step(k)
+            steps -= k
+            if self.recorder.stepped(k) and self.compare is None:
+                self.recorder.add(self._sample, self.sim.scenario, self.probe.force_W_n())
+
+    @property
+    def recording(self) -> bool:
+        return self.recorder.active
 
     def state_message(self) -> P.State:
         if self.replay is not None:
             return self.replay.state(input_seq=self.input_seq, recording=self.recording)
-        r, c = self._sample, self._col
-        v = lambda *names: tuple(float(r[c[n]]) for n in names)  # noqa: E731
-        return P.State(
-            t_s=float(r[c["t_s"]]), p_W=v("x_m", "y_m", "z_m"), v_W=v("vx_mps", "vy_mps", "vz_mps"),
-            q_WB_wxyz=v("qw", "qx", "qy", "qz"), w_B=v("wx_rad_s", "wy_rad_s", "wz_rad_s"),
-            rotor_speed_rad_s=[float(r[i]) for i in self._speed_cols],
-            rotor_thrust_n=[float(r[i]) for i in self._thrust_cols],
-            wind_v_W=v("wind_x_mps", "wind_y_mps", "wind_z_mps"),
-            delta_att_rad_s=float(r[c["delta_att_rad_s"]]), delta_alt_m=float(r[c["delta_alt_m"]]),
-            delta_pos_m=float(r[c["delta_pos_m"]]), status=STATUS_NAMES.get(int(r[c["status"]]), "diverged"),
-            paused=self.paused, time_scale=self.time_scale, input_seq=self.input_seq, recording=self.recording,
-            replay=False)
+        return self.view.state(self._sample, wind_force_W_n=self.probe.force_W_n(), paused=self.paused,
+                               time_scale=self.time_scale, input_seq=self.input_seq, recording=self.recording)
 
     # -- messages ------------------------------------------------------------------------------
+    def _control_all(self, upd: dict[str, Any]) -> P.ControlUpdate:
+        """A control change for every flown Simulator (validated by the first: the same section)."""
+        for sim in self.sims:
+            sim.set_control(upd)
+        if self.compare is not None:
+            self.sim.set_control(upd)  # the live vehicle keeps the pilot's set-point, holds and gains
+        return P.ControlUpdate(control=control_state(self.sim))
+
     def handle(self, msg: Any) -> list[Any]:
         """Apply one validated client message; returns the messages to send back.
         Raises ConfigError (bad value) — the caller turns it into an Error message."""
         sc = self.sim.scenario
         if isinstance(msg, P.SetManual):
-            self.sim.set_manual(msg.thrust, msg.roll, msg.pitch, msg.yaw_rate)
+            for sim in self.sims:
+                sim.set_manual(msg.thrust, msg.roll, msg.pitch, msg.yaw_rate)
+            self.recorder.manual = (msg.thrust, msg.roll, msg.pitch, msg.yaw_rate)
             self.input_seq = msg.seq
             return []
         if isinstance(msg, P.SetSetpoint):
-            self.sim.set_control({"setpoint_position_m": list(msg.position_m), "setpoint_yaw_deg": msg.yaw_deg})
-            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+            return [self._control_all({"setpoint_position_m": list(msg.position_m), "setpoint_yaw_deg": msg.yaw_deg})]
         if isinstance(msg, P.SetModes):
             upd = {k: v for k, v in msg.model_dump(exclude={"type"}).items() if v is not None}
-            if upd:
-                self.sim.set_control(upd)
+            reply = self._control_all(upd) if upd else P.ControlUpdate(control=control_state(self.sim))
             self.persist()
-            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+            return [reply]
         if isinstance(msg, P.SetGains):
             loops = getattr(sc.control, msg.controller)
             if msg.loop not in type(loops).model_fields:
@@ -166,17 +176,33 @@ class Session:
                                   + ", ".join(k for k, f in type(loops).model_fields.items()
                                               if f.annotation is type(loops.position)))
             gains = {k: getattr(msg, k) for k in ("kp", "ki", "kd") if getattr(msg, k) is not None}
-            self.sim.set_control({msg.controller: {msg.loop: gains}})
+            reply = self._control_all({msg.controller: {msg.loop: gains}})
             self.persist()
-            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+            return [reply]
         if isinstance(msg, P.SetController):
-            self.sim.set_control({"controller": msg.controller})
+            reply = self._control_all({"controller": msg.controller})
             self.persist()
-            return [P.ControlUpdate(control=control_state(self.sim.scenario))]
+            return [reply]
+        if isinstance(msg, P.CompareStart):
+            if self.replay is not None:
+                raise GustlabError("leave the replay (Back to live) before comparing designs")
+            self.compare = Compare(self.sim.scenario, msg)  # raises ConfigError naming designs[i].<field>
+            self.recorder.active = False
+            self.recorder.restart_clock()
+            self.probe.reset()
+            self._debt_s = 0.0
+            return [self.compare.status(), self.recording_status()]
+        if isinstance(msg, P.CompareStop):
+            self.compare = None
+            self.probe = WindProbe(self.sim.scenario)  # the live vehicle's wind, from its own clock
+            self.probe.step(int(round(self.sim.time_s / self.sim.dt_s)))
+            self.recorder.restart_clock()
+            return [P.CompareStatus(active=False, ghosts=False, designs=[], seed=sc.run.seed, run_index=0),
+                    self.state_message()]
         if isinstance(msg, P.ReplayRecording):
-            if not self.rows:
+            if not self.recorder.rows:
                 raise GustlabError("nothing recorded yet: Record, then Stop, then Replay recording")
-            self.recording = False
+            self.recorder.active = False
             playback = prepare_playback(self.recording_bytes("parquet"), "this session's recording", None,
                                         model_of(self.sim))
             return [self.recording_status(), self.start_replay(playback), self.state_message()]
@@ -191,8 +217,9 @@ class Session:
                 self._reset_keep_control()
             elif msg.action == "step":
                 self.paused = True
-                self._sample = self.sim.step_sample(max(1, round(self.sim.control_dt_s / self.sim.dt_s)))[0]
-                self._record()
+                self._advance(max(1, round(self.sim.control_dt_s / self.sim.dt_s)))
+            if self.compare is not None:
+                return [self.compare.message(self.probe.force_W_n(), self.paused, self.time_scale, self.input_seq)]
             return [self.state_message()]
         if isinstance(msg, P.SetTimeScale):
             self.time_scale = msg.value
@@ -201,7 +228,6 @@ class Session:
             new = apply_settings(sc, msg.settings)
             self._build(new)
             self.sim.set_setpoint(new.control.setpoint_position_m, new.control.setpoint_yaw_deg)
-            self.rows = []
             self.persist()
             if self.replay is not None:  # the page now shows the new live vehicle
                 self.replay = None
@@ -209,9 +235,11 @@ class Session:
             return [self.hello()]
         if isinstance(msg, P.RecordCommand):
             if msg.action == "start":
-                self.rows, self.recording = [], True
+                if self.compare is not None:
+                    raise GustlabError("recording records the single vehicle: leave compare mode first")
+                self.recorder.start()
             else:
-                self.recording = False
+                self.recorder.active = False
             return [self.recording_status()]
         if isinstance(msg, P.Ping):
             return [P.Pong(id=msg.id, t_s=self.sim.time_s)]
@@ -250,34 +278,24 @@ class Session:
         c = self.sim.scenario.control
         self.sim.reset()  # clears inputs; the set-point comes back from the scenario's control
         self.sim.set_setpoint(c.setpoint_position_m, c.setpoint_yaw_deg)
+        if self.compare is not None:
+            self.compare.reset()
+        self.probe.reset()
+        self.recorder.restart_clock()
         self._debt_s = 0.0
-        self._sample = self._sample_now()
+        self._sample = self.view.now(self.sim, self._sample)
 
     # -- recordings ----------------------------------------------------------------------------
+    @property
+    def rows(self) -> list[np.ndarray]:
+        return self.recorder.rows
+
     def recording_status(self) -> P.RecordingStatus:
-        return P.RecordingStatus(active=self.recording, rows=len(self.rows),
+        return P.RecordingStatus(active=self.recording, rows=len(self.recorder.rows),
                                  csv_url=f"/recording/{self.id}.csv", parquet_url=f"/recording/{self.id}.parquet")
 
-    def recording_table(self):
-        import pyarrow as pa
-
-        from ..output import with_scenario_metadata
-
-        data = np.array(self.rows, dtype=float).reshape(-1, len(self.channels))
-        table = pa.table({c: (data[:, i].astype(np.uint8) if c == "status" else data[:, i])
-                          for i, c in enumerate(self.channels)})
-        return with_scenario_metadata(table, self.sim.scenario.to_toml())  # a replay draws this airframe
-
     def recording_bytes(self, fmt: str) -> bytes:
-        import pyarrow.csv as pacsv
-        import pyarrow.parquet as pq
-
-        buf = io.BytesIO()
-        if fmt == "csv":
-            pacsv.write_csv(self.recording_table(), buf)
-        else:
-            pq.write_table(self.recording_table(), buf, compression="zstd")
-        return buf.getvalue()
+        return self.recorder.to_bytes(fmt, self.sim.scenario.to_toml())
 
 
 def now() -> float:

@@ -1,0 +1,54 @@
+// The HUD: time and status, altitude and speed, attitude (numbers and the artificial horizon),
+// the wind that acts (air velocity, or force for the thesis wind), rotor thrusts, frame rate and
+// input latency. Text only (textContent); values of a crashed vehicle are shown as "–".
+import { el } from "./dom";
+import { Horizon } from "./horizon";
+import type { State } from "./protocol";
+import { eulerDeg } from "./scene";
+
+export interface HudExtras { fps: number; latencyMs: number | null; link: string; replaySource: string | null; label: string; }
+
+export class Hud {
+  readonly horizon = new Horizon();
+  private f: Record<string, HTMLElement> = {};
+
+  constructor(host: HTMLElement) {
+    const line = (...ids: string[]) => el("div", { class: "line" }, ...ids.map((id) => (this.f[id] = el("span", { id: `hud-${id}` }))));
+    host.replaceChildren(
+      el("div", { class: "hud-text" },
+        line("replay"), line("time", "status"), line("alt-label", "alt", "speed"), line("att"), line("wind"),
+        line("thrust"), el("div", { class: "small" }, line("small"))),
+      this.horizon.canvas);
+  }
+
+  private set(id: string, text: string): void { if (this.f[id].textContent !== text) this.f[id].textContent = text; }
+
+  show(s: State, x: HudExtras): void {
+    const [r, p, y] = eulerDeg(s.q_WB_wxyz);
+    const ok = s.status === "ok";
+    const n = (v: number, d: number) => (ok && Number.isFinite(v) ? v.toFixed(d) : "–");
+    this.set("replay", s.replay ? `REPLAY ${x.replaySource ?? ""}` : "");
+    this.f.replay.hidden = !s.replay;
+    this.set("time", `t ${s.t_s.toFixed(2)} s${s.paused ? " PAUSED" : ""} ×${s.time_scale}${x.label ? ` · ${x.label}` : ""}`);
+    this.set("status", x.link !== "open" ? " · DISCONNECTED" : ` · ${s.status.toUpperCase()}`);
+    this.f.status.className = x.link !== "open" || !ok ? "bad" : "";
+    this.set("alt-label", "altitude ");
+    this.set("alt", Number.isFinite(s.p_W[2]) ? s.p_W[2].toFixed(2) : "–");
+    this.set("speed", ` m · speed ${n(Math.hypot(...s.v_W), 2)} m/s`);
+    this.set("att", `roll ${r.toFixed(1)}° pitch ${p.toFixed(1)}° yaw ${y.toFixed(1)}°`);
+    this.set("wind", windText(s));
+    this.set("thrust", `thrust ${ok ? s.rotor_thrust_n.map((t) => t.toFixed(2)).join(" ") : "–"} N`);
+    this.set("small", `grid 1 m (bold 10 m) · poles 10 m · ${x.fps.toFixed(0)} fps · input ${x.latencyMs === null ? "–" : x.latencyMs.toFixed(0) + " ms"}`);
+    this.horizon.draw(r, p);
+  }
+}
+
+/** The wind that acts on the vehicle: its air velocity, else (thesis wind) its force. */
+export function windText(s: State): string {
+  const [ax, ay, az] = s.wind_v_W, [fx, fy, fz] = s.wind_force_W_n;
+  const dir = (x: number, y: number) => `toward ${((Math.atan2(y, x) * 180) / Math.PI).toFixed(0)}°`;
+  const parts: string[] = [];
+  if (Math.hypot(ax, ay, az) > 1e-6) parts.push(`air ${Math.hypot(ax, ay).toFixed(2)} m/s ${dir(ax, ay)}, vertical ${az.toFixed(2)}`);
+  if (Math.hypot(fx, fy, fz) > 1e-9) parts.push(`force ${Math.hypot(fx, fy).toFixed(2)} N ${dir(fx, fy)}`);
+  return `wind ${parts.length ? parts.join(" + ") : "calm (0 m/s, 0 N)"}`;
+}

@@ -1,0 +1,82 @@
+// The pilot's inputs → messages. Keys and pad move the set-point where a hold covers the axis
+// (keep position: x/y; keep altitude: z) and are sticks where none does; the thrust stick is
+// centred on the hover thrust the server reports, so switching keep altitude off hovers.
+// The page owns the set-point while it moves it: the server's echo of an older set-point does
+// not overwrite it (it would slow the keys down).
+import type { Connection } from "./connection";
+import { padAxes, readAxes, takeHeldSeconds } from "./input";
+import type { ControlState } from "./protocol";
+
+export const SETPOINT_SPEED_MPS = 3; // W/A/S/D with keep position
+export const CLIMB_SPEED_MPS = 2; // R/F with keep altitude
+const ECHO_HOLD_MS = 600; // after the last local set-point move, echoes keep the local value
+
+export class Pilot {
+  setpoint: [number, number, number] = [0, 0, 15];
+  private movedAt = -Infinity;
+  private lastSent = 0;
+  private lastSticks = "";
+  private lastSetpointSent = 0;
+  private seq = 0;
+  private lastTick = NaN;
+  /** seq → send time (ms) of the stick messages not yet seen in a State. */
+  readonly pending = new Map<number, number>();
+
+  constructor(private conn: Connection) {}
+
+  /** A ControlUpdate/Hello: adopt the server's set-point unless the keys are moving it. */
+  adopt(c: ControlState): void {
+    if (performance.now() - this.movedAt > ECHO_HOLD_MS) this.setpoint = [...c.setpoint_position_m];
+  }
+
+  /** Thrust stick 0..1 for an up/down axis −1..1 around the hover stick. */
+  static thrust(up: number, hover: number): number {
+    const h = Math.min(0.95, Math.max(0.05, hover));
+    return Math.max(0, Math.min(1, up >= 0 ? h + (1 - h) * 0.6 * up : h * (1 + 0.6 * up)));
+  }
+
+  /** Called every frame while live. The set-point moves by the wall time since the last call
+   * (not the frame time, which the renderer caps): slow frames do not slow the keys. */
+  tick(c: ControlState, now: number): void {
+    const dt = Number.isFinite(this.lastTick) ? Math.min(0.5, (now - this.lastTick) / 1000) : 0;
+    this.lastTick = now;
+    const a = readAxes(), pad = padAxes();
+    // Metres of set-point travel: key seconds held (exact) plus the pad's deflection × frame time.
+    const fwd = takeHeldSeconds("w", "s") + pad.fwd * dt, left = takeHeldSeconds("a", "d") + pad.left * dt;
+    const up = takeHeldSeconds("r", "f") + pad.up * dt;
+    const moveXY = c.keep_position && (fwd || left);
+    const moveZ = c.keep_altitude && up;
+    if (moveXY || moveZ) {
+      const sp = this.setpoint;
+      this.setpoint = [
+        sp[0] + (c.keep_position ? SETPOINT_SPEED_MPS * fwd : 0),
+        sp[1] + (c.keep_position ? SETPOINT_SPEED_MPS * left : 0),
+        Math.max(0, sp[2] + (c.keep_altitude ? CLIMB_SPEED_MPS * up : 0))];
+      this.movedAt = now;
+      if (now - this.lastSetpointSent > 50) this.sendSetpoint(c, now);
+    } else if (now - this.movedAt < ECHO_HOLD_MS && this.lastSetpointSent < this.movedAt) {
+      this.sendSetpoint(c, now); // the final position of a move
+    }
+    const sticks = {
+      thrust: c.keep_altitude ? 0 : Pilot.thrust(a.up, c.hover_thrust_stick),
+      pitch: c.keep_position ? 0 : 0.5 * a.fwd,
+      roll: c.keep_position ? 0 : -0.5 * a.left,
+      yaw_rate: a.yaw,
+    };
+    const key = JSON.stringify(sticks);
+    if (key === this.lastSticks && now - this.lastSent < 250) return;
+    this.lastSticks = key; this.lastSent = now;
+    this.seq++;
+    this.pending.set(this.seq, now);
+    if (this.pending.size > 50) this.pending.delete(this.pending.keys().next().value as number);
+    this.conn.send({ type: "manual", ...sticks, seq: this.seq });
+  }
+
+  private sendSetpoint(c: ControlState, now: number): void {
+    this.lastSetpointSent = now;
+    this.conn.send({ type: "setpoint", position_m: this.setpoint, yaw_deg: c.setpoint_yaw_deg });
+  }
+
+  /** Forget stick history (a new session). */
+  restart(): void { this.lastSticks = ""; this.pending.clear(); this.movedAt = -Infinity; }
+}

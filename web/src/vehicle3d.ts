@@ -1,0 +1,101 @@
+// One drawn vehicle, as the engine built it: n arms (the front arm red), tilted rotor discs with
+// spinning props, a thrust bar per rotor (0.12 m per hover thrust), its trail, and a shadow on
+// the ground (a disc that fades with height: the eye's height cue). Coordinates are W.
+import * as THREE from "three";
+import type { ModelInfo, State } from "./protocol";
+
+const TRAIL_POINTS = 2000;
+
+export class VehicleDrawing {
+  readonly group = new THREE.Group();
+  readonly arms: THREE.Mesh[] = [];
+  readonly shadow: THREE.Mesh;
+  readonly trail: THREE.Line;
+  /** Largest hub distance + rotor radius, m (sizes the shadow and the set-point marker). */
+  readonly span_m: number;
+  trailCount = 0;
+  private props: { mesh: THREE.Object3D; spin: number }[] = [];
+  private thrustBars: THREE.Mesh[] = [];
+  private trailPos = new Float32Array(TRAIL_POINTS * 3);
+  private propAngle = 0;
+
+  constructor(readonly model: ModelInfo, colour: number | null = null, opacity = 1) {
+    const fade = (m: THREE.Material) => { if (opacity < 1) { m.transparent = true; m.opacity *= opacity; m.depthWrite = false; } return m; };
+    const [bx, by, bz] = model.body_size_m;
+    this.group.add(new THREE.Mesh(new THREE.BoxGeometry(bx, by, bz), fade(new THREE.MeshStandardMaterial({ color: colour ?? 0x333a40 }))));
+    const up = new THREE.Vector3(0, 1, 0);
+    const hubs = model.rotor_position_B_m.map((p) => Math.hypot(p[0], p[1]));
+    const radius = Math.max(0.04, 0.45 * Math.min(...hubs) * Math.sin(Math.PI / Math.max(3, model.rotors)) * 1.6);
+    this.span_m = Math.max(...hubs) + radius;
+    model.rotor_position_B_m.forEach((p, k) => {
+      const len = Math.hypot(p[0], p[1]);
+      const arm = new THREE.Mesh(new THREE.CylinderGeometry(0.008, 0.008, len, 8),
+        fade(new THREE.MeshStandardMaterial({ color: k === 0 ? 0xd62728 : colour ?? 0x9aa4ad })));
+      arm.position.set(p[0] / 2, p[1] / 2, p[2] / 2);
+      arm.quaternion.setFromUnitVectors(up, new THREE.Vector3(p[0], p[1], 0).normalize());
+      arm.name = `arm${k + 1}`;
+      this.group.add(arm);
+      this.arms.push(arm);
+      const rotor = new THREE.Group();
+      rotor.position.set(...p);
+      rotor.quaternion.setFromUnitVectors(up, new THREE.Vector3(...model.rotor_axis_B[k]).normalize()); // +y = thrust axis
+      rotor.add(new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 0.002, 24),
+        fade(new THREE.MeshBasicMaterial({ color: model.rotor_spin[k] > 0 ? 0x6baed6 : 0xfdae6b, transparent: true, opacity: 0.35 }))));
+      const prop = new THREE.Mesh(new THREE.BoxGeometry(2 * radius, 0.004, 0.012), fade(new THREE.MeshStandardMaterial({ color: 0x222222 })));
+      prop.position.y = 0.006;
+      rotor.add(prop);
+      const bar = new THREE.Mesh(new THREE.CylinderGeometry(0.006, 0.006, 1, 6), fade(new THREE.MeshBasicMaterial({ color: 0x9467bd })));
+      bar.name = "thrust-bar";
+      rotor.add(bar);
+      this.props.push({ mesh: prop, spin: model.rotor_spin[k] });
+      this.thrustBars.push(bar);
+      this.group.add(rotor);
+    });
+    this.shadow = new THREE.Mesh(new THREE.CircleGeometry(1, 32),
+      new THREE.MeshBasicMaterial({ color: 0x000000, transparent: true, opacity: 0.35, depthWrite: false }));
+    this.shadow.name = "shadow";
+    const tg = new THREE.BufferGeometry();
+    tg.setAttribute("position", new THREE.BufferAttribute(this.trailPos, 3));
+    tg.setDrawRange(0, 0);
+    this.trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: colour ?? 0xff7f0e }));
+    this.trail.frustumCulled = false;
+  }
+
+  addTo(parent: THREE.Object3D): void { parent.add(this.group, this.shadow, this.trail); }
+  removeFrom(parent: THREE.Object3D): void { parent.remove(this.group, this.shadow, this.trail); }
+
+  /** Draw `s`, shifted by `offset` (compare mode draws designs side by side). */
+  update(s: State, dtFrame: number, offset: [number, number, number] = [0, 0, 0]): void {
+    const [w, x, y, z] = s.q_WB_wxyz;
+    const p: [number, number, number] = [s.p_W[0] + offset[0], s.p_W[1] + offset[1], s.p_W[2] + offset[2]];
+    this.group.position.set(...p);
+    this.group.quaternion.set(x, y, z, w);
+    const hover = this.model.hover_thrust_per_rotor_n || 1;
+    this.propAngle += dtFrame * 25;
+    s.rotor_thrust_n.forEach((t, k) => {
+      const bar = this.thrustBars[k];
+      if (!bar) return;
+      const len = Math.max(0.001, (0.12 * t) / hover);
+      bar.scale.y = len;
+      bar.position.y = len / 2;
+      const pr = this.props[k];
+      const rel = s.rotor_speed_rad_s[k] > 0 ? s.rotor_speed_rad_s[k] / 400 : Math.sqrt(Math.max(0, t / hover));
+      pr.mesh.rotation.y = pr.spin * this.propAngle * rel;
+    });
+    const h = Math.max(0, p[2]);
+    this.shadow.position.set(p[0], p[1], 0.02);
+    this.shadow.scale.setScalar(this.span_m * (1 + h / 40));
+    (this.shadow.material as THREE.MeshBasicMaterial).opacity = 0.45 / (1 + h / 8);
+    if (this.trailCount < TRAIL_POINTS) {
+      this.trailPos.set(p, 3 * this.trailCount++);
+    } else {
+      this.trailPos.copyWithin(0, 3);
+      this.trailPos.set(p, 3 * (TRAIL_POINTS - 1));
+    }
+    const g = this.trail.geometry;
+    g.setDrawRange(0, this.trailCount);
+    (g.attributes.position as THREE.BufferAttribute).needsUpdate = true;
+  }
+
+  clearTrail(): void { this.trailCount = 0; }
+}
