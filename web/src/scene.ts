@@ -119,7 +119,16 @@ export class View {
 
   render(): void {
     this.world.updateMatrixWorld();
+    // The camera follows the first vehicle, or the middle of the row of compared designs.
     const pos = this.vehicle.getWorldPosition(new THREE.Vector3());
+    let spread = 0;
+    if (this.drawings.length > 1) {
+      const ps = this.drawings.map((d) => d.group.getWorldPosition(new THREE.Vector3()));
+      pos.set(0, 0, 0);
+      for (const p of ps) pos.add(p);
+      pos.divideScalar(ps.length);
+      spread = Math.max(...ps.map((p) => p.distanceTo(pos)));
+    }
     this.controls.enabled = this.cameraMode === "orbit";
     // On board, the pilot's own vehicle (its thrust bars, props) would block the view: hide it.
     if (this.drawings[0]) this.drawings[0].group.visible = this.cameraMode !== "onboard";
@@ -134,7 +143,7 @@ export class View {
       if (flat.lengthSq() < 1e-6) flat.set(1, 0, 0);
       flat.normalize();
       if (this.cameraMode === "pursuit") {
-        const back = 1.6 + 4 * (this.drawings[0]?.span_m ?? 0.2);
+        const back = 1.6 + 4 * (this.drawings[0]?.span_m ?? 0.2) + 1.6 * spread;
         this.camera.position.copy(pos).addScaledVector(flat, -back).add(new THREE.Vector3(0, 0.4 * back, 0));
         this.camera.up.set(0, 1, 0);
         this.camera.lookAt(pos);
