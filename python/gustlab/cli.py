@@ -109,6 +109,8 @@ def _build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--settings-file", metavar="FILE", help="where the last settings persist (default "
                        "$XDG_CONFIG_HOME/gustlab/serve-last.toml)")
     serve.add_argument("--fresh", action="store_true", help="ignore the persisted last settings")
+    serve.add_argument("--study", metavar="DIR", help="open a finished study (gustlab study --out DIR): replay any "
+                       "run of any cell in the 3D view (Statistics → Study)")
     return p
 
 

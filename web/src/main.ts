@@ -10,6 +10,7 @@ import { Pilot } from "./pilot";
 import { Plots, VEHICLE_COLOURS, type Sample } from "./plots";
 import type { CompareStatus, ControlState, Hello, ReplayStatus, State } from "./protocol";
 import { type CameraMode, View } from "./scene";
+import { studySection } from "./study";
 
 const view = new View(document.getElementById("view")!);
 const conn = new Connection(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`);
@@ -56,6 +57,7 @@ const plots = new Plots(document.getElementById("plots")!, ...plotSize());
 window.addEventListener("resize", () => plots.resize(...plotSize()));
 app.plots = plots;
 const compare = comparePanel(conn, (f, m) => showError(f, m));
+const showStudy = studySection(document.querySelector("#panel-stats .body") as HTMLElement, conn);
 
 let errorTimer = 0;
 function showError(field: string, message: string): void {
@@ -85,6 +87,7 @@ conn.on((m) => {
       showSettings(m.settings, m.wind_types);
       setControl(m.control);
       compare.show(null);
+      showStudy(m.study);
       break;
     case "state": {
       const prev = app.state;

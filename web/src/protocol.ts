@@ -102,6 +102,26 @@ export interface DeltaStats {
   status: "ok" | "crashed" | "diverged";
 }
 
+/** One cell of the study (one group of the report) and its runs. */
+export interface StudyCell {
+  cell: number;
+  /** The cell's axis labels, e.g. rotors = 6 */
+  label: string;
+  run_index: number[];
+  /** Each run's δ_pos mean from results.parquet (−1: none) */
+  delta_pos_mean_m: number[];
+  /** Each run's status: 0 ok, 1 crashed, 2 diverged */
+  status: number[];
+}
+
+/**  */
+export interface StudyInfo {
+  name: string;
+  folder: string;
+  seed: number;
+  cells: StudyCell[];
+}
+
 /** Hold set-point (used by the position/altitude loops). */
 export interface SetSetpoint {
   type: "setpoint";
@@ -214,6 +234,13 @@ export interface CompareStop {
   type: "compare_stop";
 }
 
+/** Replay one run of one cell of the study ``gustlab serve --study DIR`` opened (re-simulated). */
+export interface StudyRun {
+  type: "study_run";
+  cell: number;
+  run_index: number;
+}
+
 /** Round-trip probe; answered with Pong carrying the same id. */
 export interface Ping {
   type: "ping";
@@ -237,6 +264,8 @@ export interface Hello {
   wind_force_to_air_mps_per_n: number;
   /** Recordings are sampled at this fixed rate (run.telemetry_hz) */
   recording_hz: number;
+  /** The study opened with gustlab serve --study DIR */
+  study: StudyInfo | null;
 }
 
 /** One streamed sample (about 60 per second). */
@@ -341,5 +370,5 @@ export interface Pong {
   t_s: number;
 }
 
-export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | Ping;
+export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | StudyRun | Ping;
 export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | CompareStatus | CompareState | Pong;

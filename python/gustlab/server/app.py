@@ -91,7 +91,7 @@ def origin_allowed(origin: str | None, server_port: int | None, bind_host: str) 
 
 
 def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: str = "127.0.0.1",
-               static_dir: Path = STATIC_DIR) -> Starlette:
+               static_dir: Path = STATIC_DIR, study: Any = None) -> Starlette:
     """The app serving ``scenario`` (each session starts from it and the last Apply persists to
     ``persist_path`` as TOML)."""
     sessions: dict[str, Session] = {}
@@ -105,7 +105,7 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
             return
         await ws.accept()
         try:
-            session = Session(state["scenario"], persist_path)
+            session = Session(state["scenario"], persist_path, study)
         except GustlabError as err:  # e.g. persisted settings the engine rejects
             await ws.send_text(P.Error(field="config", message=str(err)).model_dump_json())
             await ws.close(code=1011)

@@ -203,6 +203,14 @@ class CompareStop(_Msg):
     type: Literal["compare_stop"]
 
 
+class StudyRun(_Msg):
+    """Replay one run of one cell of the study ``gustlab serve --study DIR`` opened (re-simulated)."""
+
+    type: Literal["study_run"]
+    cell: int = Field(ge=0)
+    run_index: int = Field(ge=0)
+
+
 class Ping(_Msg):
     """Round-trip probe; answered with Pong carrying the same id."""
 
@@ -212,7 +220,8 @@ class Ping(_Msg):
 
 ClientMessage = Annotated[
     Union[SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand, SetTimeScale, ApplySettings,
-          RecordCommand, ReplayControl, ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, Ping],
+          RecordCommand, ReplayControl, ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, StudyRun,
+          Ping],
     Field(discriminator="type"),
 ]
 CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
@@ -253,6 +262,23 @@ class ControlState(_Msg):
                                       "its thrust there when keep altitude is off)")
 
 
+class StudyCell(_Msg):
+    """One cell of the study (one group of the report) and its runs."""
+
+    cell: int
+    label: str = Field(description="The cell's axis labels, e.g. rotors = 6")
+    run_index: list[int]
+    delta_pos_mean_m: list[float] = Field(description="Each run's δ_pos mean from results.parquet (−1: none)")
+    status: list[int] = Field(description="Each run's status: 0 ok, 1 crashed, 2 diverged")
+
+
+class StudyInfo(_Msg):
+    name: str
+    folder: str
+    seed: int
+    cells: list[StudyCell]
+
+
 class Hello(_Msg):
     """First message of a session, and again after every Apply (the vehicle was rebuilt)."""
 
@@ -271,6 +297,7 @@ class Hello(_Msg):
         description="Air speed whose drag equals 1 N of wind force, m/s per N (thesis fidelity: 1/(m·c)); "
                     "the page moves its wind streaks with it")
     recording_hz: float = Field(description="Recordings are sampled at this fixed rate (run.telemetry_hz)")
+    study: StudyInfo | None = Field(None, description="The study opened with gustlab serve --study DIR")
 
 
 class State(_Msg):
@@ -391,10 +418,11 @@ ServerMessage = Annotated[
 
 CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand,
                                               SetTimeScale, ApplySettings, RecordCommand, ReplayControl,
-                                              ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, Ping)
+                                              ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, StudyRun,
+                                              Ping)
 SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus,
                                               CompareStatus, CompareState, Pong)
 SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, Settings, ModelInfo, Gains, ControlState, Design,
-                                              CompareDesignInfo, DeltaStats)
+                                              CompareDesignInfo, DeltaStats, StudyCell, StudyInfo)
 
 CLIENT_TAGS: frozenset[str] = frozenset(m.model_fields["type"].annotation.__args__[0] for m in CLIENT_MODELS)

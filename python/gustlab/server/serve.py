@@ -42,7 +42,12 @@ def serve(args: argparse.Namespace) -> int:
     settings_file = Path(args.settings_file) if args.settings_file else default_settings_file()
     sc = starting_scenario(args, settings_file)
     Simulator(sc, n=1)  # fail now (exit 2) rather than in the first session
-    app = create_app(sc, persist_path=settings_file, host=args.host)
+    study = None
+    if getattr(args, "study", None):
+        from .study_runs import StudyRuns
+
+        study = StudyRuns(args.study)  # a bad folder is a GustlabError (exit 2) naming the file
+    app = create_app(sc, persist_path=settings_file, host=args.host, study=study)
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio", ws_max_size=1 << 20,
                             ws_ping_interval=20.0)
     server = uvicorn.Server(config)

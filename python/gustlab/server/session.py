@@ -47,8 +47,10 @@ class Session:
     """The state of one WebSocket session. Call :meth:`tick` about :data:`STREAM_HZ` times a
     second with the wall clock; call :meth:`handle` with each validated client message."""
 
-    def __init__(self, scenario: Scenario, persist_path: Path | None = None) -> None:
+    def __init__(self, scenario: Scenario, persist_path: Path | None = None, study: Any = None) -> None:
         self.id = secrets.token_urlsafe(9)
+        self.study = study
+        """The :class:`~.study_runs.StudyRuns` of ``gustlab serve --study DIR``, if any."""
         self.persist_path = persist_path
         self.paused = False
         self.time_scale = 1.0
@@ -84,7 +86,8 @@ class Session:
         return P.Hello(session=self.id, scenario_name=sc.meta.name, dt_s=self.sim.dt_s,
                        stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(sc),
                        control=control_state(self.sim), channels=self.channels, wind_types=wind_types(),
-                       wind_force_to_air_mps_per_n=per_n, recording_hz=self.recorder.hz)
+                       wind_force_to_air_mps_per_n=per_n, recording_hz=self.recorder.hz,
+                       study=self.study.info() if self.study is not None else None)
 
     def persist(self) -> None:
         """Write the current scenario (settings, gains, modes) as TOML in the CLI schema."""
@@ -206,6 +209,13 @@ class Session:
             playback = prepare_playback(self.recording_bytes("parquet"), "this session's recording", None,
                                         model_of(self.sim))
             return [self.recording_status(), self.start_replay(playback), self.state_message()]
+        if isinstance(msg, P.StudyRun):
+            if self.study is None:
+                raise GustlabError("no study is open: start the server with gustlab serve --study DIR")
+            data, name = self.study.telemetry(msg.cell, msg.run_index)
+            self.compare = None
+            playback = prepare_playback(data, name, None, model_of(self.sim))
+            return [self.start_replay(playback), self.state_message()]
         if isinstance(msg, (P.ReplayControl, P.ReplaySeek, P.ReplaySpeed)):
             return self._handle_replay(msg)
         if isinstance(msg, P.SimCommand):
