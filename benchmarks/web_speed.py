@@ -1,6 +1,8 @@
 """Interactive-simulator figures (measured, not asserted): state-stream rate and real-time factor
 over a real uvicorn on loopback, server-side input latency (a `manual` message → the first
-streamed state that carries its `seq`), and the page's frame rate in headless Chromium.
+streamed state that carries its `seq`), and in headless Chromium at 1280×720 with the wind
+streaks on, for the single-vehicle page and compare mode with 4 designs: frame rate, State
+messages received per second, real-time factor and stick → state latency.
 
     python benchmarks/web_speed.py          # writes benchmarks/results/web.md
 """
@@ -10,6 +12,7 @@ from __future__ import annotations
 import asyncio
 import datetime as dt
 import json
+import os
 import statistics
 import sys
 import time
@@ -50,41 +53,72 @@ async def stream_and_latency(base: str, seconds: float = 5.0, probes: int = 20):
         return rate, rtf, lat
 
 
-def page_fps(base: str, seconds: float = 5.0) -> tuple[float, list[float]]:
+FPS_JS = """(ms) => new Promise(res => { let n = 0; const t0 = performance.now();
+    const s0 = gustlab.states, t_s0 = gustlab.state.t_s, l0 = gustlab.latencyMs.length;
+    const f = () => { n++; if (performance.now() - t0 < ms) requestAnimationFrame(f);
+      else res({ frames: n, wall_s: (performance.now() - t0) / 1000, states: gustlab.states - s0,
+                 sim_s: gustlab.state.t_s - t_s0, latency: gustlab.latencyMs.slice(l0),
+                 streaks: gustlab.view.windField.lines.visible, vehicles: gustlab.view.drawings.length,
+                 software: gustlab.view.software }); };
+    requestAnimationFrame(f); })"""
+COMPARE_4 = ("gustlab.conn.send({type: 'compare', designs: [{name: 'quad', rotors: 4}, {name: 'hexa', rotors: 6}, "
+             "{name: 'octo', rotors: 8}, {name: 'quad pid', rotors: 4, controller: 'pid'}]})")
+
+
+def page_figures(base: str, seconds: float = 8.0) -> dict[str, dict]:
+    """Page frame rate, State messages received per second, real-time factor and stick → state
+    latency in headless Chromium at 1280×720, wind streaks on: one vehicle, then compare mode
+    with 4 designs."""
     from playwright.sync_api import sync_playwright
 
+    out = {}
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path="/usr/bin/chromium", args=[
             "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
             "--enable-unsafe-swiftshader"])
-        page = browser.new_page(viewport={"width": 1280, "height": 800})
-        page.goto(base)
-        page.wait_for_timeout(2000)
-        frames = page.evaluate("""(ms) => new Promise(res => { let n = 0; const t0 = performance.now();
-            const f = () => { n++; if (performance.now() - t0 < ms) requestAnimationFrame(f); else res(n); };
-            requestAnimationFrame(f); })""", seconds * 1000)
-        # The page sends its stick state (with a sequence number) at least every 250 ms and
-        # records, per message, the time until the first streamed state that carries it.
-        latencies = page.evaluate("() => window.gustlab.latencyMs.slice()")
+        for name, setup in (("single vehicle", None), ("compare, 4 vehicles", COMPARE_4)):
+            page = browser.new_page(viewport={"width": 1280, "height": 720})
+            page.goto(base)
+            page.wait_for_function("window.gustlab && gustlab.states > 10", timeout=60_000)
+            if setup:
+                page.evaluate(setup)
+                page.wait_for_function("gustlab.compare && gustlab.compareStates.length === 4", timeout=30_000)
+            page.wait_for_timeout(3000)
+            # The page sends its stick state (with a sequence number) at least every 250 ms and
+            # records, per message, the time until the first streamed state that carries it.
+            out[name] = page.evaluate(FPS_JS, seconds * 1000)
+            page.close()
         browser.close()
-        return frames / seconds, latencies
+    return out
 
 
 def main() -> None:
     with running_server() as base:
         rate, rtf, lat = asyncio.run(stream_and_latency(base))
-        fps, page_lat = page_fps(base)
+        pages = page_figures(base)
+    load = os.getloadavg()
     lines = [
         "# Interactive simulator figures (`python benchmarks/web_speed.py`)", "",
-        f"- date: {dt.datetime.now(dt.timezone.utc).isoformat(timespec='seconds')}; machine: 2 cores; loopback; "
-        "Debian Chromium headless with software WebGL (SwiftShader)",
+        f"- date: {dt.datetime.now(dt.timezone.utc).isoformat(timespec='seconds')}; machine: {os.cpu_count()} cores, "
+        f"load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} (1 / 5 / 15 min) while measuring — "
+        "the machine was shared, so these are lower bounds of what it does unloaded; loopback; "
+        "Debian Chromium headless with software WebGL (SwiftShader), 1280×720, wind streaks on",
+        "", "Server (WebSocket client, no page):", "",
         f"- state stream: {rate:.1f} Hz over 5 s; real-time factor {rtf:.3f}",
-        f"- input latency (manual message → first state carrying it), server side: median "
+        f"- input latency (manual message → first state carrying it): median "
         f"{statistics.median(lat) * 1000:.1f} ms, max {max(lat) * 1000:.1f} ms over {len(lat)} probes",
-        f"- page frame rate (requestAnimationFrame over 5 s): {fps:.1f} fps",
-        f"- input latency in the page (stick message sent → first state carrying it received): median "
-        f"{statistics.median(page_lat):.1f} ms, max {max(page_lat):.1f} ms over {len(page_lat)} messages", "",
+        "", "Page (target: ≥ 30 fps, 60 Hz state stream at real time, stick → state median ≤ 50 ms):", "",
+        "| page | frames/s | states/s received | real-time factor | stick → state median (max), ms | "
+        "messages | streaks | software GL (75 % resolution) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
+    for name, f in pages.items():
+        lat_ms = f["latency"]
+        med = f"{statistics.median(lat_ms):.0f} ({max(lat_ms):.0f})" if lat_ms else "–"
+        lines.append(f"| {name} ({f['vehicles']} drawn) | {f['frames'] / f['wall_s']:.1f} | {f['states'] / f['wall_s']:.1f} | "
+                     f"{f['sim_s'] / f['wall_s']:.3f} | {med} | {len(lat_ms)} | {'on' if f['streaks'] else 'off'} | "
+                     f"{'yes' if f['software'] else 'no'} |")
+    lines.append("")
     out = ROOT / "benchmarks" / "results" / "web.md"
     out.write_text("\n".join(lines), encoding="utf-8")
     print("\n".join(lines))
