@@ -15,20 +15,21 @@ from gustlab.server.app import create_app
 
 
 @contextmanager
-def running_server(persist_path: Path | None = None, preset: str = "thesis-quad", **app_options) -> Iterator[str]:
-    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app (``app_options`` go to
-    ``create_app``: token, limits, host)."""
+def running_server(persist_path: Path | None = None, preset: str = "thesis-quad", port: int = 0,
+                   **app_options) -> Iterator[str]:
+    """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves the app (``port`` 0: a free one;
+    ``app_options`` go to ``create_app``: token, limits, host, study)."""
     with serving(create_app(load_preset(preset), persist_path=persist_path, **app_options),
-                 app_options.get("limits")) as url:
+                 app_options.get("limits"), port) as url:
         yield url
 
 
 @contextmanager
-def serving(app, limits=None) -> Iterator[str]:
+def serving(app, limits=None, port: int = 0) -> Iterator[str]:
     """Yield ``http://127.0.0.1:<port>`` while a uvicorn serves ``app`` in a background thread."""
     from gustlab.server.limits import DEFAULT_LIMITS
 
-    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", ws="websockets-sansio",
+    config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning", ws="websockets-sansio",
                             ws_max_size=(limits or DEFAULT_LIMITS).max_frame_bytes, lifespan="off")
     server = uvicorn.Server(config)
     thread = threading.Thread(target=server.run, daemon=True)

@@ -136,7 +136,7 @@ class RateLimits:
 
 def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: str = "127.0.0.1",
                static_dir: Path = STATIC_DIR, token: str | None = None,
-               limits: ServerLimits = DEFAULT_LIMITS) -> Guard:
+               limits: ServerLimits = DEFAULT_LIMITS, study: Any = None) -> Guard:
     """The app serving ``scenario`` (each session starts from it and the last Apply persists to
     ``persist_path`` as TOML). ``token``: required on every request when set (see security.py)."""
     sessions: dict[str, Session] = {}
@@ -167,7 +167,7 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
 
     async def run_session(ws: WebSocket) -> None:
         try:
-            session = await engine.run("new session", Session, state["scenario"], persist_path)
+            session = await engine.run("new session", Session, state["scenario"], persist_path, study)
         except GustlabError as err:  # e.g. persisted settings the engine rejects
             await ws.send_text(P.Error(field="config", message=safe_text(str(err))).model_dump_json())
             await ws.close(code=1011)
@@ -207,8 +207,8 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
                 for reply in replies:
                     if not (isinstance(reply, P.Error) and reply.field == "rate" and not reply.message):
                         await send(reply)
-                if any(isinstance(r, P.Hello) for r in replies):
-                    state["scenario"] = session.sim.scenario  # new sessions start from the last Apply
+                if any(isinstance(r, (P.Hello, P.ControlUpdate)) for r in replies):
+                    state["scenario"] = session.sim.scenario  # a reload starts from the last Apply, gains and holds
                 if close:
                     await ws.close(code=1011)
                     break

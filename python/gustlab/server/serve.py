@@ -46,7 +46,12 @@ def serve(args: argparse.Namespace) -> int:
     sc = starting_scenario(args, settings_file)
     Simulator(sc, n=1)  # fail now (exit 2) rather than in the first session
     token = None if is_loopback(args.host) else new_token()
-    app = create_app(sc, persist_path=settings_file, host=args.host, token=token)
+    study = None
+    if getattr(args, "study", None):
+        from .study_runs import StudyRuns
+
+        study = StudyRuns(args.study)  # a bad folder is a GustlabError (exit 2) naming the file
+    app = create_app(sc, persist_path=settings_file, host=args.host, token=token, study=study)
     config = uvicorn.Config(app, host=args.host, port=args.port, log_level="warning", ws="websockets-sansio",
                             ws_max_size=DEFAULT_LIMITS.max_frame_bytes, ws_ping_interval=20.0,
                             timeout_graceful_shutdown=2)
