@@ -283,7 +283,10 @@ def _build_cells(s: StudySettings, base: Scenario, axes: tuple[ResolvedAxis, ...
             sc = Scenario.model_validate(data)
         except ConfigError as err:
             for p in err.problems:
-                problems.append(_attribute(p, where, index, cell_text))
+                # The run length is the study's window: name settle_s / measure_s, not run.duration_s.
+                window = _window_problems(data["run"].get("telemetry_hz"), s, index, cell_text) \
+                    if p.field == "run.duration_s" else []
+                problems.extend(window or [_attribute(p, where, index, cell_text)])
             continue
         try:
             _core.validate_config_json(sc.to_core_json())
@@ -296,7 +299,7 @@ def _build_cells(s: StudySettings, base: Scenario, axes: tuple[ResolvedAxis, ...
             problems.append(_attribute(Problem(str(fld), value, "a configuration the engine can build",
                                                f"rejected by the engine: {msg}"), where, index, cell_text))
             continue
-        problems.extend(_window_problems(sc, s, index, cell_text))
+        problems.extend(_window_problems(sc.run.telemetry_hz, s, index, cell_text))
         cells.append(Cell(index, steps, labels, settings, sc))
     if problems:
         unique: list[Problem] = []
@@ -322,14 +325,16 @@ def _attribute(p: Problem, where: dict[str, str], index: int, cell_text: str) ->
     return Problem(f"cell {index} ({cell_text}) → {p.field}", p.value, p.allowed, reason)
 
 
-def _window_problems(sc: Scenario, s: StudySettings, index: int, cell_text: str) -> list[Problem]:
+def _window_problems(telemetry_hz: Any, s: StudySettings, index: int, cell_text: str) -> list[Problem]:
     """settle_s and measure_s must be whole numbers of telemetry samples (and so of physics steps)."""
-    period = 1.0 / sc.run.telemetry_hz
+    if isinstance(telemetry_hz, bool) or not isinstance(telemetry_hz, (int, float)) or not telemetry_hz > 0:
+        return []  # the scenario validation names a bad telemetry rate
+    period = 1.0 / telemetry_hz
     out = []
     for name, value in (("study.settle_s", s.settle), ("study.measure_s", s.measure_s)):
         k = value / period
         if abs(k - round(k)) > 1e-6:
             out.append(Problem(name, value, f"a multiple of the telemetry period {period:g} s "
-                                            f"(run.telemetry_hz = {sc.run.telemetry_hz:g})",
+                                            f"(run.telemetry_hz = {telemetry_hz:g})",
                                f"not a whole number of samples (cell {index}: {cell_text})"))
     return out
