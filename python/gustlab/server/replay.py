@@ -123,13 +123,15 @@ class _Columns:
 
         head = bytes(data[:4096])
         if b"\0" in head or not re.match(rb"\s*[A-Za-z_\"]", head):
-            raise ReplayFileError("file", f"{self.name}: neither Parquet nor a CSV with a header row; allowed: {FORMATS}")
+            raise ReplayFileError("file", f"{self.name}: neither Parquet nor a CSV with a header row; "
+                                  f"allowed: {FORMATS}")
         end = data.find(b"\n", 0, 1 << 20)
         header = bytes(data[: end if end >= 0 else 1 << 20])
         try:
             self.names = next(csv.reader([header.decode("utf-8").strip("\r\ufeff")]))
         except (UnicodeDecodeError, StopIteration, csv.Error) as err:
-            raise ReplayFileError("file", f"{self.name}: not a readable CSV header ({err}); allowed: {FORMATS}") from None
+            raise ReplayFileError("file", f"{self.name}: not a readable CSV header ({err}); "
+                                  f"allowed: {FORMATS}") from None
         self.types = {}
         self.max_rows = data.count(b"\n")
         self.scenario_toml = None
@@ -163,7 +165,8 @@ class _Columns:
         except pa.ArrowInvalid as err:
             raise self._csv_error(err) from None
         except (pa.ArrowException, OSError, ValueError) as err:
-            raise ReplayFileError("file", f"{self.name}: could not be read ({str(err)[:200]}); allowed: {FORMATS}") from None
+            raise ReplayFileError("file", f"{self.name}: could not be read ({str(err)[:200]}); "
+                                  f"allowed: {FORMATS}") from None
 
     def _read(self, cols: list[str]):
         if self._csv is None:

@@ -277,7 +277,7 @@ class Session:
 
         from ..output import with_scenario_metadata
 
-        data = np.array(self.rows, dtype=float).reshape(-1, len(self.channels))
+        data = np.array(list(self.rows), dtype=float).reshape(-1, len(self.channels))  # snapshot: read off the loop
         table = pa.table({c: (data[:, i].astype(np.uint8) if c == "status" else data[:, i])
                           for i, c in enumerate(self.channels)})
         return with_scenario_metadata(table, self.sim.scenario.to_toml())  # a replay draws this airframe
