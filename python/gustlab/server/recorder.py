@@ -69,14 +69,17 @@ class Recorder:
 
         from ..output import with_scenario_metadata
 
-        data = np.array(self.rows, dtype=float).reshape(-1, len(self.channels))
+        # A snapshot of equal length: downloads read it off the event loop while rows are added.
+        n = min(len(self.rows), len(self.pilot), len(self.controllers))
+        rows, pilot_rows, controllers = self.rows[:n], self.pilot[:n], self.controllers[:n]
+        data = np.array(rows, dtype=float).reshape(-1, len(self.channels))
         cols = {"run_index": np.zeros(len(data), dtype=np.int64)}
         cols.update({c: (data[:, i].astype(np.uint8) if c == "status" else data[:, i])
                      for i, c in enumerate(self.channels)})
-        pilot = np.array(self.pilot, dtype=float).reshape(-1, len(PILOT_COLUMNS))
+        pilot = np.array(pilot_rows, dtype=float).reshape(-1, len(PILOT_COLUMNS))
         for i, name in enumerate(PILOT_COLUMNS):
             cols[name] = pilot[:, i].astype(bool) if name in BOOL_COLUMNS else pilot[:, i]
-        cols["controller"] = pa.array(self.controllers, type=pa.string())
+        cols["controller"] = pa.array(controllers, type=pa.string())
         return with_scenario_metadata(pa.table(cols), scenario_toml)  # a replay draws this airframe
 
     def to_bytes(self, fmt: str, scenario_toml: str) -> bytes:
