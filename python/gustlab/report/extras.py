@@ -111,7 +111,8 @@ def envelope(data: StudyData) -> list[dict[str, Any]]:
             fraction.append(float(held_all[m].mean()) if m.any() else float("nan"))
         crit, lo, hi = critical_with_ci(levels, held, data.design == "paired")
         out.append({"design": labels, "critical": crit, "ci_low": lo, "ci_high": hi, "levels": levels.tolist(),
-                    "fraction_held": fraction, "runs": int(ids.size), "axis": axis.name, "unit": axis.unit})
+                    "fraction_held": fraction, "runs": int(ids.size), "axis": axis.name, "unit": axis.unit,
+                    "axis_label": axis.label})
     return out
 
 
@@ -200,8 +201,7 @@ def draw_extras(data: StudyData, folder: Path) -> list[dict[str, Any]]:
             if math.isfinite(e["critical"]):
                 ax.axvline(e["critical"], color=line[0].get_color(), linestyle=":", linewidth=0.8)
         ax.axhline(HOLD_FRACTION, color="#888888", linestyle="--", linewidth=0.8)
-        unit = env[0]["unit"]
-        ax.set_xlabel(f"{env[0]['axis']}" + (f" [{unit}]" if unit else ""))
+        ax.set_xlabel(env[0]["axis_label"])
         ax.set_ylabel("fraction of runs holding station")
         ax.set_ylim(-0.02, 1.02)
         ax.grid(color="#dddddd", linewidth=0.6)
