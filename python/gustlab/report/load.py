@@ -44,8 +44,8 @@ MEASURES: dict[str, Measure] = {
     "delta_alt_m": Measure("delta_alt_m", "δ_alt", r"$\delta_{alt}$", "m", "altitude"),
     "delta_pos_m": Measure("delta_pos_m", "δ_pos", r"$\delta_{pos}$", "m", "position"),
 }
-EVENT_METRICS = {"peak": ("peak {s} after the event", "peak", "{u}"),
-                 "recovery_s": ("recovery time of {s}", "recovery", "s")}
+EVENT_METRICS = {"peak": ("peak after the event", "peak", "{u}"),
+                 "recovery_s": ("recovery time after the event", "recovery", "s")}
 
 
 def event_measure(base: Measure, kind: str) -> Measure:
@@ -54,7 +54,7 @@ def event_measure(base: Measure, kind: str) -> Measure:
     sub = base.tex.strip("$")
     tex = rf"$\mathrm{{{short}}}\ {sub}$" if kind == "peak" else rf"$t_{{rec}}({sub})$"
     return Measure(f"{base.column}_event_{kind}", f"{short} {base.symbol}", tex, unit.format(u=base.unit),
-                   what.format(s=base.symbol), per_run_statistic=False)
+                   what, per_run_statistic=False)
 
 
 _ALIASES = {alias: key for key, m in MEASURES.items()
