@@ -84,9 +84,13 @@ def test_results_have_one_row_per_run_in_the_contract_schema(tmp_path):
                 "seed", "protocol", "window_s", "statistic", "timings"):
         assert key in meta, key
     assert meta["status"] == "complete" and meta["window_s"] == [1.0, 2.0] and meta["seeds_per_cell"] == 3
-    assert meta["cells"][3] == {"cell": 3, "labels": {"tilt_deg": 20, "fidelity": "physical"},
-                                "overrides": {"airframe.tilt_deg": 20, "fidelity": "physical",
-                                              "control.controller": "pid", "control.rate_hz": 500}}
+    cell3 = dict(meta["cells"][3])
+    options = cell3.pop("options")
+    assert cell3 == {"cell": 3, "labels": {"tilt_deg": 20, "fidelity": "physical"},
+                     "overrides": {"airframe.tilt_deg": 20, "fidelity": "physical",
+                                   "control.controller": "pid", "control.rate_hz": 500}}
+    assert options["window_s"] == [1.0, 2.0] and options["station_radius_m"] == 3.0  # 20 × 0.15 m arms
+    assert meta["design"] == "paired"
     assert meta["axes"][1]["paths"] == ["fidelity", "control.controller", "control.rate_hz"]
     assert meta["timings"]["simulation_s"] > 0 and meta["timings"]["total_s"] >= meta["timings"]["simulation_s"]
 
