@@ -1,6 +1,8 @@
 """The study report (``gustlab report DIR``): box-whisker figures per measure and axis (as thesis
-Figs. 19–24), Kruskal–Wallis and pairwise Mann–Whitney tests with effect sizes, bootstrap CIs of
-medians, and a written finding per measure × axis × panel.
+Figs. 19–24), the tests that fit the design (paired Friedman / Wilcoxon under common random
+numbers, else Kruskal–Wallis / Mann–Whitney) with effect sizes, bootstrap CIs of medians, the
+zero-wind baseline and offset/fluctuation beside each group, a written finding per measure × axis ×
+panel, and the wind envelope and Bode sections when the study calls for them.
 
     from gustlab.report import build_report
     info = build_report("runs/rotors")      # reads DIR/study.json and DIR/results.parquet

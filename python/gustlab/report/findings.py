@@ -2,15 +2,21 @@
 
 Template (significant; α = 0.05)::
 
-    At {panel axis} = {panel label}, {axis title} has a significant effect on {δ} (Kruskal–Wallis
-    H = {H}, p = {p}, ε² = {ε²}, {magnitude}); median {δ} {rises|falls} from {m₀} {unit}
-    ({axis} = {first}, n = {n₀}) to {m₁} {unit} ({axis} = {last}, n = {n₁}); {j} of {J} pairs
-    differ (Mann–Whitney, Holm-adjusted).{crashed}
+    At {panel axis} = {panel label}, {axis title} has a significant effect on {δ} ({test}
+    {statistic} = …, p = {p}, {effect size} = …, {magnitude}[, {n} paired runs]); median {δ}
+    {rises|falls} from {m₀} {unit} ({axis} = {first}, n = {n₀}) to {m₁} {unit} ({axis} = {last},
+    n = {n₁}); {j} of {J} pairs differ ({pair test}, Holm-adjusted). Medians (first → last):
+    zero-wind baseline …; offset …; fluctuation … {unit}.{excluded}
+
+The test is Friedman / Wilcoxon signed-rank (χ², T; Kendall's W, rank-biserial r) for a paired
+design, Kruskal–Wallis (H, ε²) for an independent one; identical replicates read
+"… deterministic: no test (…)".
 
 Not significant: "… has no significant effect on {δ} (Kruskal–Wallis H = …, p = …, ε² = …,
 {magnitude}); medians range from {lo} to {hi} {unit}.{crashed}". For an axis whose labels are
 not all numbers, "rises/falls from … to …" becomes "is lowest at … and highest at …".
-{crashed} is " Excluded crashed runs: 2 at rotors = 3, 1 at rotors = 4." when any run crashed.
+{excluded} is " Excluded runs that did not hold: 2 crashed at rotors = 3; 1 lost station at rotors = 4."
+when any run did not hold, plus a count of unsettled runs.
 Without a panel axis the sentence starts with the axis title ("Rotor count has …").
 Untestable families: "…: the effect of {axis title} on {δ} cannot be tested ({reason})."
 
