@@ -102,3 +102,14 @@ def test_cli_policy_errors_exit_2(tmp_path):
     out = subprocess.run([sys.executable, "-m", "gustlab", "fly", "--policy", str(tmp_path / "p.npz"), "--seconds", "3"],
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 2 and "--policy" in out.stderr
+
+
+def test_recorded_ppo_policy_still_holds_station():
+    """The PPO policy of benchmarks/results/ppo_hover.md, flown in today's environment: it must
+    still hold station (the recorded result stays true while the env's semantics do not drift)."""
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "benchmarks" / "results" / "ppo_hover_policy.npz"
+    s = fly_policy(path, episodes=4, seed=500)
+    assert s["time_limit_fraction"] == 1.0
+    assert s["mean_return"] > 900 and s["mean_rms_position_error_m"] < 0.6
