@@ -21,8 +21,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "python"))
 
-from server_util import running_server  # noqa: E402
 from websockets.asyncio.client import connect  # noqa: E402
+
+from server_util import running_server  # noqa: E402
 
 
 async def _next(ws, kind):
@@ -99,7 +100,7 @@ def main() -> None:
     load = os.getloadavg()
     lines = [
         "# Interactive simulator figures (`python benchmarks/web_speed.py`)", "",
-        f"- date: {dt.datetime.now(dt.timezone.utc).isoformat(timespec='seconds')}; machine: {os.cpu_count()} cores, "
+        f"- date: {dt.datetime.now(dt.UTC).isoformat(timespec='seconds')}; machine: {os.cpu_count()} cores, "
         f"load average {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} (1 / 5 / 15 min) while measuring — "
         "the machine was shared, so these are lower bounds of what it does unloaded; loopback; "
         "Debian Chromium headless with software WebGL (SwiftShader), 1280×720, wind streaks on",

@@ -91,10 +91,11 @@ def train_es(steps: int, out: Path, seed: int, minutes: float, num_envs: int = 6
 # -- PPO (stable-baselines3) --------------------------------------------------------------------
 def train_ppo(steps: int, out: Path, seed: int, minutes: float, num_envs: int = 32) -> tuple[list, MlpPolicy]:
     import torch
-    from sb3_adapter import Sb3VecEnv  # examples/sb3_adapter.py
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    from sb3_adapter import Sb3VecEnv  # examples/sb3_adapter.py
 
     torch.set_num_threads(1)  # small networks: more threads only contend
     deadline = time.perf_counter() + 60.0 * minutes

@@ -17,9 +17,8 @@ import os
 import platform
 import statistics
 import subprocess
-import sys
 import time
-from datetime import date, datetime
+from datetime import datetime
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -246,12 +245,12 @@ def partner(key: str, group: str = "") -> tuple[str, str]:
 def write_table(groups, results, reps, started, out: Path, quick: bool) -> None:
     try:
         gpd = (HERE / ".install-gym-pybullet-drones.log").read_text().strip().splitlines()
-        gpd_err = next((l for l in gpd if l.startswith("ERROR")), gpd[-1] if gpd else "not tried")
+        gpd_err = next((line for line in gpd if line.startswith("ERROR")), gpd[-1] if gpd else "not tried")
     except FileNotFoundError:
         gpd_err = "not tried (run setup_envs.sh)"
     cpu = "?"
     try:
-        cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
+        cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
     except Exception:
         pass
     L = [

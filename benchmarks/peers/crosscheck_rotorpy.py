@@ -29,10 +29,11 @@ from scipy.spatial.transform import Rotation
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-import gustlab  # noqa: E402
 from adapters import gustlab_adapter as G  # noqa: E402
 from adapters import rotorpy_adapter as R  # noqa: E402
 from rotorpy.vehicles.multirotor import Multirotor  # noqa: E402
+
+import gustlab  # noqa: E402
 
 ROOT = HERE.parents[1]
 OUT = ROOT / "benchmarks" / "results" / "crosscheck_rotorpy.md"

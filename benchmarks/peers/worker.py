@@ -4,7 +4,6 @@ Prints one JSON line (the adapter's result) as the last line of stdout."""
 from __future__ import annotations
 
 import json
-import os
 import sys
 import warnings
 from pathlib import Path

@@ -8,7 +8,6 @@ of several repetitions; results go to ``bench.md`` and ``bench.json`` in the out
 from __future__ import annotations
 
 import datetime as _dt
-import json
 import os
 import platform
 import statistics
@@ -85,7 +84,7 @@ def run_benchmarks(out_dir: Path, quick: bool = False) -> dict[str, Any]:
     reps = 3 if quick else 5
     single_steps = 100_000 if quick else 1_000_000
     results: dict[str, Any] = {
-        "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "date": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
         "machine": _machine(),
         "git_revision": _git_revision(),
         "scenario": "f450 physical quadrotor, RK4 1 kHz, pid 500 Hz, Dryden + thesis Table-1 wind, hover at 15 m",

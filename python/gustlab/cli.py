@@ -25,8 +25,8 @@ import dataclasses
 import json
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 from .errors import ConfigError, GustlabError, RunInterrupted
 from .limits import max_threads

@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any, Iterable
+from typing import Any
 
 __all__ = ["GustlabError", "ConfigError", "SimulationError", "RunInterrupted", "Problem", "MISSING", "format_value"]
 
@@ -26,9 +27,9 @@ __all__ = ["GustlabError", "ConfigError", "SimulationError", "RunInterrupted", "
 class _Missing:
     """Sentinel for "no value was given" (a required field left out)."""
 
-    _instance: "_Missing | None" = None
+    _instance: _Missing | None = None
 
-    def __new__(cls) -> "_Missing":
+    def __new__(cls) -> _Missing:
         if cls._instance is None:
             cls._instance = super().__new__(cls)
         return cls._instance
@@ -151,7 +152,7 @@ class ConfigError(GustlabError):
         """Every offending field path, in the order reported."""
         return tuple(p.field for p in self.problems)
 
-    def with_source(self, source: str) -> "ConfigError":
+    def with_source(self, source: str) -> ConfigError:
         """The same problems, attributed to ``source`` (a file path or preset name)."""
         return ConfigError(problems=self.problems, source=source)
 

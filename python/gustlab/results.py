@@ -107,7 +107,7 @@ class RunResult:
         return out
 
     # -- tables ------------------------------------------------------------------------------
-    def telemetry_table(self, vehicles: "slice | list[int] | None" = None) -> "pyarrow.Table":  # noqa: F821
+    def telemetry_table(self, vehicles: slice | list[int] | None = None) -> pyarrow.Table:  # noqa: F821
         """Long-format table: run_index, then every channel; one row per (vehicle, sample)."""
         import pyarrow as pa
 
@@ -120,7 +120,7 @@ class RunResult:
             cols[c] = flat[:, i].astype(np.uint8) if c == "status" else flat[:, i]
         return pa.table(cols)
 
-    def per_run_table(self) -> "pyarrow.Table":  # noqa: F821
+    def per_run_table(self) -> pyarrow.Table:  # noqa: F821
         import pyarrow as pa
 
         return pa.table(self.per_run())

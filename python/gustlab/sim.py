@@ -12,7 +12,8 @@ from __future__ import annotations
 import json
 import numbers
 import os
-from typing import Any, Callable, Literal, Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, Literal
 
 import numpy as np
 

@@ -13,7 +13,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from gustlab import ConfigError, Simulator, SimulationError, load_preset
+from gustlab import ConfigError, SimulationError, Simulator, load_preset
 from gustlab.limits import MEMORY_LIMIT_ENV
 
 SCENARIO = load_preset("f450")

@@ -5,9 +5,8 @@ The engine is the reference: the expected values come from `_core.default_config
 
 import json
 
-from gustlab.config import Meta, Run, Scenario, SimConfig
-
 from gustlab import _core
+from gustlab.config import Meta, Run, Scenario, SimConfig
 
 # The engine is the reference: the Python schema must send exactly its defaults.
 RUST_DEFAULTS = json.loads(_core.default_config_json())
@@ -68,8 +67,9 @@ def _all_sections():
 def test_models_are_frozen_and_hashable():
     s = Scenario()
     assert hash(s) == hash(Scenario())
-    from gustlab.errors import ConfigError
     import pytest
+
+    from gustlab.errors import ConfigError
 
     with pytest.raises(ConfigError):
         s.airframe.rotors = 6  # type: ignore[misc]

@@ -12,7 +12,6 @@ from scipy import stats as sps
 from gustlab.report import build_report
 from gustlab.report import design_stats as ds
 from gustlab.report.extras import critical_level, critical_with_ci
-
 from report_synth import write_study
 
 A = np.array([1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30, 2.01])

@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from gustlab import ConfigError, Simulator, SimulationError, load_preset
+from gustlab import ConfigError, SimulationError, Simulator, load_preset
 from gustlab.limits import MEMORY_LIMIT_ENV, max_threads
 from gustlab.stats import summarize, summarize_rows
 

@@ -19,8 +19,7 @@ from hypothesis import strategies as st
 from pydantic import BaseModel
 
 from gustlab import _core
-from gustlab.config import ConfigError, SimConfig, engine_schema
-from gustlab.config import airframe, control, models, physics, scenario, wind
+from gustlab.config import ConfigError, SimConfig, airframe, control, engine_schema, models, physics, scenario, wind
 from gustlab.config._base import Section
 from gustlab.server.settings import WIND_EXAMPLES
 

@@ -165,7 +165,7 @@ def test_message_flood_is_rate_limited(base):
     async def go():
         async with connect(ws_url(base)) as ws:
             await next_of(ws, "hello")
-            for i in range(600):
+            for _i in range(600):
                 await ws.send(json.dumps({"type": "time_scale", "value": 1.0}))
             return await next_of(ws, "error")
 

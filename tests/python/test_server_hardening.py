@@ -50,7 +50,7 @@ class StreamWatch:
                 if msg["type"] == "state":
                     self.times.append(time.monotonic())
 
-    def __enter__(self) -> "StreamWatch":
+    def __enter__(self) -> StreamWatch:
         self.thread.start()
         assert self.ready.wait(10), "the watching session did not start"
         return self

@@ -16,7 +16,6 @@ from gustlab.server import protocol as P
 from gustlab.server.flight import THESIS_YAW_HOLD, interactive
 from gustlab.server.session import Session
 from gustlab.server.wind_probe import WindProbe
-
 from server_util import fly_telemetry
 
 

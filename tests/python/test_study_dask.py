@@ -13,7 +13,6 @@ from distributed import Client, LocalCluster
 
 from gustlab.errors import ConfigError
 from gustlab.study import load_study, run_study
-
 from test_study_run import assert_tables_identical, write_study
 
 ROOT = Path(__file__).resolve().parents[2]

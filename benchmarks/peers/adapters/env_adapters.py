@@ -80,10 +80,9 @@ def bench_pyflyt(steps: int) -> dict[str, Any]:
 
 
 def bench_crazyflow(n: int, steps: int) -> dict[str, Any]:
+    import crazyflow  # noqa: F401  (registers the envs)
     import gymnasium as gym
     import jax
-
-    import crazyflow  # noqa: F401  (registers the envs)
     from gymnasium.wrappers.vector import JaxToNumpy
 
     env_id = next((k for k in ("DroneReachPos-v0", "CrazyflowEnvReachGoal-v0") if k in gym.registry), None)

@@ -14,7 +14,6 @@ from importlib.metadata import version as _v
 from typing import Any
 
 import numpy as np
-
 from rotorpy.vehicles.crazyflie_params import quad_params as CRAZYFLIE
 from rotorpy.vehicles.multirotor import Multirotor
 

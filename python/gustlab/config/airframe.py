@@ -8,7 +8,7 @@ engine's schema (:mod:`.engine_schema`).
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal
 
 from pydantic import BeforeValidator, Field, model_validator
 from pydantic_core import PydanticCustomError
@@ -52,7 +52,7 @@ def _check_spin(value: Any) -> Any:
     )
 
 
-Spin = Annotated[Union[Literal["alternating"], SpinExplicit], Field(union_mode="left_to_right"),
+Spin = Annotated[Literal["alternating"] | SpinExplicit, Field(union_mode="left_to_right"),
                  BeforeValidator(_check_spin)]
 
 
@@ -76,7 +76,7 @@ class AirframeConfig(Section):
     yaw_servo: YawServoConfig = schema_field("AirframeConfig", "yaw_servo", model=YawServoConfig)
 
     @model_validator(mode="after")
-    def _cross_checks(self) -> "AirframeConfig":
+    def _cross_checks(self) -> AirframeConfig:
         # Same checks, same order as validate.rs (each only when its premise holds).
         problems: list[tuple[str, Any, str, str | None]] = []
         n = self.rotors

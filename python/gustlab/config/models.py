@@ -16,6 +16,7 @@ from pydantic import model_validator
 from ._base import Section, cross_error
 from .airframe import AirframeConfig, MassMode, Spin, SpinExplicit, YawServoConfig
 from .control import CascadedPidConfig, ControlConfig, ControllerKind, PidGains, ThesisPidConfig
+from .engine_schema import schema_field, spec
 from .physics import (
     AeroConfig,
     GroundConfig,
@@ -28,7 +29,6 @@ from .physics import (
     dividing_rates,
     rate_divides,
 )
-from .engine_schema import schema_field, spec
 from .wind import WIND_TYPES, ConstantWind, DrydenWind, GustWind, ThesisWind, WindComponent
 
 Fidelity = Literal["physical", "thesis"]
@@ -61,7 +61,7 @@ class SimSections(Section):
     simulation: SimulationConfig = schema_field("SimConfig", "simulation", model=SimulationConfig)
 
     @model_validator(mode="after")
-    def _cross_section_checks(self) -> "SimSections":
+    def _cross_section_checks(self) -> SimSections:
         problems: list[tuple[str, Any, str, str | None]] = []
         dt = self.simulation.dt_s
         if not rate_divides(self.control.rate_hz, dt):

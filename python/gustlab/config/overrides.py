@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import re
 import tomllib
-from typing import TYPE_CHECKING, Any, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
 
 from ..errors import ConfigError
 from .loading import deep_merge
@@ -121,7 +122,7 @@ def _merge_value(old: Any, new: Any) -> Any:
     return new
 
 
-def apply_overrides(scenario: "Scenario", overrides: Sequence[str] | str) -> "Scenario":
+def apply_overrides(scenario: Scenario, overrides: Sequence[str] | str) -> Scenario:
     """A new Scenario with the overrides applied in order, validated as a whole."""
     from .scenario import Scenario
 

@@ -8,7 +8,6 @@ ranges, units and docs from the engine's schema (``schema.rs``). World frame W: 
 from __future__ import annotations
 
 import math
-
 from typing import Literal
 
 from pydantic import model_validator
@@ -33,7 +32,7 @@ class RotorConfig(Section):
     ground_effect: Bool = schema_field("RotorConfig", "ground_effect")
 
     @model_validator(mode="after")
-    def _speed_order(self) -> "RotorConfig":
+    def _speed_order(self) -> RotorConfig:
         if self.speed_max_rad_s <= self.speed_min_rad_s:
             raise cross_error([("speed_max_rad_s", self.speed_max_rad_s,
                                 f"speed_max_rad_s > rotor.speed_min_rad_s ({self.speed_min_rad_s})", None)])

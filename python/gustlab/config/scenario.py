@@ -18,7 +18,8 @@ A scenario TOML looks like::
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from pydantic import model_validator
 
@@ -47,7 +48,7 @@ class Run(Section):
     measure_start_s: Float = schema_field("RunConfig", "measure_start_s")
 
     @model_validator(mode="after")
-    def _window(self) -> "Run":
+    def _window(self) -> Run:
         if not self.measure_start_s < self.duration_s:
             raise cross_error([("measure_start_s", self.measure_start_s,
                                 f"0 ≤ measure_start_s < run.duration_s ({self.duration_s:g})", None)])
@@ -93,7 +94,7 @@ class Scenario(SimSections):
     run: Run = field(Run(), "Duration, seed, telemetry rate, measurement window", "table")
 
     @model_validator(mode="after")
-    def _run_length(self) -> "Scenario":
+    def _run_length(self) -> Scenario:
         problems = run_length_problems(self.run.duration_s, self.run.telemetry_hz, self.simulation.dt_s)
         if problems:
             raise cross_error(problems)
@@ -115,13 +116,13 @@ class Scenario(SimSections):
 
         return scenario_to_toml(self)
 
-    def with_overrides(self, overrides: Sequence[str] | str) -> "Scenario":
+    def with_overrides(self, overrides: Sequence[str] | str) -> Scenario:
         """A new scenario with ``key.path=value`` overrides applied (and fully re-validated)."""
         from .overrides import apply_overrides
 
         return apply_overrides(self, overrides)
 
-    def with_updates(self, updates: dict[str, Any]) -> "Scenario":
+    def with_updates(self, updates: dict[str, Any]) -> Scenario:
         """A new scenario with a nested dict of changes laid over this one (re-validated)."""
         from .overrides import deep_merge
 

@@ -17,7 +17,7 @@ import annotated_types as at
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 
-Part = typing.Union[str, int]
+Part = typing.Union[str, int]  # noqa: UP007 — a runtime alias
 
 
 def unwrap(tp: Any) -> Any:

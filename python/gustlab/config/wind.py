@@ -10,7 +10,7 @@ Ranges, units and docs come from the engine's schema (``ThesisWind`` … ``Dryde
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from typing import Annotated, Literal
 
 from pydantic import Field
 
@@ -70,4 +70,4 @@ WIND_TYPES: dict[str, type[Section]] = {
 }
 """Tag → model of every wind component."""
 
-WindComponent = Annotated[Union[ThesisWind, ConstantWind, GustWind, DrydenWind], Field(discriminator="type")]
+WindComponent = Annotated[ThesisWind | ConstantWind | GustWind | DrydenWind, Field(discriminator="type")]

@@ -67,7 +67,7 @@ class ActionScaling:
     hover_thrust_fraction: float  # h
 
     @classmethod
-    def of(cls, mode: str, model_info: dict[str, Any], speed_min_rad_s: float, speed_max_rad_s: float) -> "ActionScaling":
+    def of(cls, mode: str, model_info: dict[str, Any], speed_min_rad_s: float, speed_max_rad_s: float) -> ActionScaling:
         n = int(model_info["rotor_position_B_m"].shape[0])
         w_h = float(model_info["hover_speed_rad_s"])
         h = float(model_info["hover_thrust_per_rotor_n"]) / float(model_info["rotor_thrust_max_n"])

@@ -23,7 +23,8 @@ The state is the engine's truth (perfect sensing; gustlab has no estimator yet).
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 

@@ -85,7 +85,7 @@ class MlpPolicy:
         os.replace(tmp, target)
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> "MlpPolicy":
+    def load(cls, path: str | os.PathLike[str]) -> MlpPolicy:
         """Read a policy written by :meth:`save`; a file that is not one raises ConfigError."""
         try:
             with np.load(os.fspath(path), allow_pickle=False) as f:
@@ -122,7 +122,7 @@ class PositionHold:
         self.kp_xy, self.kd_xy, self.kp_z, self.kd_z = kp_xy, kd_xy, kp_z, kd_z
 
     @classmethod
-    def for_env(cls, env: Any) -> "PositionHold":
+    def for_env(cls, env: Any) -> PositionHold:
         """For a :class:`GustlabEnv` or :class:`GustlabVectorEnv` (unwrapped or not) in attitude mode."""
         episodes = env.unwrapped.episodes if hasattr(env, "unwrapped") else env.episodes
         if episodes.action_mode != "attitude":

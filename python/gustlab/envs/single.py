@@ -7,9 +7,9 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from ..errors import ConfigError
 from .core import EpisodeBatch, obs_high
 from .tasks import TASKS
-from ..errors import ConfigError
 
 
 def make_task(task: Any, task_options: dict[str, Any] | None) -> Any:

@@ -23,9 +23,10 @@ heading), the waypoints; and the engine's random streams (turbulence) by a drawn
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
 import math
-from typing import Any, Callable, Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 

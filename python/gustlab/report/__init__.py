@@ -18,13 +18,13 @@ import math
 from pathlib import Path
 from typing import Any
 
+from . import stats
 from .analysis import Analysis, analyse, orientations
+from .extras import draw_extras, extra_numbers
 from .findings import finding
 from .load import MEASURES, ReportInputError, StudyData, load_study
-from .extras import draw_extras, extra_numbers
 from .plots import draw_all, statistic_phrase
 from .render import write_all
-from . import stats
 
 __all__ = ["build_report", "ReportInputError", "MEASURES", "load_study", "stats"]
 

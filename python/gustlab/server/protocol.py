@@ -94,11 +94,11 @@ class SetTimeScale(_Msg):
     value: float = Field(ge=0.1, le=10.0, allow_inf_nan=False)
 
 
-WindValue = Union[bool, StrictInt, Finite, str, list[Union[StrictInt, Finite, None]], None]
+WindValue = Union[bool, StrictInt, Finite, str, list[StrictInt | Finite | None], None]  # noqa: UP007
 """A wind component field's value: a number, a vector (``velocity_mps``), a flag (``hold``) or the
 ``type`` tag; null for a field left empty. The scenario validation checks it and names the field
 (``wind[0].rise_time_s``)."""
-SettingsNumber = Union[StrictInt, Finite, None]
+SettingsNumber = Union[StrictInt, Finite, None]  # noqa: UP007
 """A Settings number as typed: an integer stays an integer (so ``rotors = 6.6`` is refused by the
 scenario validation, not rounded), null for an empty input."""
 MAX_WIND_COMPONENTS: int = spec("SimConfig", "wind")["max_items"]
@@ -252,9 +252,7 @@ class Ping(_Msg):
 
 
 ClientMessage = Annotated[
-    Union[SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand, SetTimeScale, ApplySettings,
-          RecordCommand, ReplayControl, ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, StudyRun,
-          Ping],
+    SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | StudyRun | Ping,
     Field(discriminator="type"),
 ]
 CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
@@ -447,7 +445,7 @@ class Pong(_Msg):
 
 
 ServerMessage = Annotated[
-    Union[Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus, CompareStatus, CompareState, Pong],
+    Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | CompareStatus | CompareState | Pong,
     Field(discriminator="type")
 ]
 

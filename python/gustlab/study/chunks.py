@@ -43,7 +43,7 @@ def axis_column(name: str) -> str:
     return f"axis.{name}"
 
 
-def results_schema(study: Study) -> "pyarrow.Schema":  # noqa: F821
+def results_schema(study: Study) -> pyarrow.Schema:  # noqa: F821
     """Column names and types of results.parquet (and of every part)."""
     import pyarrow as pa
 
@@ -88,7 +88,7 @@ def chunk_task(study: Study, chunk: Chunk, threads: int) -> dict[str, Any]:
     }
 
 
-def run_chunk(task: dict[str, Any]) -> tuple["pyarrow.Table", float]:  # noqa: F821
+def run_chunk(task: dict[str, Any]) -> tuple[pyarrow.Table, float]:  # noqa: F821
     """Run one chunk; returns (rows as a pyarrow table, simulation wall time in s)."""
     import pyarrow as pa
 

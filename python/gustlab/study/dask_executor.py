@@ -6,7 +6,8 @@ function is pure, so results are bit-identical to a local run with the same seed
 
 from __future__ import annotations
 
-from typing import Any, Iterator
+from collections.abc import Iterator
+from typing import Any
 
 from ..errors import ConfigError
 from .chunks import Chunk, run_chunk

@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Any
 
 from .cells import Study
-from .flight_metrics import STATUS_NAMES
 from .chunks import chunk_task, plan_chunks, results_schema
+from .flight_metrics import STATUS_NAMES
 from .store import StudyStore
 
 FORMAT = "gustlab-study/1"
@@ -33,7 +33,7 @@ class StudyOutcome:
 
 
 def _now() -> str:
-    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+    return _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds")
 
 
 def git_revision() -> tuple[str | None, bool | None]:

@@ -38,7 +38,7 @@ from typing import Any, Literal
 
 from pydantic import model_validator
 
-from ..config._base import USIZE_MAX, Bool, Float, Int, Section, Str, cross_error, field
+from ..config._base import Bool, Float, Int, Section, Str, cross_error, field
 from ..results import MEASURES
 
 INT64_MAX = 2**63 - 1  # the results' seed and run_index columns are int64
@@ -68,7 +68,7 @@ class ZipMember(Section):
                                     "–", allowed="a non-empty list of values")
 
     @model_validator(mode="after")
-    def _non_empty(self) -> "ZipMember":
+    def _non_empty(self) -> ZipMember:
         problems = _check_values(self.values, "values")
         if problems:
             raise cross_error(problems)
@@ -88,7 +88,7 @@ class Axis(Section):
                                                     "the axis", "–", allowed="a list of {path, values} tables")
 
     @model_validator(mode="after")
-    def _shape(self) -> "Axis":
+    def _shape(self) -> Axis:
         if self.zip is None:
             if self.path is None:
                 raise cross_error([("path", None, 'path = "section.key" with values = [...], or name + zip',
@@ -166,7 +166,7 @@ class StudySettings(Section):
                                           "peak's rise", "–", gt=0.0, lt=1.0)
 
     @model_validator(mode="after")
-    def _events(self) -> "StudySettings":
+    def _events(self) -> StudySettings:
         if self.event_metrics and self.event_s is None:
             raise cross_error([("event_metrics", list(self.event_metrics),
                                 'event metrics with an event: set study.event_s ("gust" or a time in s)',
@@ -174,7 +174,7 @@ class StudySettings(Section):
         return self
 
     @model_validator(mode="after")
-    def _measures(self) -> "StudySettings":
+    def _measures(self) -> StudySettings:
         if not self.measures:
             raise cross_error([("measures", [], "at least one measure", "empty")])
         dup = sorted({m for m in self.measures if self.measures.count(m) > 1})
@@ -201,7 +201,7 @@ class SineSweep(Section):
     direction_deg: Float = field(0.0, "Azimuth the wind blows toward, CCW from +x world", "deg")
 
     @model_validator(mode="after")
-    def _freqs(self) -> "SineSweep":
+    def _freqs(self) -> SineSweep:
         problems = _check_values(self.frequencies_hz, "frequencies_hz")
         problems += [(f"frequencies_hz[{i}]", f, "a frequency > 0", None)
                      for i, f in enumerate(self.frequencies_hz) if not f > 0]
@@ -224,7 +224,7 @@ class StudyFile(Section):
                                               "frequency_hz)", "table")
 
     @model_validator(mode="after")
-    def _base(self) -> "StudyFile":
+    def _base(self) -> StudyFile:
         if self.base is None and self.study.base is None:
             raise cross_error([("study.base", None, 'a preset name (e.g. "thesis-quad"), a scenario .toml path, '
                                                     "or an inline [base] table", "missing (required)")])

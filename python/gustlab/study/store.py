@@ -14,8 +14,9 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from ..errors import ConfigError, GustlabError
 from ..output import atomic_path, table_to, write_json, write_table
@@ -125,7 +126,7 @@ class StudyStore:
     def write_meta(self, meta: dict[str, Any]) -> None:
         write_json(self.meta_path, meta)
 
-    def write_part(self, chunk: Chunk, table: "pyarrow.Table") -> None:  # noqa: F821
+    def write_part(self, chunk: Chunk, table: pyarrow.Table) -> None:  # noqa: F821
         """Write the part and its checksum; the checksum is in place before the part is renamed into
         place, so a part under its final name always has one."""
         final = self.parts / chunk.name
@@ -134,7 +135,7 @@ class StudyStore:
             with atomic_path(self._checksum_path(final)) as sha:
                 sha.write_text(f"{file_sha256(tmp)}  {final.name}\n", encoding="utf-8")
 
-    def finalize(self, study: Study, chunks: Iterable[Chunk]) -> "pyarrow.Table":  # noqa: F821
+    def finalize(self, study: Study, chunks: Iterable[Chunk]) -> pyarrow.Table:  # noqa: F821
         """Concatenate every part (in cell, run order) into results.parquet, atomically."""
         import pyarrow as pa
         import pyarrow.parquet as pq
