@@ -7,31 +7,31 @@
 //!
 //! Frames and units: see `docs/conventions.md`. World W is z-up, body B is x-forward (arm 1),
 //! y-left, z-up; attitude is the unit quaternion `q_WB` (w, x, y, z); body rates `w_B` are in B.
+//!
+//! Layout (each folder imports only those before it; `docs/architecture.md`):
+//! [`simd`] number types and lanes → [`config`] → [`wind`], [`control`] → [`model`] →
+//! [`physics`] → [`exec`] (batch, lane groups, the per-vehicle step).
 #![allow(non_snake_case)] // frame suffixes (`p_W`, `w_B`, `R_WB`) are part of the names on purpose
 
 pub mod config;
 pub mod control;
 pub mod error;
+pub mod exec;
 pub mod math;
+pub mod model;
+pub mod physics;
 pub mod rng;
-pub mod validate;
+pub mod simd;
 pub mod wind;
 
 pub use config::SimConfig;
 pub use error::ConfigError;
-pub mod airframe;
-pub mod allocation;
-pub mod attitude_step;
-mod avx4;
-pub mod batch;
-pub mod dynamics;
-pub mod integrate;
-pub mod lane_control;
-pub mod lanes;
-pub mod model;
-pub mod real;
-pub mod rotor_set;
-pub mod state;
-pub mod telemetry;
-pub mod trig;
-pub mod vehicle;
+
+// The module paths before the folders (`gustlab_core::batch::Batch`, `gustlab_core::state`, …)
+// stay valid.
+pub(crate) use simd::avx4;
+pub use config::validate;
+pub use exec::{batch, lane_control, lanes, telemetry, vehicle};
+pub use model::{airframe, allocation, rotors as rotor_set};
+pub use physics::{attitude_step, derivative as dynamics, integrate, state};
+pub use simd::{real, trig};

@@ -6,6 +6,8 @@
 //! fully resolved JSON; `tests/python/test_defaults.py` and `test_core_json.py` check that the two sets of defaults agree.
 //! [`SimConfig::validate`] is the engine's own last line of defence and never panics.
 
+pub mod validate;
+
 use serde::{Deserialize, Serialize};
 
 use crate::error::ConfigError;

@@ -1,5 +1,9 @@
 //! The immutable per-batch model: everything derived once from a validated [`SimConfig`].
 
+pub mod airframe;
+pub mod allocation;
+pub mod rotors;
+
 use crate::airframe::Airframe;
 use crate::allocation::Mixer;
 use crate::config::{ControllerKind, Fidelity, Integrator, SimConfig};
