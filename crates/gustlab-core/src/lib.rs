@@ -10,7 +10,7 @@
 //!
 //! Layout (each folder imports only those before it; `docs/architecture.md`):
 //! [`simd`] number types and lanes → [`config`] → [`wind`], [`control`] → [`model`] →
-//! [`physics`] → [`exec`] (batch, lane groups, the per-vehicle step).
+//! [`physics`] → [`measures`] → [`exec`] (batch, lane groups, the per-vehicle step).
 #![allow(non_snake_case)] // frame suffixes (`p_W`, `w_B`, `R_WB`) are part of the names on purpose
 
 pub mod config;
@@ -18,6 +18,7 @@ pub mod control;
 pub mod error;
 pub mod exec;
 pub mod math;
+pub mod measures;
 pub mod model;
 pub mod physics;
 pub mod rng;

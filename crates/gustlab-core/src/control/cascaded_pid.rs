@@ -44,8 +44,8 @@ use super::pid_element::{DerivativeOf, PidMem, PidParams, PidState};
 use super::{Command, ControlPlant, ManualInput, Observation, Setpoint};
 use crate::config::ControlConfig;
 use crate::math::{Quat, Quaternion, Vec3};
-use crate::real::{Mask, Real, F4, LANES};
-use crate::trig::{asin_with_cos_of, atan2_of, atan_of};
+use crate::simd::real::{Mask, Real, F4, LANES};
+use crate::simd::trig::{asin_with_cos_of, atan2_of, atan_of};
 
 use std::f64::consts::PI;
 
@@ -133,7 +133,7 @@ fn hypot_fallback<R: Real>(ok: R::Mask, x: R, y: R, r: &mut R) {
 /// Z-Y-X Euler angles (roll φ, pitch θ, yaw ψ), rad, of a unit quaternion and their sines and
 /// cosines `(sin φ, cos φ, sin θ, cos θ, sin ψ, cos ψ)`, from the rotation-matrix entries:
 /// θ = −asin R₂₀ = −atan2(R₂₀, cos θ), φ = atan2(R₂₁, R₂₂), ψ = atan2(R₁₀, R₀₀) (the arctangents of
-/// [`crate::trig`], not libm); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with ρ_φ = √(R₂₁² + R₂₂²) (likewise
+/// [`crate::simd::trig`], not libm); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with ρ_φ = √(R₂₁² + R₂₂²) (likewise
 /// for ψ; by one reciprocal each), cos θ = √((1 − R₂₀)(1 + R₂₀)). Equal to `euler_angles` + three
 /// `sin_cos` up to rounding. Near gimbal lock (ρ < 1e-6) or for non-finite input it falls back to
 /// `euler_angles` + `sin_cos`.
@@ -543,7 +543,8 @@ fn normalised<R: Real>(q: [R; 4]) -> [R; 4] {
     [w / n, x / n, y / n, z / n]
 }
 
-/// [`control`] for an engine vehicle, with the model's constants `k`: the inputs from its body state, the stored quaternion
+/// [`control`] for an engine vehicle, with the model's constants `k`: the inputs from its body state
+/// (position, velocity, attitude, body rates), the stored quaternion
 /// as it is (normalised inside, as the lane path does).
 #[allow(clippy::too_many_arguments)]
 pub fn control_body(
@@ -551,7 +552,7 @@ pub fn control_body(
     cfg: &ControlConfig,
     plant: &ControlPlant,
     st: &mut CascadedPidState,
-    body: &crate::state::BodyState,
+    body: (&Vec3, &Vec3, &Quaternion<f64>, &Vec3),
     sp: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
@@ -560,7 +561,7 @@ pub fn control_body(
         cfg,
         plant,
         st,
-        &InputsOf::of_body(&body.p_W, &body.v_W, &body.q_WB, &body.w_B, sp, manual),
+        &InputsOf::of_body(body.0, body.1, body.2, body.3, sp, manual),
     )
 }
 

@@ -22,7 +22,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::PidGains;
-use crate::real::{Mask, Real, F4, LANES, M4};
+use crate::simd::real::{Mask, Real, F4, LANES, M4};
 
 /// Clamp that never panics: `lo > hi` yields `hi`, NaN yields `lo` (then `hi` if `lo` is NaN).
 #[inline]

@@ -10,11 +10,11 @@ use rayon::prelude::*;
 use crate::config::{ControlConfig, SimConfig};
 use crate::control::{ManualInput, Setpoint};
 use crate::error::ConfigError;
-use crate::lanes::{self, Kernel, LANES};
+use crate::exec::lanes::{self, Kernel, LANES};
 use crate::model::VehicleModel;
-use crate::state::{OpenLoop, VehicleState};
-use crate::telemetry::{self, Layout};
-use crate::vehicle;
+use crate::physics::state::{OpenLoop, VehicleState};
+use crate::exec::telemetry::{self, Layout};
+use crate::exec::vehicle;
 
 /// A batch of vehicles.
 pub struct Batch {

@@ -1,9 +1,9 @@
 //! The cascaded `pid` controller and the mixer for a lane group of 4 vehicles at once.
 //!
 //! The controller ([`crate::control::cascaded_pid::control_of`]) and the mixer's unsaturated path
-//! ([`crate::allocation::Mixer::allocate_unsaturated`]) are written once over [`Real`]; the
+//! ([`crate::model::allocation::Mixer::allocate_unsaturated`]) are written once over [`Real`]; the
 //! per-vehicle path instantiates them with `f64`, this module with [`F4`]. Both perform the same
-//! operations per lane (see [`crate::real`]), so a vehicle's commands are bit-identical whichever
+//! operations per lane (see [`crate::simd::real`]), so a vehicle's commands are bit-identical whichever
 //! path computed them (`tests/lanes_differential.rs`).
 //!
 //! Lanes whose request saturates the mixer's first stage take the per-vehicle allocation (with
@@ -15,12 +15,12 @@
 use crate::config::{ControllerKind, Fidelity};
 use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
 use crate::control::Command;
-use crate::lanes::{Kernel, MotionLanes};
+use crate::exec::lanes::{Kernel, MotionLanes};
 use crate::math::Vec3;
 use crate::model::VehicleModel;
-use crate::real::{avx2_available, Mask, Real, F4, LANES};
-use crate::state::VehicleState;
-use crate::vehicle;
+use crate::simd::real::{avx2_available, Mask, Real, F4, LANES};
+use crate::physics::state::VehicleState;
+use crate::exec::vehicle;
 
 /// Whether the lane controller can run this model's controller.
 pub fn supported(m: &VehicleModel) -> bool {
@@ -64,7 +64,7 @@ fn period<L: Real, const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<L>, x
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn period_avx2<const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4, R> {
-    use crate::avx4::{recast, recast_mut, recast_ref, Avx4};
+    use crate::simd::avx4::{recast, recast_mut, recast_ref, Avx4};
     // SAFETY: CascadedMem, InputsOf and Output are repr(C) over their lane type; F4/M4 and
     // Avx4/AvxMask share a layout.
     let (mem, x): (&mut CascadedMem<Avx4>, &InputsOf<Avx4>) = unsafe { (recast_mut(mem), recast_ref(x)) };

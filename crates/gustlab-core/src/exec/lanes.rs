@@ -2,7 +2,7 @@
 //! once (structure of arrays).
 //!
 //! # What and why
-//! The per-vehicle derivative ([`crate::dynamics::derivative`]) is a few hundred flops of
+//! The per-vehicle derivative ([`crate::physics::derivative::derivative`]) is a few hundred flops of
 //! straight-line arithmetic on 3-vectors: too narrow to fill a SIMD register. Here the same
 //! arithmetic runs on a *lane group* of 4 vehicles: every scalar of the per-vehicle kernel becomes
 //! an [`F4`] (4 × f64, one lane per vehicle) and every operation is applied lane-wise. With AVX2
@@ -10,7 +10,7 @@
 //!
 //! # Bit-identical to the per-vehicle kernel
 //! The lane kernel performs, for every lane, *exactly* the IEEE operations of the scalar path
-//! ([`crate::dynamics::derivative`] physical branch + the RK4 or semi-implicit step of [`crate::integrate::integrate`] +
+//! ([`crate::physics::derivative::derivative`] physical branch + the RK4 or semi-implicit step of [`crate::physics::integrate::integrate`] +
 //! the quaternion renormalisation), in the same order: the same association of sums (as nalgebra
 //! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the quaternion norm as
 //! `(x² + z²) + (y² + w²)`; the quaternion rate and the inertia products are shared helpers
@@ -19,7 +19,7 @@
 //! and only correctly-rounded operations (+ − × ÷ √, max, abs). So a vehicle's result does not
 //! depend on which lane it occupies, on the other lanes, on the group size or on the instruction
 //! set: the AVX2 build (`#[target_feature(enable = "avx2")]`, chosen at run time with
-//! `is_x86_feature_detected!`, on [`crate::avx4`]'s register type) and the portable build (on
+//! `is_x86_feature_detected!`, on [`crate::simd::avx4`]'s register type) and the portable build (on
 //! [`F4`]) give the same bits, and both equal the scalar path. `tests/lanes_differential.rs`
 //! checks all three against each other bit for bit over 2 s of flight, and `dynamics.rs`'s unit
 //! tests check the lane derivative against the test-only reference derivative to 1e-12.
@@ -45,26 +45,16 @@
 
 use crate::config::{Fidelity, Integrator};
 #[cfg(test)]
-use crate::dynamics::StepInputs;
-use crate::dynamics::{inertia_times_of, quat_rate_of};
+use crate::physics::derivative::StepInputs;
+use crate::physics::derivative::{inertia_times_of, quat_rate_of};
 use crate::model::VehicleModel;
-use crate::state::{BodyState, VehicleState};
-use crate::vehicle;
+use crate::physics::state::{BodyState, VehicleState};
+use crate::exec::vehicle;
 use crate::wind::WindSample;
 
-use crate::real::{avx2_available, Mask, Real, M4};
-pub use crate::real::{F4, LANES};
-
-/// How a batch integrates its vehicles.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kernel {
-    /// One vehicle at a time ([`crate::integrate::integrate`]).
-    Scalar,
-    /// Lane groups, portable code (whatever the build's baseline instruction set vectorises to).
-    LanesPortable,
-    /// Lane groups, compiled for AVX2 (only chosen when the CPU has it).
-    LanesAvx2,
-}
+use crate::simd::real::{avx2_available, Mask, Real, M4};
+pub use crate::simd::real::{F4, LANES};
+pub use crate::simd::Kernel;
 
 impl Kernel {
     /// Whether the lane path can integrate this model.
@@ -122,7 +112,7 @@ pub struct BodyOf<L, const R: usize> {
 }
 
 /// Lane group of the inputs held over one step (the physical-fidelity part of
-/// [`crate::dynamics::StepInputs`]); lane type `L` as [`BodyOf`].
+/// [`crate::physics::derivative::StepInputs`]); lane type `L` as [`BodyOf`].
 #[derive(Clone, Copy, Debug)]
 #[repr(C)]
 pub struct InputsOf<L, const R: usize> {
@@ -439,7 +429,7 @@ fn rk4_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &Inp
 
 /// One semi-implicit Euler step of `h` s and the quaternion renormalisation, as
 /// `integrate::integrate`: velocities, body rates and rotor speeds from the derivative at the
-/// start, then position and attitude ([`crate::attitude_step`]) with the new velocities.
+/// start, then position and attitude ([`crate::physics::attitude_step`]) with the new velocities.
 #[inline(always)]
 fn semi_implicit_impl<L: Real, const R: usize>(
     m: &VehicleModel,
@@ -454,8 +444,8 @@ fn semi_implicit_impl<L: Real, const R: usize>(
     let rotor_w = add_times_each(&x.rotor_w, &d.rotor_w, hs);
     let servo_rad = x.servo_rad + d.servo_rad * hs;
     let p_W = add_times_each(&x.p_W, &v_W, hs);
-    let dq = crate::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
-    let q_WB = crate::attitude_step::quat_mul(x.q_WB, dq);
+    let dq = crate::physics::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
+    let q_WB = crate::physics::attitude_step::quat_mul(x.q_WB, dq);
     let mut next = BodyOf {
         p_W,
         v_W,
@@ -501,7 +491,7 @@ unsafe fn step_avx2<const R: usize>(
     h: f64,
     out: &mut BodyLanes<R>,
 ) {
-    use crate::avx4::{recast_mut, recast_ref, Avx4};
+    use crate::simd::avx4::{recast_mut, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
     let (x, u, out): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>, &mut BodyOf<Avx4, R>) =
         unsafe { (recast_ref(x), recast_ref(u), recast_mut(out)) };
@@ -563,7 +553,7 @@ fn in_air_and_power<const R: usize>(kernel: Kernel, m: &VehicleModel, x: &BodyLa
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn in_air_and_power_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<R>, u: &InputLanes<R>) -> (M4, F4) {
-    use crate::avx4::{recast, recast_ref, Avx4};
+    use crate::simd::avx4::{recast, recast_ref, Avx4};
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4/M4 and Avx4/AvxMask share
     // a layout.
     let (x, u): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>) = unsafe { (recast_ref(x), recast_ref(u)) };
@@ -653,9 +643,9 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     let dt = m.dt_s();
     // Scratch reused over the steps (built once, not per step; stays zero without wind).
     let mut winds = [WindSample::default(); LANES];
-    let lane_control = crate::lane_control::supported(m);
+    let lane_control = crate::exec::lane_control::supported(m);
     // The group's controller memory, held in lanes while every lane is lane-controlled.
-    let mut held = crate::lane_control::HeldMemory::default();
+    let mut held = crate::exec::lane_control::HeldMemory::default();
     // The group's bodies, held in lanes while every step is a plain one.
     let mut bodies = HeldBodies::<R>::new();
     // The group's Dryden turbulence, held in lanes while the bodies are.
@@ -674,11 +664,11 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             let due = controlled.iter().filter(|c| **c).count();
             if due == LANES && bodies.is_held() {
                 let motion = bodies.motion();
-                crate::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, Some(&motion));
+                crate::exec::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, Some(&motion));
             } else if due >= 2 {
                 // Per-vehicle control may run below for the others: the states need their bodies.
                 bodies.release(group);
-                crate::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, None);
+                crate::exec::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, None);
             } else {
                 if control_step {
                     // Per-vehicle control may run below: give the states their memory back.
@@ -736,7 +726,7 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             // same operations (bit-identical, tested) at a quarter of the work.
             let st = &mut group[first];
             let u = vehicle::held_inputs(m, st, &winds[first]);
-            let next = crate::integrate::integrate(m, &st.body, &u, dt);
+            let next = crate::physics::integrate::integrate(m, &st.body, &u, dt);
             vehicle::finish_step(m, st, &u, next);
             continue;
         }

@@ -2,8 +2,9 @@
 
 use crate::math::euler_rpy;
 use crate::model::VehicleModel;
-use crate::state::VehicleState;
-use crate::vehicle::{measures, rotor_thrusts_n};
+use crate::physics::state::VehicleState;
+use crate::exec::vehicle::rotor_thrusts_n;
+use crate::measures::measures;
 
 /// What each sample holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

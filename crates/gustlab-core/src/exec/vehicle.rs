@@ -1,16 +1,19 @@
 //! The per-vehicle kernel: initial state and one physics step (control at its own rate, wind,
 //! integration, ground contact, crash and divergence handling, energy). Written once; the batch
-//! loop lives in [`crate::batch`]. Never allocates, never panics on any state.
+//! loop lives in [`crate::exec::batch`]. Never allocates, never panics on any state.
 
-use crate::airframe::MAX_ROTORS;
+use crate::model::airframe::MAX_ROTORS;
 use crate::config::{ControllerKind, Fidelity};
 use crate::control::{self, Command, ManualInput, Observation, Setpoint};
-use crate::dynamics::{rotor_thrust_n, StepInputs};
-use crate::integrate::integrate;
+use crate::physics::derivative::{rotor_thrust_n, StepInputs};
+use crate::physics::integrate::integrate;
 use crate::math::{quat_from_rpy, tilt_angle, Vec3};
 use crate::model::VehicleModel;
-use crate::real::Real;
-use crate::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
+use crate::simd::real::Real;
+
+/// Its home is `crate::measures`; the old path stays valid.
+pub use crate::measures::measures;
+use crate::physics::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
 
 /// Largest |position| (m), |velocity| (m/s) and |body rate| (rad/s) before a vehicle counts as diverged.
 const MAX_POSITION_M: f64 = 1.0e6;
@@ -176,7 +179,7 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
                     &m.cfg.control,
                     &m.plant,
                     c,
-                    &st.body,
+                    (&st.body.p_W, &st.body.v_W, &st.body.q_WB, &st.body.w_B),
                     &i.setpoint,
                     &i.manual,
                 );
@@ -443,17 +446,4 @@ pub fn rotor_thrusts_n(m: &VehicleModel, st: &VehicleState) -> [f64; MAX_ROTORS]
         };
     }
     out
-}
-
-/// The thesis stability measures (§7.2) in our frames: δ_att = |ω_x| + |ω_y| (body roll and pitch
-/// rates, rad/s), δ_alt = |z − z_sp| (m), δ_pos = |x − x_sp| + |y − y_sp| (m).
-#[inline]
-pub fn measures(st: &VehicleState) -> [f64; 3] {
-    let b = &st.body;
-    let sp = &st.inputs.setpoint.p_W;
-    [
-        b.w_B.x.abs() + b.w_B.y.abs(),
-        (b.p_W.z - sp.z).abs(),
-        (b.p_W.x - sp.x).abs() + (b.p_W.y - sp.y).abs(),
-    ]
 }

@@ -24,10 +24,10 @@
 
 use nalgebra::DMatrix;
 
-use crate::airframe::{Airframe, MAX_ROTORS};
+use crate::model::airframe::{Airframe, MAX_ROTORS};
 use crate::error::ConfigError;
 use crate::math::Vec3;
-use crate::real::{Mask, Real};
+use crate::simd::real::{Mask, Real};
 
 /// Rotors plus one possible servo (lateral) actuator.
 pub const MAX_ACTUATORS: usize = MAX_ROTORS + 1;

@@ -4,17 +4,17 @@ pub mod airframe;
 pub mod allocation;
 pub mod rotors;
 
-use crate::airframe::Airframe;
-use crate::allocation::Mixer;
+use crate::model::airframe::Airframe;
+use crate::model::allocation::Mixer;
 use crate::config::{ControllerKind, Fidelity, Integrator, SimConfig};
 use crate::control::ControlPlant;
 use crate::error::ConfigError;
 use crate::math::Vec3;
-use crate::rotor_set::RotorSet;
+use crate::model::rotors::RotorSet;
 use crate::wind::WindModel;
 
 /// Parameters shared by every vehicle of a batch. Read-only while stepping, except the control
-/// configuration (gains, modes), which [`crate::batch::Batch::set_control`] may replace between steps.
+/// configuration (gains, modes), which `Batch::set_control` may replace between steps.
 #[derive(Clone, Debug)]
 pub struct VehicleModel {
     pub cfg: SimConfig,

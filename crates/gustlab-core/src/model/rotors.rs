@@ -2,7 +2,7 @@
 //! (so the inner loop does not chase `cfg.rotor`, `airframe` and `Option<YawServo>` on every
 //! rotor) and the flags that let it skip the optional effects without branching on config.
 
-use crate::airframe::{Airframe, MAX_ROTORS};
+use crate::model::airframe::{Airframe, MAX_ROTORS};
 use crate::config::RotorConfig;
 use crate::math::Vec3;
 

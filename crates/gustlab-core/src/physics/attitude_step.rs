@@ -7,7 +7,7 @@
 //! beyond, libm's `sin_cos` per lane. Pure + − × ÷ √ otherwise, so every lane gets the bits of the
 //! per-vehicle path, on every CPU.
 
-use crate::real::{Mask, Real};
+use crate::simd::real::{Mask, Real};
 
 /// Taylor terms after the constant.
 const TERMS: usize = 8;

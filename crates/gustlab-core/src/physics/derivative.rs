@@ -17,12 +17,12 @@
 //! same thrust f_t along its tilted axis; the roll/pitch/yaw inputs are a torque applied directly;
 //! PhysX-style damping −c·(v − v_wind) and −c·w; the thesis wind acts as a world force and torque.
 
-use crate::airframe::MAX_ROTORS;
+use crate::model::airframe::MAX_ROTORS;
 use crate::config::Fidelity;
 use crate::math::{rotation_matrix, Mat3, Quaternion, Vec3};
 use crate::model::VehicleModel;
-use crate::real::Real;
-use crate::state::BodyState;
+use crate::simd::real::Real;
+use crate::physics::state::BodyState;
 use crate::wind::WindSample;
 
 /// Inputs held constant over one physics step. `Default`: no commands, full health, no wind.
@@ -419,7 +419,7 @@ mod tests {
                 if cfg.fidelity == Fidelity::Physical && m.rotors.servo_rotor.is_none() {
                     // The lane kernel: the same operations as the fast path, so the same bits
                     // (and hence within 1e-12 of the reference).
-                    let l = crate::lanes::derivative_one(&m, &x, &u);
+                    let l = crate::exec::lanes::derivative_one(&m, &x, &u);
                     assert_eq!(l, a, "lane derivative differs from the scalar one, case {s}");
                 }
             }

@@ -4,15 +4,15 @@
 //! stages use it as is, and the rotation is always taken from its normalised value).
 //! Semi-implicit Euler: velocities (linear, angular, rotor) first from the derivative at the start
 //! of the step, then positions and attitude with the new velocities (symplectic for the rigid
-//! body, one derivative evaluation per step); the attitude by [`crate::attitude_step`], shared with
+//! body, one derivative evaluation per step); the attitude by [`crate::physics::attitude_step`], shared with
 //! the lane kernel.
 
-use crate::attitude_step::{quat_mul, rotation_of_scaled_axis};
+use crate::physics::attitude_step::{quat_mul, rotation_of_scaled_axis};
 use crate::config::Integrator;
-use crate::dynamics::{derivative, StepInputs};
+use crate::physics::derivative::{derivative, StepInputs};
 use crate::math::Quaternion;
 use crate::model::VehicleModel;
-use crate::state::BodyState;
+use crate::physics::state::BodyState;
 
 /// Advance `x` by one step `h` (s).
 pub fn integrate(m: &VehicleModel, x: &BodyState, u: &StepInputs, h: f64) -> BodyState {

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::airframe::MAX_ROTORS;
+use crate::model::airframe::MAX_ROTORS;
 use crate::control::{ControllerState, ManualInput, Setpoint};
 use crate::math::{Quat, Quaternion, Vec3};
 use crate::wind::WindState;

@@ -25,7 +25,7 @@
 use std::arch::x86_64::*;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
-use crate::real::{Mask, Real, F4, LANES, M4};
+use crate::simd::real::{Mask, Real, F4, LANES, M4};
 
 /// 4 × f64 in an AVX register; lane l is `F4.0[l]`.
 #[derive(Clone, Copy)]
@@ -306,7 +306,7 @@ pub(crate) unsafe fn recast_mut<T, U>(x: &mut T) -> &mut U {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::real::avx2_available;
+    use crate::simd::real::avx2_available;
 
     const SPECIAL: [f64; 12] = [
         0.0,

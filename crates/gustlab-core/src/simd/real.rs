@@ -18,7 +18,7 @@ use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 /// Vehicles per lane group.
 pub const LANES: usize = 4;
 
-/// One f64 per lane (the layout of [`crate::avx4`]'s AVX register type).
+/// One f64 per lane (the layout of [`crate::simd::avx4`]'s AVX register type).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[repr(C, align(32))]
 pub struct F4(pub [f64; LANES]);
@@ -168,7 +168,7 @@ pub trait Real:
     /// The larger of `self` and `o` per lane: `o` where `self < o` or `self` is NaN, else `self`
     /// (so NaN yields the other operand, as `f64::max`). Spelled out rather than `f64::max`, whose
     /// sign of a zero result (max(−0, +0)) LLVM may choose differently for a constant operand:
-    /// every lane type must give the same bits ([`crate::avx4`]).
+    /// every lane type must give the same bits ([`crate::simd::avx4`]).
     #[inline(always)]
     fn max(self, o: Self) -> Self {
         Self::select(self.lt(o) | !self.le(self), o, self)

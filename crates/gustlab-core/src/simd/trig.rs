@@ -13,7 +13,7 @@
 //! octant: π/2 − r where |y| > |x|, π − r where x < 0, the sign of y. Accuracy: within a few ulp of
 //! the correctly rounded value (tested against libm over the whole range, `tests` below).
 
-use crate::real::Real;
+use crate::simd::real::Real;
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, FRAC_PI_8, PI};
 
@@ -105,7 +105,7 @@ pub fn asin_with_cos_of<R: Real>(x: R, c: R) -> R {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::real::F4;
+    use crate::simd::real::F4;
 
     fn ulps(a: f64, b: f64) -> f64 {
         if a == b {

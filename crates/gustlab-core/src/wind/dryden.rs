@@ -58,9 +58,9 @@ use rand_distr::{Distribution, StandardNormal};
 use rand_pcg::Pcg64Mcg;
 use serde::{Deserialize, Serialize};
 
-use crate::lanes::Kernel;
+use crate::simd::Kernel;
 use crate::math::Vec3;
-use crate::real::{avx2_available, Mask, Real, F4, LANES};
+use crate::simd::real::{avx2_available, Mask, Real, F4, LANES};
 
 /// One foot, m.
 pub const FT_M: f64 = 0.3048;
@@ -356,7 +356,7 @@ impl DrydenWind {
     /// altitude `h_m` (m; the component's fixed altitude is the caller's choice), then, when
     /// `normals` (the update's standard normals u, v₁, v₂, w₁, w₂; `None` when not
     /// [`Self::propagates`]) are given, `f` propagated over `dt_s` at the airspeed |`v_rel_W`|.
-    /// One code for one vehicle (`f64`) and for a lane group ([`crate::real::F4`]): the same
+    /// One code for one vehicle (`f64`) and for a lane group ([`crate::simd::real::F4`]): the same
     /// operations per lane, so the same bits.
     #[inline(always)]
     pub fn update_of<R: Real>(
@@ -515,7 +515,7 @@ unsafe fn update_avx2(
     dt_s: f64,
     n: Option<[F4; 5]>,
 ) -> [F4; 3] {
-    use crate::avx4::{recast, recast_mut, Avx4};
+    use crate::simd::avx4::{recast, recast_mut, Avx4};
     // SAFETY: FiltersOf is repr(C) over its lane type, the others arrays of it; F4 and Avx4 share
     // a layout.
     let (f, h, v, na): (&mut FiltersOf<Avx4>, Avx4, [Avx4; 3], Option<[Avx4; 5]>) =

@@ -30,9 +30,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{Fidelity, SimConfig, WindComponentConfig};
 use crate::error::ConfigError;
-use crate::lanes::Kernel;
+use crate::simd::Kernel;
 use crate::math::Vec3;
-use crate::real::{Real, F4, LANES};
+use crate::simd::real::{Real, F4, LANES};
 use crate::rng::{vehicle_rng, Stream};
 
 use constant::ConstantWind;
