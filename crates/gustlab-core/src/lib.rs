@@ -30,7 +30,6 @@ pub use error::ConfigError;
 
 // The module paths before the folders (`gustlab_core::batch::Batch`, `gustlab_core::state`, …)
 // stay valid.
-pub(crate) use simd::avx4;
 pub use config::validate;
 pub use exec::{batch, lane_control, lanes, telemetry, vehicle};
 pub use model::{airframe, allocation, rotors as rotor_set};

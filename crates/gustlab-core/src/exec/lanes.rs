@@ -1,32 +1,15 @@
-//! The integrator step (RK4 or semi-implicit) of the rigid body + rotors for [`LANES`] vehicles at
-//! once (structure of arrays).
+//! Lane groups: [`LANES`] vehicles stepped together, one per lane (structure of arrays), through
+//! the same generic kernel as one vehicle (`physics::integrate::step_of`, instantiated with
+//! [`F4`] or, on AVX2 CPUs, `simd::avx4::Avx4`), and the group loop that keeps their bodies,
+//! controller memory and wind in lanes between steps.
 //!
-//! # What and why
-//! The per-vehicle derivative ([`crate::physics::derivative::derivative`]) is a few hundred flops of
-//! straight-line arithmetic on 3-vectors: too narrow to fill a SIMD register. Here the same
-//! arithmetic runs on a *lane group* of 4 vehicles: every scalar of the per-vehicle kernel becomes
-//! an [`F4`] (4 × f64, one lane per vehicle) and every operation is applied lane-wise. With AVX2
-//! one `F4` operation is one instruction; the portable build (SSE2, 2 × f64) needs two.
-//!
-//! # Bit-identical to the per-vehicle kernel
-//! The lane kernel performs, for every lane, *exactly* the IEEE operations of the scalar path
-//! ([`crate::physics::derivative::derivative`] physical branch + the RK4 or semi-implicit step of [`crate::physics::integrate::integrate`] +
-//! the quaternion renormalisation), in the same order: the same association of sums (as nalgebra
-//! evaluates them: `R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`, the quaternion norm as
-//! `(x² + z²) + (y² + w²)`; the quaternion rate and the inertia products are shared helpers
-//! of `dynamics.rs`), the same divisions and reciprocal products, the same structurally zero terms
-//! left out, no fused multiply-add (Rust never contracts `a*b + c`, and [`F4`] has no `mul_add`),
-//! and only correctly-rounded operations (+ − × ÷ √, max, abs). So a vehicle's result does not
-//! depend on which lane it occupies, on the other lanes, on the group size or on the instruction
-//! set: the AVX2 build (`#[target_feature(enable = "avx2")]`, chosen at run time with
-//! `is_x86_feature_detected!`, on [`crate::simd::avx4`]'s register type) and the portable build (on
-//! [`F4`]) give the same bits, and both equal the scalar path. `tests/lanes_differential.rs`
-//! checks all three against each other bit for bit over 2 s of flight, and `dynamics.rs`'s unit
-//! tests check the lane derivative against the test-only reference derivative to 1e-12.
-//!
-//! So, unlike a kernel with FMA or reordered sums, the run-time choice of AVX2 does *not* make
-//! results differ between machines with and without it (the portable path is forced in
-//! `tests/lanes_differential.rs` to keep it tested). What can differ between machines is libm
+//! # Bit-identical to the per-vehicle path
+//! The kernel is one source; every lane type's operation is the `f64` operation per lane
+//! (no fused multiply-add, only correctly-rounded + − × ÷ √, max, abs; data-dependent branches
+//! are selects), so a vehicle's result does not depend on which lane it occupies, on the other
+//! lanes, on the group size or on the instruction set. `tests/lanes_differential.rs` checks the
+//! three kernels ([`Kernel`]) against each other bit for bit over 2 s of flight, and
+//! `tests/golden_digests.rs` pins the trajectories. What can differ between machines is libm
 //! (glibc selects FMA variants of `atan2`, `exp`, … at run time), used per vehicle by the
 //! controller and the wind, not here.
 //!
@@ -37,24 +20,26 @@
 //! they cannot affect the others (even if they produced NaN).
 //!
 //! # Coverage
-//! The lane path covers physical fidelity with RK4 or semi-implicit Euler, with or without rotor drag and ground effect,
-//! without a yaw servo (the servo's per-vehicle deflected axis would need per-lane geometry), for
-//! 3 to 8 rotors (one instance per rotor count, so the rotor loops unroll). Every
-//! other configuration uses the per-vehicle path; the choice ([`Kernel`]) is made once per model,
-//! so it is the same for every vehicle of a batch.
+//! The lane path covers physical fidelity with RK4 or semi-implicit Euler, with or without rotor
+//! drag and ground effect, without a yaw servo, for 3 to 8 rotors (one instance per rotor count,
+//! so the rotor loops unroll). Every other configuration uses the per-vehicle instance; the
+//! choice ([`Kernel`]) is made once per model, so it is the same for every vehicle of a batch.
 
-use crate::config::{Fidelity, Integrator};
-#[cfg(test)]
-use crate::physics::derivative::StepInputs;
-use crate::physics::derivative::{inertia_times_of, quat_rate_of};
+use crate::config::Fidelity;
 use crate::model::VehicleModel;
+use crate::physics::finish::in_air_and_power_of;
+use crate::physics::integrate::step_of;
 use crate::physics::state::{BodyState, VehicleState};
 use crate::exec::vehicle;
 use crate::wind::WindSample;
 
+pub use crate::physics::body::{BodyOf, InputsOf};
 use crate::simd::real::{avx2_available, Mask, Real, M4};
 pub use crate::simd::real::{F4, LANES};
 pub use crate::simd::Kernel;
+
+use super::lane_groups::{group_wind, release_wind, HeldBodies};
+pub use super::lane_groups::MotionLanes;
 
 impl Kernel {
     /// Whether the lane path can integrate this model.
@@ -86,42 +71,6 @@ impl Kernel {
     }
 }
 
-type V3<L = F4> = [L; 3];
-
-#[inline(always)]
-fn cross<L: Real>(a: &V3<L>, b: &V3<L>) -> V3<L> {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-/// Lane group of body states (same fields, units and frames as [`BodyState`]); quaternion
-/// `q_WB` = [w, x, y, z]. Lane type `L`: [`F4`] (portable, and how groups are stored) or the AVX2
-/// build's register type (`repr(C)`: the two instantiations share one layout).
-#[derive(Clone, Copy, Debug)]
-#[repr(C)]
-pub struct BodyOf<L, const R: usize> {
-    pub p_W: [L; 3],
-    pub v_W: [L; 3],
-    pub q_WB: [L; 4],
-    pub w_B: [L; 3],
-    pub rotor_w: [L; R],
-    pub servo_rad: L,
-}
-
-/// Lane group of the inputs held over one step (the physical-fidelity part of
-/// [`crate::physics::derivative::StepInputs`]); lane type `L` as [`BodyOf`].
-#[derive(Clone, Copy, Debug)]
-#[repr(C)]
-pub struct InputsOf<L, const R: usize> {
-    pub rotor_cmd_rad_s: [L; R],
-    pub rotor_health: [L; R],
-    /// Air velocity (the wind's only action in physical fidelity), world, m/s.
-    pub v_wind_W: [L; 3],
-}
-
 /// A lane group's body states as stored between steps.
 pub type BodyLanes<const R: usize> = BodyOf<F4, R>;
 /// A lane group's step inputs as gathered.
@@ -132,7 +81,7 @@ impl<const R: usize> BodyLanes<R> {
     /// time into memory and reading whole vectors back stalls store forwarding).
     #[inline(always)]
     pub fn gather(x: [&BodyState; LANES]) -> Self {
-        fn v3(x: &[&BodyState; LANES], f: impl Fn(&BodyState) -> &crate::math::Vec3) -> V3 {
+        fn v3(x: &[&BodyState; LANES], f: impl Fn(&BodyState) -> &crate::math::Vec3) -> [F4; 3] {
             std::array::from_fn(|i| F4([f(x[0])[i], f(x[1])[i], f(x[2])[i], f(x[3])[i]]))
         }
         Self {
@@ -195,41 +144,6 @@ impl<const R: usize> BodyLanes<R> {
 
 /// `a + h·b` entry-wise, as a loop: `std::array::from_fn` and closures are not inlined into the
 /// `#[target_feature]` entry points, and their calls pass every lane through memory (and call the
-/// intrinsics out of line).
-#[inline(always)]
-fn add_scaled_each<L: Real, const N: usize>(a: &[L; N], b: &[L; N], h: L) -> [L; N] {
-    let mut out = *a;
-    for k in 0..N {
-        out[k] = a[k] + h * b[k];
-    }
-    out
-}
-
-/// `a + b·h` entry-wise (the operand order of the semi-implicit step), as [`add_scaled_each`].
-#[inline(always)]
-fn add_times_each<L: Real, const N: usize>(a: &[L; N], b: &[L; N], h: L) -> [L; N] {
-    let mut out = *a;
-    for k in 0..N {
-        out[k] = a[k] + b[k] * h;
-    }
-    out
-}
-
-impl<L: Real, const R: usize> BodyOf<L, R> {
-    /// `self + h·d` (as [`BodyState::add_scaled`]: rotors ≥ n keep their value).
-    #[inline(always)]
-    fn add_scaled(&self, d: &Self, h: L) -> Self {
-        // Built field by field (no copy of `self` first: a whole-struct copy becomes a memcpy call).
-        Self {
-            p_W: add_times_each(&self.p_W, &d.p_W, h),
-            v_W: add_times_each(&self.v_W, &d.v_W, h),
-            q_WB: add_times_each(&self.q_WB, &d.q_WB, h),
-            w_B: add_times_each(&self.w_B, &d.w_B, h),
-            rotor_w: add_scaled_each(&self.rotor_w, &d.rotor_w, h),
-            servo_rad: self.servo_rad + h * d.servo_rad,
-        }
-    }
-}
 
 impl<const R: usize> InputLanes<R> {
     /// Lane group of what the vehicles `st` hold over this step (their R rotors): the rotor
@@ -256,228 +170,9 @@ impl<const R: usize> InputLanes<R> {
                 Some(a) => *a,
                 None => std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
             },
+            // No yaw servo on the lane path (`Kernel::lanes_supported`).
+            servo_cmd_rad: F4::splat(0.0),
         }
-    }
-
-    /// Lane group of the inputs `u` (their R rotors) and wind samples `wind`, for the unit test of
-    /// the lane derivative (the step gathers with [`Self::held`]).
-    #[cfg(test)]
-    pub fn gather(u: [&StepInputs; LANES], wind: [&WindSample; LANES]) -> Self {
-        Self {
-            rotor_cmd_rad_s: std::array::from_fn(|k| F4(u.map(|x| x.rotor_cmd_rad_s[k]))),
-            rotor_health: std::array::from_fn(|k| F4(u.map(|x| x.rotor_health[k]))),
-            v_wind_W: std::array::from_fn(|i| F4(wind.map(|w| w.v_wind_W[i]))),
-        }
-    }
-}
-
-/// R·v for R given by rows.
-#[inline(always)]
-fn mat_vec<L: Real>(r: &[V3<L>; 3], v: &V3<L>) -> V3<L> {
-    [
-        r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
-        r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
-        r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
-    ]
-}
-
-/// Rᵀ·v for R given by rows.
-#[inline(always)]
-fn mat_tr_vec<L: Real>(r: &[V3<L>; 3], v: &V3<L>) -> V3<L> {
-    [
-        r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
-        r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
-        r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
-    ]
-}
-
-/// Physical-fidelity derivative, lane-wise; the operations of `dynamics::derivative_physical`
-/// (without the yaw-servo branch) in the same order.
-#[inline(always)]
-fn derivative<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>) -> BodyOf<L, R> {
-    let rs = &m.rotors;
-    let aero = &m.cfg.aero;
-    let s = L::splat;
-    let zero = s(0.0);
-
-    // rotation_matrix(q) (math.rs).
-    let [w, qx, qy, qz] = x.q_WB;
-    let sc = s(2.0) / (w * w + qx * qx + qy * qy + qz * qz);
-    let (xs, ys, zs) = (qx * sc, qy * sc, qz * sc);
-    let (wx, wy, wz) = (w * xs, w * ys, w * zs);
-    let (xx, xy, xz) = (qx * xs, qx * ys, qx * zs);
-    let (yy, yz, zz) = (qy * ys, qy * zs, qz * zs);
-    let one = s(1.0);
-    let r: [V3<L>; 3] = [
-        [one - (yy + zz), xy - wz, xz + wy],
-        [xy + wz, one - (xx + zz), yz - wx],
-        [xz - wy, yz + wx, one - (xx + yy)],
-    ];
-    let dv = [
-        x.v_W[0] - u.v_wind_W[0],
-        x.v_W[1] - u.v_wind_W[1],
-        x.v_W[2] - u.v_wind_W[2],
-    ];
-    let v_rel_B = mat_tr_vec(&r, &dv);
-
-    let mut f_B = [zero; 3];
-    let mut tau_B = [zero; 3];
-    let mut rotor_w = [zero; R];
-    let (k_f, inv_tau_m) = (s(rs.k_f), s(rs.inv_motor_time_constant_per_s));
-    for k in 0..R {
-        let omega = x.rotor_w[k].max(zero);
-        let health = u.rotor_health[k];
-        let mut thrust = health * k_f * omega * omega;
-        let p_k = [s(rs.p_B[k].x), s(rs.p_B[k].y), s(rs.p_B[k].z)];
-        if rs.ground_effect {
-            let rotor_z_W = x.p_W[2] + (r[2][0] * p_k[0] + r[2][1] * p_k[1] + r[2][2] * p_k[2]);
-            // ground_effect_factor (dynamics.rs).
-            let rad = s(rs.prop_radius_m);
-            let z = rotor_z_W.max(s(0.5) * rad);
-            let q = rad / (s(4.0) * z);
-            thrust = thrust * (one / (one - q * q));
-        }
-        let reaction = s(rs.spin_k_m[k]) * health * omega * omega;
-        let axis = [s(rs.axis_B[k].x), s(rs.axis_B[k].y), s(rs.axis_B[k].z)];
-        let arm = [
-            s(rs.p_cross_axis_B[k].x),
-            s(rs.p_cross_axis_B[k].y),
-            s(rs.p_cross_axis_B[k].z),
-        ];
-        if rs.axes_along_z {
-            // Axis (0, 0, 1), moment arm (p_y, −p_x, 0): the terms in the zeros left out.
-            f_B[2] = f_B[2] + thrust;
-            tau_B[0] = tau_B[0] + arm[0] * thrust;
-            tau_B[1] = tau_B[1] + arm[1] * thrust;
-            tau_B[2] = tau_B[2] - reaction;
-        } else {
-            for i in 0..3 {
-                f_B[i] = f_B[i] + axis[i] * thrust;
-            }
-            for i in 0..3 {
-                tau_B[i] = tau_B[i] + (arm[i] * thrust - axis[i] * reaction);
-            }
-        }
-        if rs.rotor_drag {
-            let along = v_rel_B[0] * axis[0] + v_rel_B[1] * axis[1] + v_rel_B[2] * axis[2];
-            let v_perp = [
-                v_rel_B[0] - axis[0] * along,
-                v_rel_B[1] - axis[1] * along,
-                v_rel_B[2] - axis[2] * along,
-            ];
-            let c = s(-rs.drag_coefficient) * omega;
-            let h = [v_perp[0] * c, v_perp[1] * c, v_perp[2] * c];
-            for i in 0..3 {
-                f_B[i] = f_B[i] + h[i];
-            }
-            let t = cross(&p_k, &h);
-            for i in 0..3 {
-                tau_B[i] = tau_B[i] + t[i];
-            }
-        }
-        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) * inv_tau_m;
-    }
-    for i in 0..3 {
-        let vi = v_rel_B[i];
-        f_B[i] = f_B[i] - (s(aero.drag_linear[i]) * vi + s(aero.drag_quadratic[i]) * vi.abs() * vi);
-        tau_B[i] = tau_B[i] - s(aero.angular_damping[i]) * x.w_B[i];
-    }
-
-    // rigid_body_rates (dynamics.rs).
-    let af = &m.airframe;
-    let rf = mat_vec(&r, &f_B);
-    let inv_mass = s(m.inv_mass_per_kg);
-    // The wind acts through the air velocity only (no direct force or torque in physical fidelity).
-    let a_W = [
-        rf[0] * inv_mass + s(m.g_W.x),
-        rf[1] * inv_mass + s(m.g_W.y),
-        rf[2] * inv_mass + s(m.g_W.z),
-    ];
-    let jw = inertia_times_of(&af.inertia_B, af.inertia_diagonal, x.w_B);
-    let wxjw = cross(&x.w_B, &jw);
-    let wdot = inertia_times_of(
-        &af.inertia_inv_B,
-        af.inertia_diagonal,
-        [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]],
-    );
-    let qdot = quat_rate_of(x.q_WB, x.w_B);
-    BodyOf {
-        p_W: x.v_W,
-        v_W: a_W,
-        q_WB: qdot,
-        w_B: wdot,
-        rotor_w,
-        servo_rad: zero,
-    }
-}
-
-/// One RK4 step of `h` s and the quaternion renormalisation, as `integrate::integrate`.
-#[inline(always)]
-fn rk4_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
-    let s = L::splat;
-    let k1 = derivative(m, x, u);
-    let k2 = derivative(m, &x.add_scaled(&k1, s(0.5 * h)), u);
-    let k3 = derivative(m, &x.add_scaled(&k2, s(0.5 * h)), u);
-    let k4 = derivative(m, &x.add_scaled(&k3, s(h)), u);
-    let mut sum = k1.add_scaled(&k2, s(2.0));
-    sum = sum.add_scaled(&k3, s(2.0));
-    sum = sum.add_scaled(&k4, s(1.0));
-    let mut next = x.add_scaled(&sum, s(h / 6.0));
-    normalise_quaternion(&mut next);
-    next
-}
-
-/// One semi-implicit Euler step of `h` s and the quaternion renormalisation, as
-/// `integrate::integrate`: velocities, body rates and rotor speeds from the derivative at the
-/// start, then position and attitude ([`crate::physics::attitude_step`]) with the new velocities.
-#[inline(always)]
-fn semi_implicit_impl<L: Real, const R: usize>(
-    m: &VehicleModel,
-    x: &BodyOf<L, R>,
-    u: &InputsOf<L, R>,
-    h: f64,
-) -> BodyOf<L, R> {
-    let hs = L::splat(h);
-    let d = derivative(m, x, u);
-    let v_W = add_times_each(&x.v_W, &d.v_W, hs);
-    let w_B = add_times_each(&x.w_B, &d.w_B, hs);
-    let rotor_w = add_times_each(&x.rotor_w, &d.rotor_w, hs);
-    let servo_rad = x.servo_rad + d.servo_rad * hs;
-    let p_W = add_times_each(&x.p_W, &v_W, hs);
-    let dq = crate::physics::attitude_step::rotation_of_scaled_axis([w_B[0] * hs, w_B[1] * hs, w_B[2] * hs]);
-    let q_WB = crate::physics::attitude_step::quat_mul(x.q_WB, dq);
-    let mut next = BodyOf {
-        p_W,
-        v_W,
-        q_WB,
-        w_B,
-        rotor_w,
-        servo_rad,
-    };
-    normalise_quaternion(&mut next);
-    next
-}
-
-/// The renormalisation of `integrate::integrate`: q / |q| where |q| is positive and finite.
-#[inline(always)]
-fn normalise_quaternion<L: Real, const R: usize>(next: &mut BodyOf<L, R>) {
-    let s = L::splat;
-    // nalgebra's norm of the coordinates [x, y, z, w]: 0 + ((x² + z²) + (y² + w²)) (its unrolled
-    // 4-vector dot product).
-    let [w, qx, qy, qz] = next.q_WB;
-    let norm = (s(0.0) + ((qx * qx + qz * qz) + (qy * qy + w * w))).sqrt();
-    let ok = norm.gt(s(0.0)) & norm.is_finite();
-    for c in next.q_WB.iter_mut() {
-        *c = L::select(ok, *c / norm, *c);
-    }
-}
-
-/// The integrator step of `integrate::integrate` for this model's integrator.
-#[inline(always)]
-fn step_impl<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>, h: f64) -> BodyOf<L, R> {
-    match m.integrator() {
-        Integrator::Rk4 => rk4_impl(m, x, u, h),
-        Integrator::SemiImplicit => semi_implicit_impl(m, x, u, h),
     }
 }
 
@@ -495,7 +190,7 @@ unsafe fn step_avx2<const R: usize>(
     // SAFETY: BodyOf and InputsOf are repr(C) over their lane type; F4 and Avx4 share a layout.
     let (x, u, out): (&BodyOf<Avx4, R>, &InputsOf<Avx4, R>, &mut BodyOf<Avx4, R>) =
         unsafe { (recast_ref(x), recast_ref(u), recast_mut(out)) };
-    *out = step_impl(m, x, u, h);
+    *out = step_of(m, x, u, None, h);
 }
 
 #[inline(never)]
@@ -506,7 +201,7 @@ fn step_portable<const R: usize>(
     h: f64,
     out: &mut BodyLanes<R>,
 ) {
-    *out = step_impl(m, x, u, h);
+    *out = step_of(m, x, u, None, h);
 }
 
 /// One integrator step (the model's: RK4 or semi-implicit) of a lane group of R-rotor vehicles
@@ -560,31 +255,6 @@ unsafe fn in_air_and_power_avx2<const R: usize>(m: &VehicleModel, x: &BodyLanes<
     let (ok, power_w) = in_air_and_power_of(m, x, &u.rotor_health);
     // SAFETY: as above.
     unsafe { (recast(&ok), recast(&power_w)) }
-}
-
-#[inline(always)]
-#[allow(clippy::eq_op)] // c − c on purpose: 0 for finite c, NaN for ±∞ and NaN
-fn in_air_and_power_of<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, health: &[L; R]) -> (L::Mask, L) {
-    // c − c is 0 for finite c and NaN for ±∞ or NaN; a sum of them is finite iff all c are.
-    // Array by array (a chain of iterators is not unrolled: a jump table per element).
-    let mut any_not_finite = x.servo_rad - x.servo_rad;
-    for c in x.p_W.iter().chain(&x.v_W) {
-        any_not_finite = any_not_finite + (*c - *c);
-    }
-    for c in x.q_WB.iter().chain(&x.w_B) {
-        any_not_finite = any_not_finite + (*c - *c);
-    }
-    for c in &x.rotor_w {
-        any_not_finite = any_not_finite + (*c - *c);
-    }
-    let mut ok = any_not_finite.is_finite() & vehicle::within_envelope(&x.p_W, &x.v_W, &x.w_B);
-    if m.cfg.ground.enabled {
-        ok = ok & x.p_W[2].gt(L::splat(0.0));
-    }
-    (
-        ok,
-        vehicle::shaft_power_w(&x.rotor_w, health, m.cfg.rotor.torque_coefficient),
-    )
 }
 
 /// Rotor counts the lane kernel is instantiated for (the loops over rotors are unrolled).
@@ -782,221 +452,4 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
     held.release(group);
     bodies.release(group);
     release_wind(m, &mut wind, group);
-}
-
-/// Write a group's held wind back into its states (no-op when none is held).
-#[inline(always)]
-fn release_wind(m: &VehicleModel, wind: &mut crate::wind::HeldWind, group: &mut [VehicleState]) {
-    if let (true, [a, b, c, d]) = (wind.is_held(), group) {
-        wind.release(
-            &m.wind,
-            [&mut a.wind, &mut b.wind, &mut c.wind, &mut d.wind],
-            [&mut a.wind_v_W, &mut b.wind_v_W, &mut c.wind_v_W, &mut d.wind_v_W],
-        );
-    }
-}
-
-/// The motion part of a full group's bodies held in lanes (for the controller and the wind).
-pub struct MotionLanes<'a> {
-    pub p_W: &'a [F4; 3],
-    pub v_W: &'a [F4; 3],
-    pub q_WB: &'a [F4; 4],
-    pub w_B: &'a [F4; 3],
-}
-
-/// A full group's bodies held in lanes across the plain steps of one call (every vehicle active,
-/// in the air, its control in lanes or none): lane `l` is vehicle `l`'s body and the states'
-/// bodies are stale meanwhile. [`Self::release`] writes them back before anything else reads
-/// them (per-vehicle control, a step that is not plain) and at the end of the call; only the
-/// lane step, the lane controller and the group's wind read them in between. Saves the gather
-/// and the scatter of every step (the same values: the same bits).
-struct HeldBodies<const R: usize> {
-    /// Two buffers: the held bodies (`current`) and the next step's (the other), swapped after
-    /// a plain step instead of copied.
-    buffers: [BodyLanes<R>; 2],
-    current: usize,
-    held: bool,
-}
-
-impl<const R: usize> HeldBodies<R> {
-    #[inline(always)]
-    fn new() -> Self {
-        let zero = F4::splat(0.0);
-        let x = BodyLanes {
-            p_W: [zero; 3],
-            v_W: [zero; 3],
-            q_WB: [zero; 4],
-            w_B: [zero; 3],
-            rotor_w: [zero; R],
-            servo_rad: zero,
-        };
-        Self {
-            buffers: [x; 2],
-            current: 0,
-            held: false,
-        }
-    }
-
-    #[inline(always)]
-    fn is_held(&self) -> bool {
-        self.held
-    }
-
-    /// The current buffer (the held bodies, when held) and the spare one.
-    #[inline(always)]
-    fn buffers(&mut self) -> (&BodyLanes<R>, &mut BodyLanes<R>) {
-        let [a, b] = &mut self.buffers;
-        if self.current == 0 {
-            (a, b)
-        } else {
-            (b, a)
-        }
-    }
-
-    /// The spare buffer (the last step's result).
-    #[inline(always)]
-    fn spare(&self) -> &BodyLanes<R> {
-        &self.buffers[self.current ^ 1]
-    }
-
-    /// Hold the spare buffer: the bodies of the full group `group` after a plain step (its
-    /// states' bodies become stale).
-    #[inline(always)]
-    fn hold_spare(&mut self, group: &[VehicleState]) {
-        debug_assert_eq!(group.len(), LANES);
-        self.current ^= 1;
-        self.held = true;
-    }
-
-    /// Drop what is held without writing it back (the caller writes every state's body).
-    #[inline(always)]
-    fn forget(&mut self) {
-        self.held = false;
-    }
-
-    #[inline(always)]
-    fn motion(&self) -> MotionLanes<'_> {
-        let x = &self.buffers[self.current];
-        MotionLanes {
-            p_W: &x.p_W,
-            v_W: &x.v_W,
-            q_WB: &x.q_WB,
-            w_B: &x.w_B,
-        }
-    }
-
-    /// Write the held bodies back into the group's states (no-op when none are held).
-    #[inline(always)]
-    fn release(&mut self, group: &mut [VehicleState]) {
-        if self.held {
-            for (l, st) in group.iter_mut().enumerate() {
-                self.buffers[self.current].write_lane(l, &mut st.body);
-            }
-            self.held = false;
-        }
-    }
-}
-
-/// The wind samples of the `active` vehicles of a group (`first` the first of them) for this
-/// step, into `winds` (and each vehicle's `wind_v_W`): all at once
-/// ([`crate::wind::WindModel::advance_group`], the same samples as per vehicle). Vehicles at
-/// different steps (only possible if a caller set their states apart) take it one by one.
-/// `held`: the group's motion when its bodies are held in lanes (the states' are stale).
-#[inline(always)]
-fn group_wind(
-    kernel: Kernel,
-    m: &VehicleModel,
-    group: &mut [VehicleState],
-    active: &[bool; LANES],
-    first: usize,
-    winds: &mut [WindSample; LANES],
-    held: Option<&MotionLanes<'_>>,
-) {
-    let dt = m.dt_s();
-    let step = group[first].step_index;
-    if m.wind.is_calm() {
-        // Zero samples (`winds` starts so and is never written then), as advance_into gives.
-        for (st, a) in group.iter_mut().zip(active) {
-            if *a {
-                st.wind_v_W = crate::math::Vec3::zeros();
-            }
-        }
-        return;
-    }
-    // The motion of each lane (held lanes: their own; else the state's, and lanes not active
-    // take the first vehicle's).
-    let mut p_W = [crate::math::Vec3::zeros(); LANES];
-    let mut v_W = [crate::math::Vec3::zeros(); LANES];
-    for l in 0..LANES {
-        match held {
-            Some(x) => {
-                p_W[l] = crate::math::Vec3::new(x.p_W[0].0[l], x.p_W[1].0[l], x.p_W[2].0[l]);
-                v_W[l] = crate::math::Vec3::new(x.v_W[0].0[l], x.v_W[1].0[l], x.v_W[2].0[l]);
-            }
-            None => {
-                let b = &group[if l < group.len() && active[l] { l } else { first }].body;
-                (p_W[l], v_W[l]) = (b.p_W, b.v_W);
-            }
-        }
-    }
-    if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
-        let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
-        for (l, st) in group.iter_mut().enumerate() {
-            if active[l] {
-                states[l] = Some(&mut st.wind);
-            }
-        }
-        let mut air = [crate::math::Vec3::zeros(); LANES];
-        m.wind.advance_group(
-            kernel,
-            states,
-            step as f64 * dt,
-            dt,
-            [&p_W[0], &p_W[1], &p_W[2], &p_W[3]],
-            [&v_W[0], &v_W[1], &v_W[2], &v_W[3]],
-            &mut air,
-        );
-        // Physical fidelity (the lane path's): the air velocity is the whole sample (the direct
-        // force and torque stay zero in `winds`).
-        for ((w, a), v) in winds.iter_mut().zip(active).zip(&air) {
-            if *a {
-                w.v_wind_W = *v;
-            }
-        }
-    } else {
-        for (l, ((st, w), a)) in group.iter_mut().zip(winds.iter_mut()).zip(active).enumerate() {
-            if *a {
-                let t = st.step_index as f64 * dt;
-                m.wind.advance_into(&mut st.wind, t, dt, &p_W[l], &v_W[l], w);
-            }
-        }
-    }
-    for ((st, w), a) in group.iter_mut().zip(winds.iter()).zip(active) {
-        if *a {
-            st.wind_v_W = w.v_wind_W;
-        }
-    }
-}
-
-/// The lane derivative of one vehicle (lane 0; the others hold copies) — for the unit test
-/// against the reference derivative.
-#[cfg(test)]
-pub(crate) fn derivative_one(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-    fn one<const R: usize>(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        derivative(
-            m,
-            &BodyLanes::<R>::gather([x; LANES]),
-            &InputLanes::<R>::gather([u; LANES], [&u.wind; LANES]),
-        )
-        .get(0, x)
-    }
-    match m.rotors.n {
-        3 => one::<3>(m, x, u),
-        4 => one::<4>(m, x, u),
-        5 => one::<5>(m, x, u),
-        6 => one::<6>(m, x, u),
-        7 => one::<7>(m, x, u),
-        8 => one::<8>(m, x, u),
-        n => panic!("no lane kernel for {n} rotors"),
-    }
 }

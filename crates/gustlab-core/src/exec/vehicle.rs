@@ -2,23 +2,20 @@
 //! integration, ground contact, crash and divergence handling, energy). Written once; the batch
 //! loop lives in [`crate::exec::batch`]. Never allocates, never panics on any state.
 
-use crate::model::airframe::MAX_ROTORS;
 use crate::config::{ControllerKind, Fidelity};
 use crate::control::{self, Command, ManualInput, Observation, Setpoint};
-use crate::physics::derivative::{rotor_thrust_n, StepInputs};
-use crate::physics::integrate::integrate;
 use crate::math::{quat_from_rpy, tilt_angle, Vec3};
+use crate::model::airframe::MAX_ROTORS;
 use crate::model::VehicleModel;
+use crate::physics::derivative::{rotor_thrust_n, StepInputs};
+use crate::physics::finish::finite_within_envelope_of;
+use crate::physics::integrate::integrate;
+use crate::physics::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
 use crate::simd::real::Real;
 
-/// Its home is `crate::measures`; the old path stays valid.
+// Their homes are `measures` and `physics::finish`; the old paths stay valid.
 pub use crate::measures::measures;
-use crate::physics::state::{BodyState, OpenLoop, Status, VehicleInputs, VehicleState};
-
-/// Largest |position| (m), |velocity| (m/s) and |body rate| (rad/s) before a vehicle counts as diverged.
-const MAX_POSITION_M: f64 = 1.0e6;
-const MAX_SPEED_MPS: f64 = 1.0e3;
-const MAX_BODY_RATE_RAD_S: f64 = 1.0e4;
+pub use crate::physics::finish::{shaft_power_w, within_envelope};
 
 /// Initial state of vehicle `run_index` in a study seeded with `seed`.
 pub fn initial_state(m: &VehicleModel, seed: u64, run_index: u64) -> VehicleState {
@@ -333,9 +330,10 @@ fn hold_commands(m: &VehicleModel, st: &VehicleState, u: &mut StepInputs) {
 pub fn finish_step(m: &VehicleModel, st: &mut VehicleState, u: &StepInputs, mut next: BodyState) {
     let dt = m.dt_s();
     let t_next = st.step_index as f64 * dt + dt;
-    let n = m.airframe.n;
-    let v3 = |v: &Vec3| [v.x, v.y, v.z];
-    if !(next.is_finite(n) && within_envelope::<f64>(&v3(&next.p_W), &v3(&next.v_W), &v3(&next.w_B))) {
+    let x = &next;
+    let (p, v, w): (&[f64; 3], &[f64; 3], &[f64; 3]) = (x.p_W.as_ref(), x.v_W.as_ref(), x.w_B.as_ref());
+    let q: &[f64; 4] = x.q_WB.coords.as_ref();
+    if !finite_within_envelope_of::<f64>(p, v, q, w, &x.rotor_w[..m.rotors.n], x.servo_rad) {
         st.step_index += 1;
         freeze(st, Status::Diverged, t_next);
         return;
@@ -387,32 +385,6 @@ pub fn commit_step_in_place(st: &mut VehicleState, energy_j: f64) {
     st.on_ground = false;
     st.energy_j += energy_j;
     st.step_index += 1;
-}
-
-/// Whether position, velocity and body rates are within the plausible envelope (squared norms
-/// against squared limits, exact squares: no square roots), per lane. False for NaN.
-#[inline(always)]
-pub fn within_envelope<R: Real>(p_W: &[R; 3], v_W: &[R; 3], w_B: &[R; 3]) -> R::Mask {
-    #[inline(always)] // a closure here is not inlined into the AVX2 entry points
-    fn sq<R: Real>(v: &[R; 3]) -> R {
-        (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2]
-    }
-    let s = R::splat;
-    sq(p_W).le(s(MAX_POSITION_M * MAX_POSITION_M))
-        & sq(v_W).le(s(MAX_SPEED_MPS * MAX_SPEED_MPS))
-        & sq(w_B).le(s(MAX_BODY_RATE_RAD_S * MAX_BODY_RATE_RAD_S))
-}
-
-/// Shaft power Σ h_k·k_m·max(ω_k, 0)³, W, of rotors at speeds `rotor_w` (rad/s) with thrust
-/// health `health`, per lane.
-#[inline(always)]
-pub fn shaft_power_w<R: Real>(rotor_w: &[R], health: &[R], k_m: f64) -> R {
-    let mut p = R::splat(-0.0);
-    for (w, h) in rotor_w.iter().zip(health) {
-        let w = w.max(R::splat(0.0));
-        p = p + *h * R::splat(k_m) * (w * w * w);
-    }
-    p
 }
 
 /// Rotor power, W: shaft power Σ k_m·ω³ (physical) or ideal induced power Σ T^{3/2}/√(2ρA) (thesis).

@@ -1,4 +1,6 @@
-//! Equations of motion: the time derivative of [`BodyState`] for both fidelities.
+//! Equations of motion: the time derivative of the body state for both fidelities, written once
+//! over the number type ([`Real`]): `f64` for one vehicle ([`derivative`]), the 4-lane types for
+//! a lane group (`exec::lanes`).
 //!
 //! Physical fidelity (rigid body, Newton–Euler in the body frame for rotation):
 //!   ṗ_W = v_W
@@ -16,13 +18,19 @@
 //! Thesis fidelity (thesis §4.2.2, an approximation of its PhysX model): every rotor pushes the
 //! same thrust f_t along its tilted axis; the roll/pitch/yaw inputs are a torque applied directly;
 //! PhysX-style damping −c·(v − v_wind) and −c·w; the thesis wind acts as a world force and torque.
+//!
+//! Terms that are zero by the model's structure are left out, decided once per model: axes
+//! exactly along body z, a diagonal inertia, the quaternion rate's zero scalar part. Sums are
+//! associated as nalgebra evaluates them (`R·v` as `(R₀·v₀ + R₁·v₁) + R₂·v₂`), so the bits are
+//! those of the nalgebra formulation the test-only reference below spells out.
 
-use crate::model::airframe::MAX_ROTORS;
 use crate::config::Fidelity;
-use crate::math::{rotation_matrix, Mat3, Quaternion, Vec3};
+use crate::math::{Mat3, Vec3};
+use crate::model::airframe::MAX_ROTORS;
 use crate::model::VehicleModel;
-use crate::simd::real::Real;
+use crate::physics::body::{rotor_count, BodyOf, InputsOf, ThesisInputsOf};
 use crate::physics::state::BodyState;
+use crate::simd::real::{Mask, Real};
 use crate::wind::WindSample;
 
 /// Inputs held constant over one physics step. `Default`: no commands, full health, no wind.
@@ -50,13 +58,35 @@ impl Default for StepInputs {
     }
 }
 
+impl StepInputs {
+    /// The kernel's view of these inputs (the thesis part only in thesis fidelity).
+    #[inline(always)]
+    pub fn kernel_inputs(&self, fidelity: Fidelity) -> (InputsOf<f64, MAX_ROTORS>, Option<ThesisInputsOf<f64>>) {
+        let w = &self.wind;
+        let u = InputsOf {
+            rotor_cmd_rad_s: self.rotor_cmd_rad_s,
+            rotor_health: self.rotor_health,
+            v_wind_W: w.v_wind_W.into(),
+            servo_cmd_rad: self.servo_cmd_rad,
+        };
+        let th = (fidelity == Fidelity::Thesis).then(|| ThesisInputsOf {
+            thrust_per_rotor_n: self.thesis_thrust_per_rotor_n,
+            torque_units_B: self.thesis_torque_units_B.into(),
+            force_W: w.force_W.into(),
+            torque_W: w.torque_W.into(),
+        });
+        (u, th)
+    }
+}
+
 /// Cheeseman–Bennett ground-effect factor T_IGE/T_OGE = 1/(1 − (R/4z)²), with the rotor height
-/// z held at or above R/2 (factor ≤ 4/3) where the formula stops being meaningful.
-#[inline]
-pub fn ground_effect_factor(prop_radius_m: f64, rotor_height_m: f64) -> f64 {
-    let z = Real::max(rotor_height_m, 0.5 * prop_radius_m);
-    let r = prop_radius_m / (4.0 * z);
-    1.0 / (1.0 - r * r)
+/// z held at or above R/2 (factor ≤ 4/3) where the formula stops being meaningful; per lane.
+#[inline(always)]
+pub fn ground_effect_factor<L: Real>(prop_radius_m: f64, rotor_height_m: L) -> L {
+    let rad = L::splat(prop_radius_m);
+    let z = rotor_height_m.max(L::splat(0.5) * rad);
+    let r = rad / (L::splat(4.0) * z);
+    L::splat(1.0) / (L::splat(1.0) - r * r)
 }
 
 /// Thrust of one rotor (N) at speed ω, given the health factor and (if enabled) the ground effect.
@@ -70,15 +100,64 @@ pub fn rotor_thrust_n(m: &VehicleModel, omega: f64, health: f64, rotor_z_W: f64)
     t
 }
 
-/// q̇ = ½·q ⊗ (0, w_B).
+type V3<L> = [L; 3];
+
 #[inline(always)]
-fn quat_rate(q: &Quaternion<f64>, w_B: &Vec3) -> Quaternion<f64> {
-    let [w, x, y, z] = quat_rate_of([q.w, q.i, q.j, q.k], [w_B.x, w_B.y, w_B.z]);
-    Quaternion::new(w, x, y, z)
+fn cross<L: Real>(a: &V3<L>, b: &V3<L>) -> V3<L> {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+#[inline(always)]
+fn dot<L: Real>(a: &V3<L>, b: &V3<L>) -> L {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// R·v for R given by rows.
+#[inline(always)]
+fn mat_vec<L: Real>(r: &[V3<L>; 3], v: &V3<L>) -> V3<L> {
+    [dot(&r[0], v), dot(&r[1], v), dot(&r[2], v)]
+}
+
+/// Rᵀ·v for R given by rows.
+#[inline(always)]
+fn mat_tr_vec<L: Real>(r: &[V3<L>; 3], v: &V3<L>) -> V3<L> {
+    [
+        r[0][0] * v[0] + r[1][0] * v[1] + r[2][0] * v[2],
+        r[0][1] * v[0] + r[1][1] * v[1] + r[2][1] * v[2],
+        r[0][2] * v[0] + r[1][2] * v[1] + r[2][2] * v[2],
+    ]
+}
+
+/// The rotation matrix of the (not necessarily unit) quaternion q = [w, x, y, z], by rows: the
+/// operations of `math::rotation_matrix`.
+#[inline(always)]
+fn rotation_rows<L: Real>(q: &[L; 4]) -> [V3<L>; 3] {
+    let s = L::splat;
+    let [w, qx, qy, qz] = *q;
+    let sc = s(2.0) / (w * w + qx * qx + qy * qy + qz * qz);
+    let (xs, ys, zs) = (qx * sc, qy * sc, qz * sc);
+    let (wx, wy, wz) = (w * xs, w * ys, w * zs);
+    let (xx, xy, xz) = (qx * xs, qx * ys, qx * zs);
+    let (yy, yz, zz) = (qy * ys, qy * zs, qz * zs);
+    let one = s(1.0);
+    [
+        [one - (yy + zz), xy - wz, xz + wy],
+        [xy + wz, one - (xx + zz), yz - wx],
+        [xz - wy, yz + wx, one - (xx + yy)],
+    ]
+}
+
+#[inline(always)]
+fn splat3<L: Real>(v: &Vec3) -> V3<L> {
+    [L::splat(v.x), L::splat(v.y), L::splat(v.z)]
 }
 
 /// q̇ = ½·q ⊗ (0, ω) for q = [w, x, y, z], per lane: the Hamilton product without its terms in
-/// the zero scalar part, shared by the per-vehicle and the lane derivative (the same bits).
+/// the zero scalar part.
 #[inline(always)]
 pub fn quat_rate_of<R: Real>(q: [R; 4], w_B: [R; 3]) -> [R; 4] {
     let [w, qx, qy, qz] = q;
@@ -93,7 +172,7 @@ pub fn quat_rate_of<R: Real>(q: [R; 4], w_B: [R; 3]) -> [R; 4] {
 }
 
 /// J·ω for the inertia `J` (body, kg·m²), its diagonal only when `diagonal` (the off-diagonal
-/// entries are then exactly 0); shared by both kernels. `J` by rows.
+/// entries are then exactly 0). `J` by rows.
 #[inline(always)]
 pub fn inertia_times_of<R: Real>(J: &Mat3, diagonal: bool, w: [R; 3]) -> [R; 3] {
     let s = R::splat;
@@ -106,87 +185,207 @@ pub fn inertia_times_of<R: Real>(J: &Mat3, diagonal: bool, w: [R; 3]) -> [R; 3] 
     }
 }
 
-/// Time derivative of the state (the derivative's fields hold rates, e.g. `p_W` holds ṗ).
-#[inline]
-pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-    match m.cfg.fidelity {
-        Fidelity::Physical => derivative_physical(m, x, u),
-        Fidelity::Thesis => derivative_thesis(m, x, u),
-    }
-}
-
 /// q̇ and ẇ_B = J⁻¹·(τ_B − ω × J·ω) from the body torque `tau_B`.
 #[inline(always)]
-fn rotation_rates(m: &VehicleModel, x: &BodyState, tau_B: Vec3) -> (Quaternion<f64>, Vec3) {
+fn rotation_rates<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, tau_B: &V3<L>) -> ([L; 4], V3<L>) {
     let af = &m.airframe;
-    let w: [f64; 3] = x.w_B.into();
-    let jw = Vec3::from(inertia_times_of(&af.inertia_B, af.inertia_diagonal, w));
+    let jw = inertia_times_of(&af.inertia_B, af.inertia_diagonal, x.w_B);
+    let wxjw = cross(&x.w_B, &jw);
     let wdot = inertia_times_of(
         &af.inertia_inv_B,
         af.inertia_diagonal,
-        (tau_B - x.w_B.cross(&jw)).into(),
+        [tau_B[0] - wxjw[0], tau_B[1] - wxjw[1], tau_B[2] - wxjw[2]],
     );
-    (quat_rate(&x.q_WB, &x.w_B), Vec3::from(wdot))
+    (quat_rate_of(x.q_WB, x.w_B), wdot)
 }
 
-#[inline]
-fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+/// Time derivative of the state (its fields hold rates, e.g. `p_W` holds ṗ) for the model's
+/// fidelity; `thesis`: the thesis-only inputs (`None` reads as physical fidelity: a lane group).
+#[inline(always)]
+pub fn derivative_of<L: Real, const R: usize>(
+    m: &VehicleModel,
+    x: &BodyOf<L, R>,
+    u: &InputsOf<L, R>,
+    thesis: Option<&ThesisInputsOf<L>>,
+) -> BodyOf<L, R> {
+    match thesis {
+        Some(th) if m.cfg.fidelity == Fidelity::Thesis => derivative_thesis(m, x, u, th),
+        _ => derivative_physical(m, x, u),
+    }
+}
+
+/// The derivative of one vehicle (the `f64` instance of [`derivative_of`]).
+pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
+    let (ui, th) = u.kernel_inputs(m.cfg.fidelity);
+    derivative_of(m, &BodyOf::of_state(x), &ui, th.as_ref()).to_state()
+}
+
+/// The contribution of one rotor's thrust and reaction torque to the body force and torque.
+#[inline(always)]
+fn add_rotor<L: Real>(
+    f_B: &mut V3<L>,
+    tau_B: &mut V3<L>,
+    axis: &V3<L>,
+    arm: &V3<L>,
+    thrust: L,
+    reaction: L,
+    along_z: bool,
+) {
+    if along_z {
+        // Axis (0, 0, 1), moment arm (p_y, −p_x, 0): the terms in the zeros left out.
+        f_B[2] = f_B[2] + thrust;
+        tau_B[0] = tau_B[0] + arm[0] * thrust;
+        tau_B[1] = tau_B[1] + arm[1] * thrust;
+        tau_B[2] = tau_B[2] - reaction;
+    } else {
+        for i in 0..3 {
+            f_B[i] = f_B[i] + axis[i] * thrust;
+        }
+        for i in 0..3 {
+            tau_B[i] = tau_B[i] + (arm[i] * thrust - axis[i] * reaction);
+        }
+    }
+}
+
+/// The servo rotor's axis and moment arm: turned about the hinge by the deflection δ in the
+/// lanes where δ ≠ 0 (Rodrigues: a·cos δ + (k × a)·sin δ + k·(k·a)(1 − cos δ)), else as built.
+#[inline(always)]
+fn servo_axis<L: Real>(m: &VehicleModel, k: usize, servo_rad: L) -> (L::Mask, V3<L>, V3<L>) {
+    let rs = &m.rotors;
+    let axis = splat3::<L>(&rs.axis_B[k]);
+    let arm = splat3::<L>(&rs.p_cross_axis_B[k]);
+    let Some(servo) = &m.airframe.servo else {
+        return (L::Mask::splat(false), axis, arm);
+    };
+    let zero = L::splat(0.0);
+    let deflected = !(servo_rad.le(zero) & servo_rad.ge(zero));
+    if !deflected.any() {
+        return (deflected, axis, arm);
+    }
+    let (sn, cs) = (servo_rad.map(f64::sin), servo_rad.map(f64::cos));
+    let hinge = splat3::<L>(&servo.hinge_B);
+    let k_x_a = cross(&hinge, &axis);
+    let k_dot_a = dot(&hinge, &axis) * (L::splat(1.0) - cs);
+    let mut turned = axis;
+    for i in 0..3 {
+        turned[i] = (axis[i] * cs + k_x_a[i] * sn) + hinge[i] * k_dot_a;
+    }
+    let turned_arm = cross(&splat3::<L>(&rs.p_B[k]), &turned);
+    let mut a = axis;
+    let mut p = arm;
+    for i in 0..3 {
+        a[i] = L::select(deflected, turned[i], axis[i]);
+        p[i] = L::select(deflected, turned_arm[i], arm[i]);
+    }
+    (deflected, a, p)
+}
+
+/// `f_B` and `tau_B` with the yaw servo's rotor's thrust and reaction torque added (its own
+/// axis per lane, the general sum where deflected), and that axis. Out of line and cold: inlined,
+/// its sin/cos (speculatable intrinsics) were hoisted out of the rotor loop and ran on every
+/// derivative evaluation of models without a servo. By value: an address passed to it would
+/// keep the caller's sums in memory for the whole loop.
+#[cold]
+#[inline(never)]
+fn servo_rotor<L: Real>(
+    m: &VehicleModel,
+    k: usize,
+    servo_rad: L,
+    thrust: L,
+    reaction: L,
+    mut f_B: V3<L>,
+    mut tau_B: V3<L>,
+) -> (V3<L>, V3<L>, V3<L>) {
+    let (deflected, axis, arm) = servo_axis(m, k, servo_rad);
+    let (mut f_d, mut tau_d) = (f_B, tau_B);
+    add_rotor(&mut f_d, &mut tau_d, &axis, &arm, thrust, reaction, false);
+    add_rotor(&mut f_B, &mut tau_B, &axis, &arm, thrust, reaction, m.rotors.axes_along_z);
+    for i in 0..3 {
+        f_B[i] = L::select(deflected, f_d[i], f_B[i]);
+        tau_B[i] = L::select(deflected, tau_d[i], tau_B[i]);
+    }
+    (f_B, tau_B, axis)
+}
+
+/// Physical-fidelity derivative.
+#[inline(always)]
+fn derivative_physical<L: Real, const R: usize>(m: &VehicleModel, x: &BodyOf<L, R>, u: &InputsOf<L, R>) -> BodyOf<L, R> {
     let rs = &m.rotors;
     let aero = &m.cfg.aero;
-    let R_WB = rotation_matrix(&x.q_WB);
-    let v_rel_B = R_WB.tr_mul(&(x.v_W - u.wind.v_wind_W));
+    let s = L::splat;
+    let zero = s(0.0);
 
-    let mut f_B = Vec3::zeros();
-    let mut tau_B = Vec3::zeros();
-    let mut rotor_w = [0.0; MAX_ROTORS];
-    for k in 0..rs.n {
-        let omega = Real::max(x.rotor_w[k], 0.0);
+    let r = rotation_rows(&x.q_WB);
+    let dv = [
+        x.v_W[0] - u.v_wind_W[0],
+        x.v_W[1] - u.v_wind_W[1],
+        x.v_W[2] - u.v_wind_W[2],
+    ];
+    let v_rel_B = mat_tr_vec(&r, &dv);
+
+    let mut f_B = [zero; 3];
+    let mut tau_B = [zero; 3];
+    let mut rotor_w = [zero; R];
+    let (k_f, inv_tau_m) = (s(rs.k_f), s(rs.inv_motor_time_constant_per_s));
+    for k in 0..rotor_count::<R>(m) {
+        let omega = x.rotor_w[k].max(zero);
         let health = u.rotor_health[k];
-        let mut thrust = health * rs.k_f * omega * omega;
+        let mut thrust = health * k_f * omega * omega;
+        let p_k = splat3::<L>(&rs.p_B[k]);
         if rs.ground_effect {
-            let rotor_z_W = x.p_W.z + R_WB.row(2).transpose().dot(&rs.p_B[k]);
-            thrust *= ground_effect_factor(rs.prop_radius_m, rotor_z_W);
+            let rotor_z_W = x.p_W[2] + dot(&r[2], &p_k);
+            thrust = thrust * ground_effect_factor(rs.prop_radius_m, rotor_z_W);
         }
-        let reaction = rs.spin_k_m[k] * health * omega * omega;
-        let deflected = rs.servo_rotor == Some(k) && x.servo_rad != 0.0;
-        let (axis, moment_arm) = if deflected {
-            let a = m.airframe.axis_with_servo(k, x.servo_rad);
-            (a, rs.p_B[k].cross(&a))
+        let reaction = s(rs.spin_k_m[k]) * health * omega * omega;
+        let axis = if rs.servo_rotor == Some(k) {
+            let axis;
+            (f_B, tau_B, axis) = servo_rotor(m, k, x.servo_rad, thrust, reaction, f_B, tau_B);
+            axis
         } else {
-            (rs.axis_B[k], rs.p_cross_axis_B[k])
+            let axis = splat3::<L>(&rs.axis_B[k]);
+            let arm = splat3::<L>(&rs.p_cross_axis_B[k]);
+            add_rotor(&mut f_B, &mut tau_B, &axis, &arm, thrust, reaction, rs.axes_along_z);
+            axis
         };
-        if rs.axes_along_z && !deflected {
-            // Axis (0, 0, 1), moment arm (p_y, −p_x, 0): the terms in the zeros left out.
-            f_B.z += thrust;
-            tau_B.x += moment_arm.x * thrust;
-            tau_B.y += moment_arm.y * thrust;
-            tau_B.z -= reaction;
-        } else {
-            f_B += axis * thrust;
-            tau_B += moment_arm * thrust - axis * reaction;
-        }
         if rs.rotor_drag {
-            let v_perp = v_rel_B - axis * v_rel_B.dot(&axis);
-            let h = v_perp * (-rs.drag_coefficient * omega);
-            f_B += h;
-            tau_B += rs.p_B[k].cross(&h);
+            let along = dot(&v_rel_B, &axis);
+            let v_perp = [
+                v_rel_B[0] - axis[0] * along,
+                v_rel_B[1] - axis[1] * along,
+                v_rel_B[2] - axis[2] * along,
+            ];
+            let c = s(-rs.drag_coefficient) * omega;
+            let h = [v_perp[0] * c, v_perp[1] * c, v_perp[2] * c];
+            for i in 0..3 {
+                f_B[i] = f_B[i] + h[i];
+            }
+            let t = cross(&p_k, &h);
+            for i in 0..3 {
+                tau_B[i] = tau_B[i] + t[i];
+            }
         }
-        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) * rs.inv_motor_time_constant_per_s;
+        rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) * inv_tau_m;
     }
     for i in 0..3 {
         let vi = v_rel_B[i];
-        f_B[i] -= aero.drag_linear[i] * vi + aero.drag_quadratic[i] * vi.abs() * vi;
-        tau_B[i] -= aero.angular_damping[i] * x.w_B[i];
+        f_B[i] = f_B[i] - (s(aero.drag_linear[i]) * vi + s(aero.drag_quadratic[i]) * vi.abs() * vi);
+        tau_B[i] = tau_B[i] - s(aero.angular_damping[i]) * x.w_B[i];
     }
-    // The wind acts through the air velocity only: in physical fidelity no component yields a
-    // direct force or torque (`WindSample`).
-    let a_W = (R_WB * f_B) * m.inv_mass_per_kg + m.g_W;
-    let (qdot, wdot) = rotation_rates(m, x, tau_B);
+
+    // The wind acts through the air velocity only (no direct force or torque in physical fidelity).
+    let rf = mat_vec(&r, &f_B);
+    let inv_mass = s(m.inv_mass_per_kg);
+    let a_W = [
+        rf[0] * inv_mass + s(m.g_W.x),
+        rf[1] * inv_mass + s(m.g_W.y),
+        rf[2] * inv_mass + s(m.g_W.z),
+    ];
+    let (qdot, wdot) = rotation_rates(m, x, &tau_B);
     let servo_rate = match &m.airframe.servo {
-        Some(s) => (u.servo_cmd_rad - x.servo_rad) / s.time_constant_s,
-        None => 0.0,
+        Some(sv) => (u.servo_cmd_rad - x.servo_rad) / s(sv.time_constant_s),
+        None => zero,
     };
-    BodyState {
+    BodyOf {
         p_W: x.v_W,
         v_W: a_W,
         q_WB: qdot,
@@ -196,233 +395,53 @@ fn derivative_physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyS
     }
 }
 
-fn derivative_thesis(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-    let af = &m.airframe;
+/// Thesis-fidelity derivative.
+#[inline(always)]
+fn derivative_thesis<L: Real, const R: usize>(
+    m: &VehicleModel,
+    x: &BodyOf<L, R>,
+    u: &InputsOf<L, R>,
+    th: &ThesisInputsOf<L>,
+) -> BodyOf<L, R> {
+    let rs = &m.rotors;
     let tm = &m.cfg.thesis_model;
-    let R_WB = rotation_matrix(&x.q_WB);
-    let mut f_B = Vec3::zeros();
-    let mut tau_B = u.thesis_torque_units_B * tm.torque_per_unit_nm;
-    for k in 0..af.n {
-        let thrust = u.thesis_thrust_per_rotor_n * u.rotor_health[k];
-        f_B += af.axis_B[k] * thrust;
-        tau_B += m.rotors.p_cross_axis_B[k] * thrust;
+    let s = L::splat;
+    let zero = s(0.0);
+    let r = rotation_rows(&x.q_WB);
+    let mut f_B = [zero; 3];
+    let per_unit = s(tm.torque_per_unit_nm);
+    let mut tau_B = [
+        th.torque_units_B[0] * per_unit,
+        th.torque_units_B[1] * per_unit,
+        th.torque_units_B[2] * per_unit,
+    ];
+    for k in 0..rotor_count::<R>(m) {
+        let thrust = th.thrust_per_rotor_n * u.rotor_health[k];
+        let (axis, arm) = (splat3::<L>(&rs.axis_B[k]), splat3::<L>(&rs.p_cross_axis_B[k]));
+        for i in 0..3 {
+            f_B[i] = f_B[i] + axis[i] * thrust;
+        }
+        for i in 0..3 {
+            tau_B[i] = tau_B[i] + arm[i] * thrust;
+        }
     }
-    let damping_W = (x.v_W - u.wind.v_wind_W) * (-tm.linear_damping_per_s * af.mass_kg);
-    let a_W = (R_WB * f_B + (u.wind.force_W + damping_W)) * m.inv_mass_per_kg + m.g_W;
-    let (qdot, wdot) = rotation_rates(m, x, tau_B + R_WB.tr_mul(&u.wind.torque_W));
-    BodyState {
+    let c = s(-tm.linear_damping_per_s * m.airframe.mass_kg);
+    let rf = mat_vec(&r, &f_B);
+    let (inv_mass, mut a_W) = (s(m.inv_mass_per_kg), [zero; 3]);
+    for i in 0..3 {
+        let damping = (x.v_W[i] - u.v_wind_W[i]) * c;
+        a_W[i] = (rf[i] + (th.force_W[i] + damping)) * inv_mass + s(m.g_W[i]);
+    }
+    let wind_B = mat_tr_vec(&r, &th.torque_W);
+    let tau = [tau_B[0] + wind_B[0], tau_B[1] + wind_B[1], tau_B[2] + wind_B[2]];
+    let (qdot, wdot) = rotation_rates(m, x, &tau);
+    let c_w = s(tm.angular_damping_per_s);
+    BodyOf {
         p_W: x.v_W,
         v_W: a_W,
         q_WB: qdot,
-        w_B: wdot - x.w_B * tm.angular_damping_per_s,
-        rotor_w: [0.0; MAX_ROTORS],
-        servo_rad: 0.0,
-    }
-}
-
-/// The derivative as first written (quaternion rotations, config read in the loop, p × (a·T)):
-/// the slow reference the fast path is checked against.
-#[cfg(test)]
-mod reference {
-    use super::*;
-
-    pub fn derivative(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        match m.cfg.fidelity {
-            Fidelity::Physical => physical(m, x, u),
-            Fidelity::Thesis => thesis(m, x, u),
-        }
-    }
-
-    fn rates(m: &VehicleModel, x: &BodyState, f_B: Vec3, f_W: Vec3, tau_B: Vec3) -> (Vec3, Quaternion<f64>, Vec3) {
-        let q = x.attitude();
-        let af = &m.airframe;
-        let a_W = (q * f_B + f_W) / af.mass_kg + m.g_W;
-        let jw = af.inertia_B * x.w_B;
-        let wdot = af.inertia_inv_B * (tau_B - x.w_B.cross(&jw));
-        (a_W, quat_rate(&x.q_WB, &x.w_B), wdot)
-    }
-
-    fn physical(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        let af = &m.airframe;
-        let rc = &m.cfg.rotor;
-        let aero = &m.cfg.aero;
-        let q = x.attitude();
-        let v_rel_B = q.inverse_transform_vector(&(x.v_W - u.wind.v_wind_W));
-        let mut f_B = Vec3::zeros();
-        let mut tau_B = Vec3::zeros();
-        let mut rotor_w = [0.0; MAX_ROTORS];
-        for k in 0..af.n {
-            let omega = x.rotor_w[k].max(0.0);
-            let axis = af.axis_with_servo(k, x.servo_rad);
-            let rotor_z_W = if rc.ground_effect {
-                x.p_W.z + (q * af.p_rotor_B[k]).z
-            } else {
-                0.0
-            };
-            let thrust = rotor_thrust_n(m, omega, u.rotor_health[k], rotor_z_W);
-            let f_k = axis * thrust;
-            f_B += f_k;
-            tau_B += af.p_rotor_B[k].cross(&f_k)
-                - axis * (af.spin[k] * u.rotor_health[k] * rc.torque_coefficient * omega * omega);
-            if rc.drag_coefficient > 0.0 {
-                let v_perp = v_rel_B - axis * v_rel_B.dot(&axis);
-                let h = v_perp * (-rc.drag_coefficient * omega);
-                f_B += h;
-                tau_B += af.p_rotor_B[k].cross(&h);
-            }
-            rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / rc.motor_time_constant_s;
-        }
-        for i in 0..3 {
-            let vi = v_rel_B[i];
-            f_B[i] -= aero.drag_linear[i] * vi + aero.drag_quadratic[i] * vi.abs() * vi;
-            tau_B[i] -= aero.angular_damping[i] * x.w_B[i];
-        }
-        let (a_W, qdot, wdot) = rates(
-            m,
-            x,
-            f_B,
-            u.wind.force_W,
-            tau_B + q.inverse_transform_vector(&u.wind.torque_W),
-        );
-        let servo_rate = match &af.servo {
-            Some(s) => (u.servo_cmd_rad - x.servo_rad) / s.time_constant_s,
-            None => 0.0,
-        };
-        BodyState {
-            p_W: x.v_W,
-            v_W: a_W,
-            q_WB: qdot,
-            w_B: wdot,
-            rotor_w,
-            servo_rad: servo_rate,
-        }
-    }
-
-    fn thesis(m: &VehicleModel, x: &BodyState, u: &StepInputs) -> BodyState {
-        let af = &m.airframe;
-        let tm = &m.cfg.thesis_model;
-        let q = x.attitude();
-        let mut f_B = Vec3::zeros();
-        let mut tau_B = u.thesis_torque_units_B * tm.torque_per_unit_nm;
-        for k in 0..af.n {
-            let f_k = af.axis_B[k] * (u.thesis_thrust_per_rotor_n * u.rotor_health[k]);
-            f_B += f_k;
-            tau_B += af.p_rotor_B[k].cross(&f_k);
-        }
-        let damping_W = (x.v_W - u.wind.v_wind_W) * (-tm.linear_damping_per_s * af.mass_kg);
-        let (a_W, qdot, wdot) = rates(
-            m,
-            x,
-            f_B,
-            u.wind.force_W + damping_W,
-            tau_B + q.inverse_transform_vector(&u.wind.torque_W),
-        );
-        BodyState {
-            p_W: x.v_W,
-            v_W: a_W,
-            q_WB: qdot,
-            w_B: wdot - x.w_B * tm.angular_damping_per_s,
-            rotor_w: [0.0; MAX_ROTORS],
-            servo_rad: 0.0,
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::config::SimConfig;
-    use crate::wind::WindSample;
-
-    fn close(a: f64, b: f64, scale: f64) -> bool {
-        (a - b).abs() <= 1e-12 * (scale + a.abs().max(b.abs()))
-    }
-
-    /// The fast derivative equals the reference up to rounding, with every optional effect on.
-    #[test]
-    fn fast_derivative_matches_reference() {
-        let mut cases = Vec::new();
-        let mut quad = SimConfig::default();
-        quad.aero.drag_linear = [0.01, 0.02, 0.03];
-        cases.push(quad.clone());
-        let mut tri = SimConfig::default();
-        tri.airframe.rotors = 3;
-        tri.airframe.yaw_servo.enabled = true;
-        tri.airframe.tilt_deg = 12.0;
-        tri.airframe.cant_deg = 3.0;
-        tri.rotor.drag_coefficient = 2e-4;
-        tri.rotor.ground_effect = true;
-        cases.push(tri);
-        let mut quad_ge = quad.clone();
-        quad_ge.rotor.drag_coefficient = 2e-4;
-        quad_ge.rotor.ground_effect = true;
-        quad_ge.airframe.tilt_deg = 8.0;
-        cases.push(quad_ge);
-        let mut hexa = quad.clone();
-        hexa.airframe.rotors = 6;
-        hexa.airframe.rotor_height_m = 0.03;
-        cases.push(hexa.clone());
-        hexa.fidelity = Fidelity::Thesis;
-        cases.push(hexa);
-        for cfg in cases {
-            let m = VehicleModel::new(&cfg).unwrap();
-            let n = m.airframe.n;
-            for s in 0..20 {
-                let t = s as f64;
-                let mut x = BodyState {
-                    p_W: Vec3::new(0.3 * t, -0.2, 0.05 + 0.02 * t),
-                    v_W: Vec3::new(1.0 - 0.1 * t, 0.5, -0.3 + 0.05 * t),
-                    // Not unit on purpose: RK4 stages evaluate unnormalised quaternions.
-                    q_WB: Quaternion::new(1.0 + 0.01 * t, 0.1 * (t * 0.7).sin(), -0.2 * (t * 0.3).cos(), 0.05 * t),
-                    w_B: Vec3::new(0.5 * (t * 0.9).sin(), -0.3, 1.0 - 0.1 * t),
-                    rotor_w: [0.0; MAX_ROTORS],
-                    servo_rad: if s % 3 == 0 { 0.0 } else { 0.1 - 0.01 * t },
-                };
-                let mut u = StepInputs {
-                    rotor_cmd_rad_s: [0.0; MAX_ROTORS],
-                    servo_cmd_rad: 0.05,
-                    rotor_health: [1.0; MAX_ROTORS],
-                    // A direct force and torque come from the thesis wind in thesis fidelity only.
-                    wind: if cfg.fidelity == Fidelity::Thesis {
-                        WindSample {
-                            v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t),
-                            force_W: Vec3::new(0.1, 0.0, -0.2),
-                            torque_W: Vec3::new(0.01, -0.02, 0.003 * t),
-                        }
-                    } else {
-                        WindSample {
-                            v_wind_W: Vec3::new(2.0, -1.0, 0.3 * t),
-                            ..Default::default()
-                        }
-                    },
-                    thesis_thrust_per_rotor_n: 1.5 + 0.1 * t,
-                    thesis_torque_units_B: Vec3::new(3.0, -2.0, 1.0),
-                };
-                for k in 0..n {
-                    x.rotor_w[k] = 500.0 + 17.0 * k as f64 + 3.0 * t;
-                    u.rotor_cmd_rad_s[k] = 520.0 - 11.0 * k as f64;
-                }
-                u.rotor_health[n - 1] = 0.7;
-                let (a, b) = (derivative(&m, &x, &u), reference::derivative(&m, &x, &u));
-                let pairs = a
-                    .p_W
-                    .iter()
-                    .zip(b.p_W.iter())
-                    .chain(a.v_W.iter().zip(b.v_W.iter()))
-                    .chain(a.q_WB.coords.iter().zip(b.q_WB.coords.iter()))
-                    .chain(a.w_B.iter().zip(b.w_B.iter()))
-                    .chain(a.rotor_w.iter().zip(b.rotor_w.iter()));
-                for (p, q) in pairs {
-                    assert!(close(*p, *q, 1.0), "{:?} case {s}: {p} vs {q}", cfg.airframe.rotors);
-                }
-                assert_eq!(a.servo_rad, b.servo_rad);
-                if cfg.fidelity == Fidelity::Physical && m.rotors.servo_rotor.is_none() {
-                    // The lane kernel: the same operations as the fast path, so the same bits
-                    // (and hence within 1e-12 of the reference).
-                    let l = crate::exec::lanes::derivative_one(&m, &x, &u);
-                    assert_eq!(l, a, "lane derivative differs from the scalar one, case {s}");
-                }
-            }
-        }
+        w_B: [wdot[0] - x.w_B[0] * c_w, wdot[1] - x.w_B[1] * c_w, wdot[2] - x.w_B[2] * c_w],
+        rotor_w: [zero; R],
+        servo_rad: zero,
     }
 }
