@@ -3,8 +3,8 @@
 //! bound, well inside the one beyond which a vehicle counts as diverged).
 
 use gustlab_core::config::SimConfig;
+use gustlab_core::physics::finish::MAX_POSITION_M;
 use gustlab_core::schema::WORLD_HALF_SIZE_M;
-use gustlab_core::vehicle::MAX_POSITION_M;
 
 fn with_setpoint(sp: [f64; 3]) -> SimConfig {
     let mut c = SimConfig::default();
@@ -23,7 +23,10 @@ fn setpoints_inside_the_world_are_accepted() {
 fn setpoints_outside_the_world_name_the_component_and_the_bound() {
     for (sp, field) in [
         ([1e308, 0.0, 1.0], "control.setpoint_position_m[0]"),
-        ([0.0, -1.000001 * WORLD_HALF_SIZE_M, 1.0], "control.setpoint_position_m[1]"),
+        (
+            [0.0, -1.000001 * WORLD_HALF_SIZE_M, 1.0],
+            "control.setpoint_position_m[1]",
+        ),
         ([0.0, 0.0, f64::INFINITY], "control.setpoint_position_m[2]"),
     ] {
         let err = with_setpoint(sp).validate().unwrap_err();

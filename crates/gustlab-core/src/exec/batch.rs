@@ -15,11 +15,11 @@ use rayon::prelude::*;
 use crate::config::{ControlConfig, SimConfig};
 use crate::control::{ManualInput, Setpoint};
 use crate::error::ConfigError;
-use crate::lanes::{self, Kernel, LANES};
+use crate::exec::lanes::{self, Kernel, LANES};
+use crate::exec::telemetry::{self, Layout};
+use crate::exec::vehicle;
 use crate::model::VehicleModel;
-use crate::state::{OpenLoop, VehicleState};
-use crate::telemetry::{self, Layout};
-use crate::vehicle;
+use crate::physics::state::{OpenLoop, VehicleState};
 
 /// Vehicle steps each engine thread runs between two `stop` checks: about 0.1 s of work on one
 /// loaded core, so an interrupt is seen well within a second.

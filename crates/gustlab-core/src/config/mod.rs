@@ -2,10 +2,13 @@
 //!
 //! This is plain data: every field is SI unless its name says otherwise (`*_deg`), every struct
 //! has the documented default and rejects unknown keys. Each field's kind, unit, range and
-//! documentation are in [`crate::schema`]; the Python package builds its models from that table
+//! documentation are in [`schema`]; the Python package builds its models from that table
 //! (exported with the defaults below), validates the user-facing TOML and hands the engine the
 //! fully resolved JSON. [`SimConfig::validate`] is the engine's own last line of defence and
 //! never panics.
+
+pub mod schema;
+pub mod validate;
 
 use serde::{Deserialize, Serialize};
 
@@ -608,7 +611,7 @@ impl SimConfig {
                         .get(i)
                         .cloned()
                 });
-            item.and_then(|v| crate::schema::tagged_item_error(&field, &v, crate::schema::WIND_TYPES))
+            item.and_then(|v| schema::tagged_item_error(&field, &v, schema::WIND_TYPES))
                 .unwrap_or(ConfigError {
                     field,
                     message: e.inner().to_string(),

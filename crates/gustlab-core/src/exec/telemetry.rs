@@ -1,9 +1,10 @@
 //! Telemetry channels: a fixed, named layout per sample, so the Python side can slice columns.
 
+use crate::exec::vehicle::rotor_thrusts_n;
 use crate::math::euler_rpy;
+use crate::measures::measures;
 use crate::model::VehicleModel;
-use crate::state::VehicleState;
-use crate::vehicle::{measures, rotor_thrusts_n};
+use crate::physics::state::VehicleState;
 
 /// What each sample holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

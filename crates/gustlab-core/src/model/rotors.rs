@@ -2,9 +2,9 @@
 //! (so the inner loop does not chase `cfg.rotor`, `airframe` and `Option<YawServo>` on every
 //! rotor) and the flags that let it skip the optional effects without branching on config.
 
-use crate::airframe::{Airframe, MAX_ROTORS};
 use crate::config::RotorConfig;
 use crate::math::Vec3;
+use crate::model::airframe::{Airframe, MAX_ROTORS};
 
 /// Precomputed per-rotor constants of one model. Entries ≥ `n` are zero.
 #[derive(Clone, Debug)]

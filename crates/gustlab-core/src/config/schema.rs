@@ -1,7 +1,7 @@
 //! The configuration schema as data: every field of [`crate::config`] with its kind, unit, range
 //! and documentation, written once.
 //!
-//! [`crate::validate`] checks each value against the range written here, and
+//! [`crate::config::validate`] checks each value against the range written here, and
 //! [`schema_json`] exports the whole table (with the defaults of `config.rs`) for the Python
 //! models, the CLI messages and the web panels. Ranges are physical plausibility limits chosen so
 //! that nothing downstream overflows or loops (see docs/configuration.md, "Limits").

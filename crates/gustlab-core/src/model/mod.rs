@@ -1,16 +1,20 @@
 //! The immutable per-batch model: everything derived once from a validated [`SimConfig`].
 
-use crate::airframe::Airframe;
-use crate::allocation::Mixer;
+pub mod airframe;
+pub mod allocation;
+pub mod rotors;
+
 use crate::config::{ControllerKind, Fidelity, Integrator, SimConfig};
 use crate::control::ControlPlant;
 use crate::error::ConfigError;
 use crate::math::Vec3;
-use crate::rotor_set::RotorSet;
+use crate::model::airframe::Airframe;
+use crate::model::allocation::Mixer;
+use crate::model::rotors::RotorSet;
 use crate::wind::WindModel;
 
 /// Parameters shared by every vehicle of a batch. Read-only while stepping, except the control
-/// configuration (gains, modes), which [`crate::batch::Batch::set_control`] may replace between steps.
+/// configuration (gains, modes), which `Batch::set_control` may replace between steps.
 #[derive(Clone, Debug)]
 pub struct VehicleModel {
     pub cfg: SimConfig,

@@ -1,11 +1,11 @@
 //! Range checks on a parsed [`SimConfig`]: the engine's own guard, independent of the Python layer.
 //!
-//! Every range comes from the schema table ([`crate::schema`]); this file adds the checks that
+//! Every range comes from the schema table ([`crate::config::schema`]); this file adds the checks that
 //! relate fields to each other (rates dividing the physics rate, rotor indices ≤ `rotors`, …).
 
+use crate::config::schema as s;
 use crate::config::*;
 use crate::error::ConfigError;
-use crate::schema as s;
 
 fn gains(prefix: &str, g: &PidGains) -> Result<(), ConfigError> {
     s::PID_GAINS.check(prefix, "kp", g.kp)?;

@@ -2,9 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::airframe::MAX_ROTORS;
 use crate::control::{ControllerState, ManualInput, Setpoint};
 use crate::math::{Quat, Quaternion, Vec3};
+use crate::model::airframe::MAX_ROTORS;
 use crate::wind::WindState;
 
 /// Vehicle status codes (stored as u8 in telemetry).
