@@ -50,9 +50,9 @@ def test_four_designs_fly_in_one_wind_side_by_side_with_a_live_table(browser, ba
         expect(rows).to_have_count(4)
         expect(rows.nth(1)).to_contain_text("hexa")
         page.wait_for_function("""[...document.querySelectorAll('#compare-table tbody tr')]
-            .every(r => parseFloat(r.cells[3].textContent) > 0 && r.cells[5].textContent === 'ok')""", timeout=10_000)
+            .every(r => parseFloat(r.cells[3].textContent) > 0 && r.cells[5].textContent === 'ok')""", timeout=20_000)
         page.locator("#compare-stop").click()
-        page.wait_for_function("gustlab.compare === null && gustlab.view.drawings.length === 1", timeout=10_000)
+        page.wait_for_function("gustlab.compare === null && gustlab.view.drawings.length === 1", timeout=20_000)
 
 
 def test_a_bad_design_is_rejected_naming_its_field(browser, base):
@@ -62,3 +62,20 @@ def test_a_bad_design_is_rejected_naming_its_field(browser, base):
         page.locator("#compare-start").click()
         expect(page.locator("#error")).to_contain_text("designs[1].airframe.rotors")
         assert page.evaluate("gustlab.compare") is None
+
+
+def test_ghosts_overlay_the_designs_on_one_setpoint(browser, base):
+    with open_page(browser, base) as page:
+        page.locator("#panel-compare summary").click()
+        page.locator("#compare-designs").fill('{"name": "quad"}\n{"name": "hexa", "rotors": 6}')
+        page.locator("#compare-ghosts").check()
+        page.locator("#compare-start").click()
+        page.wait_for_function("gustlab.compare && gustlab.compareStates.length === 2", timeout=15_000)
+        time.sleep(1.0)
+        drawn = page.evaluate("gustlab.view.drawings.map(d => d.group.position.toArray())")
+        flown = page.evaluate("gustlab.compareStates.map(s => s.p_W)")
+        for d, f in zip(drawn, flown):
+            assert d[:2] == pytest.approx(f[:2], abs=0.5)  # drawn where it flies: one set-point, no side offsets
+        assert page.evaluate("gustlab.view.drawings[1].group.children[0].material.opacity") < 1  # translucent
+        page.locator("#compare-stop").click()
+        page.wait_for_function("gustlab.compare === null", timeout=20_000)

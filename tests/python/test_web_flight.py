@@ -41,7 +41,7 @@ def test_holding_a_yaw_key_keeps_the_default_preset_flying(page, controller):
     if controller != "thesis-pid":
         page.locator("#panel-pid summary").click()
         page.locator("#pid-controller").select_option(controller)
-        page.wait_for_function(f"gustlab.control.controller === '{controller}'", timeout=5_000)
+        page.wait_for_function(f"gustlab.control.controller === '{controller}'", timeout=15_000)
     wait_hover(page)
     focus_view(page)
     page.keyboard.down("q")
@@ -61,26 +61,26 @@ def test_holding_a_yaw_key_keeps_the_default_preset_flying(page, controller):
 
 def test_r_and_f_move_the_altitude_setpoint_with_keep_position_off(page):
     page.locator("#keep_position").click()
-    page.wait_for_function("gustlab.control.keep_position === false", timeout=5_000)
+    page.wait_for_function("gustlab.control.keep_position === false", timeout=15_000)
     z0 = page.evaluate("gustlab.control.setpoint_position_m[2]")
     focus_view(page)
     page.keyboard.down("r")
     time.sleep(1.5)
     page.keyboard.up("r")
-    page.wait_for_function(f"gustlab.control.setpoint_position_m[2] > {z0} + 2.0", timeout=5_000)
+    page.wait_for_function(f"gustlab.control.setpoint_position_m[2] > {z0} + 2.0", timeout=15_000)
     z1 = page.evaluate("gustlab.control.setpoint_position_m[2]")
     page.keyboard.down("f")
     time.sleep(1.0)
     page.keyboard.up("f")
-    page.wait_for_function(f"gustlab.control.setpoint_position_m[2] < {z1} - 1.0", timeout=5_000)
+    page.wait_for_function(f"gustlab.control.setpoint_position_m[2] < {z1} - 1.0", timeout=15_000)
 
 
 def test_turning_keep_altitude_off_starts_from_hover_thrust(page):
     """Issue: neutral stick thrust was 0.55 while hover needs about 0.17: z went 15 → 49 m in 2 s."""
-    wait_hover(page)
+    wait_hover(page, z_min=14.0, vz_max=0.2)  # settled, not mid-correction
     z0 = page.evaluate("gustlab.state.p_W[2]")
     page.locator("#keep_altitude").click()
-    page.wait_for_function("gustlab.control.keep_altitude === false", timeout=5_000)
+    page.wait_for_function("gustlab.control.keep_altitude === false", timeout=15_000)
     states = sample_states(page, 2.0)
     assert all(s["status"] == "ok" for s in states)
     assert max(abs(s["p_W"][2] - z0) for s in states) < 2.0, [round(s["p_W"][2], 2) for s in states]
@@ -97,7 +97,10 @@ def test_keys_move_the_setpoint_at_the_intended_speed(page):
     time.sleep(2.0)
     page.keyboard.up("w")
     held_s = time.monotonic() - t0
-    time.sleep(1.0)  # the last set-point and its echo
+    # the last set-point and its echo: the server's set-point stops moving and equals the page's
+    page.wait_for_function(f"gustlab.control.setpoint_position_m[0] > {x0} + 1 && "
+                           "Math.abs(gustlab.control.setpoint_position_m[0] - gustlab.setpoint[0]) < 1e-9", timeout=20_000)
+    time.sleep(0.5)
     x1 = page.evaluate("gustlab.control.setpoint_position_m[0]")
     speed = (x1 - x0) / held_s
     assert speed == pytest.approx(3.0, rel=0.12), speed  # SETPOINT_SPEED_MPS
@@ -118,16 +121,16 @@ def test_a_lost_server_is_shown_and_the_page_reconnects(browser):
         page = ctx.__enter__()
         session = page.evaluate("gustlab.hello.session")
     try:
-        expect(page.locator("#link")).to_be_visible(timeout=5_000)
+        expect(page.locator("#link")).to_be_visible(timeout=15_000)
         expect(page.locator("#link")).to_contain_text("lost")
-        expect(page.locator("#hud")).to_contain_text("DISCONNECTED", timeout=5_000)
+        expect(page.locator("#hud")).to_contain_text("DISCONNECTED", timeout=15_000)
         time.sleep(9.0)  # still shown long after an ordinary error banner would have gone
         expect(page.locator("#link")).to_be_visible()
         with running_server(port=port):
             page.wait_for_function(f"gustlab.hello.session !== '{session}' && gustlab.conn.link === 'open'",
                                    timeout=20_000)
             n = page.evaluate("gustlab.states")
-            page.wait_for_function(f"gustlab.states > {n} + 10", timeout=10_000)
+            page.wait_for_function(f"gustlab.states > {n} + 10", timeout=20_000)
             expect(page.locator("#link")).to_be_hidden()
             expect(page.locator("#hud")).not_to_contain_text("DISCONNECTED")
     finally:

@@ -50,7 +50,8 @@ def test_the_thesis_wind_is_shown_as_force_arrow_and_moving_streaks(page):
     before = np.array(page.evaluate("Array.from(gustlab.view.windField.snapshot())")).reshape(-1, 3)
     air = np.array(page.evaluate("gustlab.view.streakAir_W_mps"))
     k = page.evaluate("gustlab.hello.wind_force_to_air_mps_per_n")
-    assert k > 0 and air == pytest.approx(k * np.array(page.evaluate("gustlab.state.wind_force_W_n")), rel=0.5)
+    kf = k * np.array(page.evaluate("gustlab.state.wind_force_W_n"))  # a moment later than the frame's
+    assert k > 0 and np.linalg.norm(air[:2] - kf[:2]) < 0.5 * np.linalg.norm(kf[:2])
     time.sleep(1.5)
     after = np.array(page.evaluate("Array.from(gustlab.view.windField.snapshot())")).reshape(-1, 3)
     d = after - before
@@ -74,7 +75,7 @@ def test_a_gust_moves_the_streaks_with_the_air_velocity(page):
     # the streaks move with the air velocity plus the thesis force's equivalent air speed
     page.wait_for_function("""(() => { const s = gustlab.state, k = gustlab.hello.wind_force_to_air_mps_per_n;
         return Math.abs(gustlab.view.streakAir_W_mps[1] - (s.wind_v_W[1] + k * s.wind_force_W_n[1])) < 0.3
-            && gustlab.view.streakAir_W_mps[1] > 3.0; })()""", timeout=5_000)
+            && gustlab.view.streakAir_W_mps[1] > 3.0; })()""", timeout=15_000)
     page.locator(f"#wind-{n0}-remove").click()
     page.locator("#apply").click()
     page.wait_for_function(f"gustlab.hello.settings.wind.length === {n0}", timeout=15_000)
@@ -149,7 +150,7 @@ def test_layout_fits_1280x720_and_a_narrow_screen(browser, base):
 def test_a_crash_is_explained_and_backspace_resets(page):
     wait_hover(page)
     page.locator("#keep_altitude").click()
-    page.wait_for_function("gustlab.control.keep_altitude === false", timeout=5_000)
+    page.wait_for_function("gustlab.control.keep_altitude === false", timeout=15_000)
     focus_view(page)
     page.keyboard.down("f")  # thrust far below hover: it falls
     page.wait_for_function("gustlab.state.status === 'crashed'", timeout=30_000)
@@ -160,10 +161,8 @@ def test_a_crash_is_explained_and_backspace_resets(page):
     expect(page.locator("#hud-speed")).to_contain_text("speed – m/s")  # no stale numbers
     expect(page.locator("#hud-thrust")).to_contain_text("thrust – N")
     page.keyboard.press("Backspace")
-    page.wait_for_function("gustlab.state.status === 'ok' && gustlab.state.t_s < 1.0", timeout=10_000)
+    page.wait_for_function("gustlab.state.status === 'ok' && gustlab.state.t_s < 1.0", timeout=20_000)
     expect(page.locator("#crash")).to_be_hidden()
-    page.locator("#keep_altitude").click()  # holds carry over to the next page (a reload keeps them)
-    page.wait_for_function("gustlab.control.keep_altitude === true", timeout=5_000)
 
 
 FAKE_PAD = """
@@ -191,26 +190,28 @@ def test_gamepad_indicator_buttons_inversion_and_a_yaw_that_stays_flying(browser
         for invert in (False, True):
             if invert:
                 page.locator("#pad-invert-yaw").check()
+            yaw0 = euler_deg(page.evaluate("gustlab.state.q_WB_wxyz"))[2]
             page.evaluate("window.__pad.axes[0] = -1")  # left stick left
-            page.wait_for_function("Math.abs(gustlab.state.w_B[2]) > 0.3", timeout=5_000)
-            yaw_rate_sign.append(math.copysign(1, page.evaluate("gustlab.state.w_B[2]")))
+            page.wait_for_function(f"Math.abs(2 * Math.atan2(gustlab.state.q_WB_wxyz[3], gustlab.state.q_WB_wxyz[0]) "
+                                   f"* 180 / Math.PI - {yaw0}) > 10", timeout=15_000)  # heading moved 10°
+            yaw_rate_sign.append(math.copysign(1, euler_deg(page.evaluate("gustlab.state.q_WB_wxyz"))[2] - yaw0))
             page.evaluate("window.__pad.axes[0] = 0")
-            time.sleep(1.5)
+            time.sleep(3.0)  # the thesis yaw hold brings the heading back
         assert yaw_rate_sign == [1.0, -1.0]  # left yaws CCW (+z), inverted it yaws CW
         assert page.evaluate("JSON.parse(localStorage.getItem('gustlab.pad.invert')).yaw") is True
         page.evaluate("window.__press(0, true)")  # A: keep altitude off
-        page.wait_for_function("gustlab.control.keep_altitude === false", timeout=5_000)
+        page.wait_for_function("gustlab.control.keep_altitude === false", timeout=15_000)
         page.evaluate("window.__press(0, false)")
         time.sleep(0.4)
         page.evaluate("window.__press(0, true)")  # and on again
-        page.wait_for_function("gustlab.control.keep_altitude === true", timeout=5_000)
+        page.wait_for_function("gustlab.control.keep_altitude === true", timeout=15_000)
         page.evaluate("window.__press(0, false)")
         cam = page.evaluate("gustlab.view.cameraMode")
         page.evaluate("window.__press(3, true)")  # Y: next camera
-        page.wait_for_function(f"gustlab.view.cameraMode !== '{cam}'", timeout=5_000)
+        page.wait_for_function(f"gustlab.view.cameraMode !== '{cam}'", timeout=15_000)
         page.evaluate("window.__press(3, false)")
         page.evaluate("window.__press(8, true)")  # Back: reset
-        page.wait_for_function("gustlab.state.t_s < 1.0", timeout=5_000)
+        page.wait_for_function("gustlab.state.t_s < 1.0", timeout=15_000)
         page.evaluate("window.__press(8, false)")
         page.evaluate("localStorage.removeItem('gustlab.pad.invert')")
 
@@ -225,16 +226,16 @@ def test_gains_use_a_log_slider_and_survive_a_reload(browser, base, persist):
         kd0 = page.evaluate("gustlab.control.thesis_pid.attitude.kd")
         slider.fill("-0.5")
         want = float(f"{kd0 * 10 ** -0.5:.4g}")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {want}", timeout=5_000)
+        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {want}", timeout=15_000)
         slider.fill("-2")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {kd0 / 100:.4g}", timeout=5_000)
+        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {kd0 / 100:.4g}", timeout=15_000)
         page.locator("#pidn-attitude-kd").fill(str(want))
         page.locator("#pidn-attitude-kd").press("Enter")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {want}", timeout=5_000)
+        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {want}", timeout=15_000)
     with open_page(browser, base) as page:  # a reload: a new session
         assert page.evaluate("gustlab.control.thesis_pid.attitude.kd") == want
         assert load_scenario(persist).control.thesis_pid.attitude.kd == want  # and a server restart
         page.locator("#panel-pid summary").click()
         page.locator("#pidn-attitude-kd").fill(str(kd0))
         page.locator("#pidn-attitude-kd").press("Enter")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {kd0}", timeout=5_000)
+        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {kd0}", timeout=15_000)

@@ -28,9 +28,27 @@ def open_page(browser: Browser, base: str, width: int = 1280, height: int = 720,
     pg.wait_for_function(ready, timeout=30_000)
     try:
         yield pg
+        restore_holds(pg)
     finally:
         ctx.close()
     assert not errors, errors
+
+
+RESTORE = """() => { const c = gustlab.conn;
+  c.send({ type: "controller", controller: "thesis-pid" });
+  c.send({ type: "modes", keep_attitude: true, keep_altitude: true, keep_position: true });
+  c.send({ type: "setpoint", position_m: [0, 0, 15], yaw_deg: 0 }); }"""
+
+
+def restore_holds(page: Page) -> None:
+    """A session's holds, controller and set-point carry over to the next page (a reload keeps
+    them): put the preset's back so every test starts from the same vehicle."""
+    if not page.evaluate("gustlab.conn.open"):
+        return
+    page.evaluate(RESTORE)
+    page.wait_for_function("""(() => { const c = gustlab.control; return c.controller === "thesis-pid" && c.keep_attitude
+        && c.keep_altitude && c.keep_position && c.setpoint_position_m[2] === 15 && c.setpoint_position_m[0] === 0; })()""",
+                           timeout=20_000)
 
 
 def euler_deg(q) -> tuple[float, float, float]:
@@ -41,9 +59,10 @@ def euler_deg(q) -> tuple[float, float, float]:
     return math.degrees(roll), math.degrees(pitch), math.degrees(yaw)
 
 
-def wait_hover(page: Page, z_min: float = 13.0, timeout_ms: int = 60_000) -> None:
+def wait_hover(page: Page, z_min: float = 13.0, vz_max: float = 1.0, timeout_ms: int = 60_000) -> None:
     """Until the default vehicle has climbed to its 15 m set-point and settled."""
-    page.wait_for_function(f"gustlab.state.p_W[2] > {z_min} && Math.abs(gustlab.state.v_W[2]) < 1.0", timeout=timeout_ms)
+    page.wait_for_function(f"gustlab.state.p_W[2] > {z_min} && Math.abs(gustlab.state.v_W[2]) < {vz_max}",
+                           timeout=timeout_ms)
 
 
 def sample_states(page: Page, seconds: float, every_s: float = 0.1) -> list[dict]:

@@ -41,7 +41,7 @@ export function comparePanel(conn: Connection, onError: (f: string, m: string) =
     table: (m) => {
       if (tbody.rows.length !== m.stats.length) {
         tbody.replaceChildren(...m.stats.map((_, i) => el("tr", {},
-          el("td", {}, el("span", { class: "swatch", style: `background:${VEHICLE_COLOURS[i % VEHICLE_COLOURS.length]}` }), names[i] ?? `#${i + 1}`),
+          el("td", {}, swatch(VEHICLE_COLOURS[i % VEHICLE_COLOURS.length]), names[i] ?? `#${i + 1}`),
           el("td"), el("td"), el("td"), el("td"), el("td"))));
       }
       m.stats.forEach((s, i) => {
@@ -51,4 +51,11 @@ export function comparePanel(conn: Connection, onError: (f: string, m: string) =
       });
     },
   };
+}
+
+/** A colour square (set through the CSSOM: a style attribute would need 'unsafe-inline' under a CSP). */
+function swatch(colour: string): HTMLElement {
+  const e = el("span", { class: "swatch" });
+  e.style.background = colour;
+  return e;
 }

@@ -16,7 +16,7 @@ export class Hud {
     const line = (...ids: string[]) => el("div", { class: "line" }, ...ids.map((id) => (this.f[id] = el("span", { id: `hud-${id}` }))));
     host.replaceChildren(
       el("div", { class: "hud-text" },
-        line("replay"), line("time", "status"), line("alt-label", "alt", "speed"), line("att"), line("wind"),
+        line("replay"), line("time", "status"), line("alt", "speed"), line("att"), line("wind"),
         line("thrust"), el("div", { class: "small" }, line("small"))),
       this.horizon.canvas);
   }
@@ -32,8 +32,7 @@ export class Hud {
     this.set("time", `t ${s.t_s.toFixed(2)} s${s.paused ? " PAUSED" : ""} ×${s.time_scale}${x.label ? ` · ${x.label}` : ""}`);
     this.set("status", x.link !== "open" ? " · DISCONNECTED" : ` · ${s.status.toUpperCase()}`);
     this.f.status.className = x.link !== "open" || !ok ? "bad" : "";
-    this.set("alt-label", "altitude ");
-    this.set("alt", Number.isFinite(s.p_W[2]) ? s.p_W[2].toFixed(2) : "–");
+    this.set("alt", `altitude ${Number.isFinite(s.p_W[2]) ? s.p_W[2].toFixed(2) : "–"}`);
     this.set("speed", ` m · speed ${n(Math.hypot(...s.v_W), 2)} m/s`);
     this.set("att", `roll ${r.toFixed(1)}° pitch ${p.toFixed(1)}° yaw ${y.toFixed(1)}°`);
     this.set("wind", windText(s));

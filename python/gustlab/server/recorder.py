@@ -48,6 +48,11 @@ class Recorder:
             return True
         return False
 
+    def skip(self, k: int) -> None:
+        """``k`` steps were taken without sampling (not recording): keep the grid's phase."""
+        self.steps_to_next = self.period_steps - (k - self.steps_to_next) % self.period_steps \
+            if k >= self.steps_to_next else self.steps_to_next - k
+
     def restart_clock(self) -> None:
         """After a reset the sample grid starts again at t = 0."""
         self.steps_to_next = self.period_steps

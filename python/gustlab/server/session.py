@@ -124,6 +124,11 @@ class Session:
     def _advance(self, steps: int) -> None:
         """``steps`` physics steps, cut at the recording grid (every 1/run.telemetry_hz s) so a
         recording has a fixed rate whatever the stream's timing."""
+        if not self.recorder.active and self.compare is None:  # nothing samples the grid: one engine call
+            self._sample = self.sim.step_sample(steps)[0]
+            self.probe.step(steps)
+            self.recorder.skip(steps)
+            return
         while steps > 0:
             k = min(steps, self.recorder.steps_to_next)
             at_sample = k == self.recorder.steps_to_next
@@ -170,6 +175,10 @@ class Session:
         if isinstance(msg, P.SetModes):
             upd = {k: v for k, v in msg.model_dump(exclude={"type"}).items() if v is not None}
             reply = self._control_all(upd) if upd else P.ControlUpdate(control=control_state(self.sim))
+            if msg.keep_altitude is False:  # the thrust stick takes over at hover, before the page's next stick
+                _, roll, pitch, yaw_rate = self.recorder.manual
+                for sim in self.sims:
+                    sim.set_manual(hover_thrust_stick(sim), roll, pitch, yaw_rate)
             self.persist()
             return [reply]
         if isinstance(msg, P.SetGains):

@@ -59,7 +59,7 @@ class WindProbe:
 
     def step(self, steps: int) -> None:
         if self.sim is not None:
-            self.sim.step_sample(steps)
+            self.sim.step(steps)
 
     def reset(self) -> None:
         if self.sim is not None:
