@@ -95,8 +95,8 @@ conn.on((m) => {
       app.states++;
       if (m.status === "ok") app.lastOk = m;
       if (prev && m.t_s < prev.t_s) view.clearTrail();
-      for (const [s, t] of pilot.pending) {
-        if (m.input_seq >= s) { app.latencyMs.push(performance.now() - t); pilot.pending.delete(s); }
+      for (const [s, t] of pilot.pendingSticks) {
+        if (m.input_seq >= s) { app.latencyMs.push(performance.now() - t); pilot.pendingSticks.delete(s); }
       }
       if (!app.compare) plots.push([sample(m)]);
       stats.replay.tick(m);
@@ -109,7 +109,7 @@ conn.on((m) => {
       break;
     case "compare_status": showCompare(m); break;
     case "control": setControl(m.control); break;
-    case "error": showError(m.field, m.message); break;
+    case "error": if (m.field.startsWith("setpoint") || m.field.startsWith("position")) pilot.rejected(); showError(m.field, m.message); break;
     case "recording": stats.recording(m); break;
     case "replay_status": showReplay(m); break;
     case "pong": break;

@@ -9,25 +9,31 @@ import type { ControlState } from "./protocol";
 
 export const SETPOINT_SPEED_MPS = 3; // W/A/S/D with keep position
 export const CLIMB_SPEED_MPS = 2; // R/F with keep altitude
-const ECHO_HOLD_MS = 600; // after the last local set-point move, echoes keep the local value
 
 export class Pilot {
   setpoint: [number, number, number] = [0, 0, 15];
-  private movedAt = -Infinity;
+  private pending: [number, number, number] | null = null;
+  private dirty = false;
   private lastSent = 0;
   private lastSticks = "";
   private lastSetpointSent = 0;
   private seq = 0;
   private lastTick = NaN;
   /** seq → send time (ms) of the stick messages not yet seen in a State. */
-  readonly pending = new Map<number, number>();
+  readonly pendingSticks = new Map<number, number>();
 
   constructor(private conn: Connection) {}
 
-  /** A ControlUpdate/Hello: adopt the server's set-point unless the keys are moving it. */
+  /** A ControlUpdate/Hello: adopt the server's set-point unless the page has moved it since:
+   * while a sent set-point is not yet echoed (or a move is not yet sent), echoes are older values. */
   adopt(c: ControlState): void {
-    if (performance.now() - this.movedAt > ECHO_HOLD_MS) this.setpoint = [...c.setpoint_position_m];
+    const sp = c.setpoint_position_m;
+    if (this.pending && sp.every((v, i) => v === this.pending![i])) this.pending = null;
+    if (!this.pending && !this.dirty) this.setpoint = [...sp];
   }
+
+  /** A rejected set-point is never echoed: stop waiting for it. */
+  rejected(): void { this.pending = null; }
 
   /** Thrust stick 0..1 for an up/down axis −1..1 around the hover stick. */
   static thrust(up: number, hover: number): number {
@@ -52,11 +58,9 @@ export class Pilot {
         sp[0] + (c.keep_position ? SETPOINT_SPEED_MPS * fwd : 0),
         sp[1] + (c.keep_position ? SETPOINT_SPEED_MPS * left : 0),
         Math.max(0, sp[2] + (c.keep_altitude ? CLIMB_SPEED_MPS * up : 0))];
-      this.movedAt = now;
-      if (now - this.lastSetpointSent > 50) this.sendSetpoint(c, now);
-    } else if (now - this.movedAt < ECHO_HOLD_MS && this.lastSetpointSent < this.movedAt) {
-      this.sendSetpoint(c, now); // the final position of a move
+      this.dirty = true;
     }
+    if (this.dirty && now - this.lastSetpointSent > 50) this.sendSetpoint(c, now);
     const sticks = {
       thrust: c.keep_altitude ? 0 : Pilot.thrust(a.up, c.hover_thrust_stick),
       pitch: c.keep_position ? 0 : 0.5 * a.fwd,
@@ -67,16 +71,18 @@ export class Pilot {
     if (key === this.lastSticks && now - this.lastSent < 250) return;
     this.lastSticks = key; this.lastSent = now;
     this.seq++;
-    this.pending.set(this.seq, now);
-    if (this.pending.size > 50) this.pending.delete(this.pending.keys().next().value as number);
+    this.pendingSticks.set(this.seq, now);
+    if (this.pendingSticks.size > 50) this.pendingSticks.delete(this.pendingSticks.keys().next().value as number);
     this.conn.send({ type: "manual", ...sticks, seq: this.seq });
   }
 
   private sendSetpoint(c: ControlState, now: number): void {
     this.lastSetpointSent = now;
+    this.pending = [...this.setpoint];
+    this.dirty = false;
     this.conn.send({ type: "setpoint", position_m: this.setpoint, yaw_deg: c.setpoint_yaw_deg });
   }
 
   /** Forget stick history (a new session). */
-  restart(): void { this.lastSticks = ""; this.pending.clear(); this.movedAt = -Infinity; }
+  restart(): void { this.lastSticks = ""; this.pendingSticks.clear(); this.pending = null; this.dirty = false; }
 }
