@@ -15,7 +15,10 @@ import tempfile
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import pyarrow
 
 SCENARIO_METADATA_KEY = b"gustlab.scenario"
 """Parquet schema metadata key holding the scenario as TOML (``gustlab fly`` telemetry and the web
@@ -94,14 +97,14 @@ def json_to(path: Path, data: Any) -> None:
     path.write_text(json.dumps(data, indent=2, allow_nan=True) + "\n", encoding="utf-8")
 
 
-def write_table(path: str | os.PathLike[str], table: pyarrow.Table, fmt: str = "parquet") -> Path:  # noqa: F821
+def write_table(path: str | os.PathLike[str], table: pyarrow.Table, fmt: str = "parquet") -> Path:
     """Write a pyarrow table as Parquet (zstd) or CSV, atomically."""
     with atomic_path(path) as tmp:
         table_to(tmp, table, fmt)
     return Path(path)
 
 
-def table_to(path: Path, table: pyarrow.Table, fmt: str = "parquet") -> None:  # noqa: F821
+def table_to(path: Path, table: pyarrow.Table, fmt: str = "parquet") -> None:
     """Write a pyarrow table as Parquet (zstd) or CSV (non-atomic; see :func:`write_table`)."""
     import pyarrow.csv as pacsv
     import pyarrow.parquet as pq
@@ -115,7 +118,7 @@ def table_to(path: Path, table: pyarrow.Table, fmt: str = "parquet") -> None:  #
             pacsv.write_csv(table, f)
 
 
-def with_scenario_metadata(table: pyarrow.Table, scenario_toml: str) -> pyarrow.Table:  # noqa: F821
+def with_scenario_metadata(table: pyarrow.Table, scenario_toml: str) -> pyarrow.Table:
     """``table`` with the scenario TOML under :data:`SCENARIO_METADATA_KEY` in its schema metadata."""
     meta = dict(table.schema.metadata or {})
     meta[SCENARIO_METADATA_KEY] = scenario_toml.encode("utf-8")

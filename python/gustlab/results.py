@@ -8,11 +8,14 @@ t ≥ ``measure_start_s``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .stats import STAT_NAMES, summarize, summarize_rows
+
+if TYPE_CHECKING:
+    import pyarrow
 
 MEASURES = ("delta_att_rad_s", "delta_alt_m", "delta_pos_m")
 STATUS_NAMES = {0: "ok", 1: "crashed", 2: "diverged"}
@@ -107,7 +110,7 @@ class RunResult:
         return out
 
     # -- tables ------------------------------------------------------------------------------
-    def telemetry_table(self, vehicles: slice | list[int] | None = None) -> pyarrow.Table:  # noqa: F821
+    def telemetry_table(self, vehicles: slice | list[int] | None = None) -> pyarrow.Table:
         """Long-format table: run_index, then every channel; one row per (vehicle, sample)."""
         import pyarrow as pa
 
@@ -120,7 +123,7 @@ class RunResult:
             cols[c] = flat[:, i].astype(np.uint8) if c == "status" else flat[:, i]
         return pa.table(cols)
 
-    def per_run_table(self) -> pyarrow.Table:  # noqa: F821
+    def per_run_table(self) -> pyarrow.Table:
         import pyarrow as pa
 
         return pa.table(self.per_run())

@@ -28,7 +28,7 @@ from .results import RunResult
 __all__ = ["Simulator", "STATUS_NAMES"]
 
 #: Vehicle status codes of the engine.
-STATUS_NAMES = {0: "ok", 1: "crashed", 2: "diverged"}
+STATUS_NAMES: dict[int, Literal["ok", "crashed", "diverged"]] = {0: "ok", 1: "crashed", 2: "diverged"}
 
 Record = Literal["auto", "full", "measures"]
 #: Largest N for which ``record="auto"`` keeps full telemetry (beyond it: measures only).

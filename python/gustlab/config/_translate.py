@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
@@ -62,7 +63,7 @@ def _lookup(data: Any, path: list[Any]) -> Any:
     return node
 
 
-def _problems(err: dict[str, Any], root: type[BaseModel], data: Any) -> list[Problem]:
+def _problems(err: Mapping[str, Any], root: type[BaseModel], data: Any) -> list[Problem]:
     kind: str = err["type"]
     loc = list(err["loc"])
     where = locate(root, loc, data if isinstance(data, dict) else None)

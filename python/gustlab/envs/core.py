@@ -23,7 +23,7 @@ The state is the engine's truth (perfect sensing; gustlab has no estimator yet).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -183,6 +183,9 @@ class EpisodeBatch:
         bool (a few microseconds), otherwise an array (N,) of the rows."""
         body, status = self.batch.kinematics()
         task, one = self.task, self.n == 1
+        sqrt: Callable[[Any], Any]
+        c: Any
+        s: Any
         if one:
             cols, sqrt = body[0].tolist(), math.sqrt
             c, s = float(self.cos_psi[0]), float(self.sin_psi[0])

@@ -125,7 +125,7 @@ def gust_rejection(gust_mps: float = 6.0, start_s: float = 1.0, rise_time_s: flo
     ), **fields)
 
 
-TASKS = {"HoverInWind": hover_in_wind, "Waypoints": waypoints, "GustRejection": gust_rejection}
+TASKS: dict[str, Callable[..., Task]] = {"HoverInWind": hover_in_wind, "Waypoints": waypoints, "GustRejection": gust_rejection}
 
 
 def norm3(v: Sequence[Any], sqrt: Callable[[Any], Any]) -> Any:

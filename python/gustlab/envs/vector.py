@@ -15,7 +15,7 @@ reset again after each episode.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, cast
 
 import gymnasium as gym
 import numpy as np
@@ -86,7 +86,7 @@ class GustlabVectorEnv(VectorEnv):
         if isinstance(seed, (int, np.integer)) and not isinstance(seed, bool):
             seeds = [int(seed) + i for i in range(self.num_envs)]
         else:
-            seeds = list(seed)
+            seeds = list(cast(Sequence[int], seed))  # a bool here fails in list() as before
             if len(seeds) != self.num_envs:
                 raise ConfigError("seed", f"{len(seeds)} seeds", f"an int or {self.num_envs} seeds (one per environment)")
         for s in seeds:

@@ -94,7 +94,7 @@ def build_report(out_dir: str | Path, *, statistic: str | None = None, within_fl
         fig["png_rel"] = fig["png"].relative_to(folder).as_posix()
         fig["svg_rel"] = fig["svg"].relative_to(folder).as_posix()
 
-    study = data.meta.get("study") if isinstance(data.meta.get("study"), dict) else {}
+    study = st if isinstance(st := data.meta.get("study"), dict) else {}
     title = str(study.get("name") or study.get("title") or folder.name)
     phrase = {m.column: statistic_phrase(data.statistic, m.symbol, data.window_s) for m in data.measures}
     ctx = {"title": title, "header": _header(data), "notes": notes, "analyses": analyses, "figures": figures,

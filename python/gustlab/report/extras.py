@@ -68,7 +68,7 @@ def critical_with_ci(levels: np.ndarray, held: np.ndarray, paired: bool, *, need
 
 
 def _settings(data: StudyData) -> dict[str, Any]:
-    study = data.meta.get("study") if isinstance(data.meta.get("study"), dict) else {}
+    study = st if isinstance(st := data.meta.get("study"), dict) else {}
     s = study.get("settings")
     return s if isinstance(s, dict) else {}
 

@@ -193,7 +193,7 @@ class StudyData:
 
     @property
     def window_s(self) -> tuple[float, float] | None:
-        w = self.meta.get("window_s")
+        w: Any = self.meta.get("window_s")
         try:
             a, b = float(w[0]), float(w[1])
         except (TypeError, ValueError, IndexError):
@@ -264,7 +264,7 @@ def load_study(folder: str | Path, statistic: str | None = None) -> StudyData:
     spath = folder / "study.json"
     meta = _read_json(spath)
     stat = resolve_statistic(statistic if statistic is not None else meta.get("statistic"))
-    study = meta.get("study") if isinstance(meta.get("study"), dict) else {}
+    study = s if isinstance(s := meta.get("study"), dict) else {}
     measures = resolve_measures(study.get("measures"))
     axes = _parse_axes(meta, spath)
 
@@ -314,11 +314,11 @@ def load_study(folder: str | Path, statistic: str | None = None) -> StudyData:
             cols[name] = np.array([np.nan if v is None else float(v) for v in col.to_pylist()], dtype=float)
         elif name in needed:
             raise ReportInputError(f"{rpath}: column \"{name}\" has type {t}; expected float64")
-    settings = study.get("settings") if isinstance(study.get("settings"), dict) else {}
+    settings = s if isinstance(s := study.get("settings"), dict) else {}
     for kind in ("peak", "recovery_s"):
         for m in list(resolve_measures(settings["event_metrics"])) if settings.get("event_metrics") else []:
             em = event_measure(m, kind)
             if em.column in cols:
                 measures.append(em)
-    design = meta.get("design") if meta.get("design") in ("paired", "independent") else "independent"
+    design = d if isinstance(d := meta.get("design"), str) and d in ("paired", "independent") else "independent"
     return StudyData(folder, meta, stat, measures, axes, cols, table.num_rows, design)

@@ -116,7 +116,7 @@ class KruskalResult:
         return d
 
 
-def kruskal_wallis(groups: Mapping[Any, Sequence[float]]) -> KruskalResult:
+def kruskal_wallis(groups: Mapping[Any, Sequence[float] | np.ndarray]) -> KruskalResult:
     """Kruskal–Wallis H test over the groups (label → values; non-finite values are dropped)."""
     clean = {k: _clean(v) for k, v in groups.items()}
     used = {k: v for k, v in clean.items() if v.size >= MIN_TEST_N}
@@ -160,7 +160,7 @@ class PairResult:
         return d
 
 
-def mann_whitney(a: Sequence[float], b: Sequence[float], la: Any = "a", lb: Any = "b") -> PairResult:
+def mann_whitney(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray, la: Any = "a", lb: Any = "b") -> PairResult:
     """Two-sided Mann–Whitney U of ``a`` vs ``b`` with rank-biserial r (see module docstring)."""
     x, y = _clean(a), _clean(b)
     nan = float("nan")
@@ -196,7 +196,7 @@ def holm(pvalues: Sequence[float]) -> list[float]:
     return out.tolist()
 
 
-def pairwise_mann_whitney(groups: Mapping[Any, Sequence[float]]) -> list[PairResult]:
+def pairwise_mann_whitney(groups: Mapping[Any, Sequence[float] | np.ndarray]) -> list[PairResult]:
     """Every pair (in label order, a before b) with Holm-adjusted p over the testable pairs."""
     labels = list(groups)
     pairs = [mann_whitney(groups[a], groups[b], a, b) for i, a in enumerate(labels) for b in labels[i + 1:]]

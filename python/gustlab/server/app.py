@@ -17,6 +17,7 @@ from __future__ import annotations
 import asyncio
 import json
 import time
+from collections.abc import MutableMapping
 from pathlib import Path
 from typing import Any
 
@@ -142,7 +143,7 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
     sessions: dict[str, Session] = {}
     busy: set[str] = set()  # sessions whose engine call runs in a thread (their stream waits)
     reading: set[str] = set()  # sessions with a replay upload being read (one at a time)
-    state = {"scenario": scenario, "open": 0}
+    state: dict[str, Any] = {"scenario": scenario, "open": 0}
     hosts = bound_hosts(host)
     engine = EngineCalls(limits.engine_timeout_s, limits.max_stuck_calls)
     uploads = asyncio.Semaphore(limits.concurrent_uploads)
@@ -224,7 +225,7 @@ def create_app(scenario: Scenario, *, persist_path: Path | None = None, host: st
             sessions.pop(sid, None)
             busy.discard(sid)
 
-    async def answer(session: Session, frame: dict, rates: RateLimits) -> tuple[list[Any], bool]:
+    async def answer(session: Session, frame: MutableMapping[str, Any], rates: RateLimits) -> tuple[list[Any], bool]:
         """The replies to one frame, and whether the session must close."""
         text = frame.get("text")
         if text is None:

@@ -54,6 +54,7 @@ class EngineCalls:
                 done.set_result(value) if ok else done.set_exception(value)
 
         def work() -> None:
+            result: T | BaseException
             try:
                 result, ok = fn(*args), True
             except BaseException as err:  # noqa: BLE001 — handed to the awaiting coroutine

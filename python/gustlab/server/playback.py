@@ -55,7 +55,7 @@ class Playback:
         d, k = self.data, self.data.frame_index(self.t_s)
         c = d.columns
         get = lambda name: float(c[name][k]) if name in c else 0.0  # noqa: E731
-        vec = {key: tuple(get(n) for n in names) for key, names in OPTIONAL_VECTORS.items()}
+        vec = {key: P.as_vec3(get(n) for n in names) for key, names in OPTIONAL_VECTORS.items()}
         return P.State(
             t_s=float(d.t_s[k]), p_W=(get("x_m"), get("y_m"), get("z_m")), v_W=vec["v_W"],
             q_WB_wxyz=(get("qw"), get("qx"), get("qy"), get("qz")), w_B=vec["w_B"],

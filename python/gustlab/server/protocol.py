@@ -12,7 +12,8 @@ Units are SI and carried in the names (``_m``, ``_mps``, ``_deg``, ``_rad_s``, `
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Union
+from collections.abc import Iterable
+from typing import Annotated, Literal, Union, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, TypeAdapter
 
@@ -23,6 +24,18 @@ PROTOCOL_VERSION = 1
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 Vec3 = tuple[Finite, Finite, Finite]
 Unit = Annotated[float, Field(ge=-1.0, le=1.0, allow_inf_nan=False)]
+
+
+def as_vec3(values: Iterable[float]) -> tuple[float, float, float]:
+    """Three values as a float 3-tuple (the vector fields of the messages)."""
+    x, y, z = values
+    return float(x), float(y), float(z)
+
+
+def as_quat(values: Iterable[float]) -> tuple[float, float, float, float]:
+    """Four values as a float 4-tuple (a quaternion w x y z)."""
+    w, x, y, z = values
+    return float(w), float(x), float(y), float(z)
 
 
 class _Msg(BaseModel):
@@ -346,7 +359,7 @@ class State(_Msg):
     rotor_thrust_n: list[float]
     wind_v_W: tuple[float, float, float] = Field(description="Wind at the vehicle, world [m/s]")
     wind_force_W_n: tuple[float, float, float] = Field(
-        (0.0, 0.0, 0.0), description="Wind force on the vehicle, world [N] (the thesis wind in thesis fidelity; else zero)")
+        default=(0.0, 0.0, 0.0), description="Wind force on the vehicle, world [N] (the thesis wind in thesis fidelity; else zero)")
     delta_att_rad_s: float
     delta_alt_m: float
     delta_pos_m: float
@@ -459,4 +472,4 @@ SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, SettingsField
                                               Gains, ControlState, Design, CompareDesignInfo, DeltaStats, StudyCell,
                                               StudyInfo)
 
-CLIENT_TAGS: frozenset[str] = frozenset(m.model_fields["type"].annotation.__args__[0] for m in CLIENT_MODELS)
+CLIENT_TAGS: frozenset[str] = frozenset(get_args(m.model_fields["type"].annotation)[0] for m in CLIENT_MODELS)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from ..sim import STATUS_NAMES, Simulator
@@ -32,7 +34,7 @@ class SampleView:
         row[c["status"]] = st["status"][0]
         return row
 
-    def status(self, r: np.ndarray) -> str:
+    def status(self, r: np.ndarray) -> Literal["ok", "crashed", "diverged"]:
         return STATUS_NAMES.get(int(r[self.col["status"]]), "diverged")
 
     def state(self, r: np.ndarray, *, wind_force_W_n: tuple[float, float, float], paused: bool, time_scale: float,
@@ -40,11 +42,11 @@ class SampleView:
         c = self.col
         v = lambda *names: tuple(float(r[c[n]]) for n in names)  # noqa: E731
         return P.State(
-            t_s=float(r[c["t_s"]]), p_W=v("x_m", "y_m", "z_m"), v_W=v("vx_mps", "vy_mps", "vz_mps"),
-            q_WB_wxyz=v("qw", "qx", "qy", "qz"), w_B=v("wx_rad_s", "wy_rad_s", "wz_rad_s"),
+            t_s=float(r[c["t_s"]]), p_W=P.as_vec3(v("x_m", "y_m", "z_m")), v_W=P.as_vec3(v("vx_mps", "vy_mps", "vz_mps")),
+            q_WB_wxyz=P.as_quat(v("qw", "qx", "qy", "qz")), w_B=P.as_vec3(v("wx_rad_s", "wy_rad_s", "wz_rad_s")),
             rotor_speed_rad_s=[float(r[i]) for i in self.speed_cols],
             rotor_thrust_n=[float(r[i]) for i in self.thrust_cols],
-            wind_v_W=v("wind_x_mps", "wind_y_mps", "wind_z_mps"), wind_force_W_n=wind_force_W_n,
+            wind_v_W=P.as_vec3(v("wind_x_mps", "wind_y_mps", "wind_z_mps")), wind_force_W_n=wind_force_W_n,
             delta_att_rad_s=float(r[c["delta_att_rad_s"]]), delta_alt_m=float(r[c["delta_alt_m"]]),
             delta_pos_m=float(r[c["delta_pos_m"]]), status=self.status(r),
             paused=paused, time_scale=time_scale, input_seq=input_seq, recording=recording, replay=False)

@@ -9,7 +9,7 @@ same scenario validation checks it and its errors name the field (``wind[1].inte
 from __future__ import annotations
 
 import typing
-from typing import Any
+from typing import Any, Literal
 
 from .. import _core
 from ..config import Scenario, engine_schema
@@ -30,7 +30,7 @@ WIND_EXAMPLES: dict[str, dict[str, Any]] = {
 """What Add puts in the list for each type (complete: wind fields have no defaults)."""
 
 
-def _kind(annotation: Any) -> str:
+def _kind(annotation: Any) -> Literal["number", "vec3", "bool"]:
     if typing.get_origin(annotation) is tuple:
         return "vec3"
     base = typing.get_args(annotation)[0] if typing.get_origin(annotation) is typing.Annotated else annotation
@@ -101,7 +101,7 @@ def settings_of(sc: Scenario) -> P.Settings:
 def apply_settings(sc: Scenario, s: P.Settings) -> Scenario:
     """A new scenario with the Settings laid over ``sc``, validated by the scenario schema and the
     engine (raises ConfigError naming the field the user typed in)."""
-    air = {"rotors": s.rotors, "tilt_deg": s.tilt_deg, "arm_length_m": s.arm_length_m,
+    air: dict[str, Any] = {"rotors": s.rotors, "tilt_deg": s.tilt_deg, "arm_length_m": s.arm_length_m,
            "center_mass_kg": s.center_mass_kg, "arm_mass_kg": s.arm_mass_kg, "payload_kg": s.payload_kg}
     if s.rotors == 3:  # a tricopter needs its yaw servo (the config says so if it is off)
         air["yaw_servo"] = {"enabled": True}
@@ -132,9 +132,9 @@ def _engine_check(old: Scenario, new: Scenario) -> None:
 def model_of(sim: Simulator) -> P.ModelInfo:
     m = sim.model_info
     return P.ModelInfo(mass_kg=float(m["mass_kg"]), rotors=sim.n_rotors,
-                       rotor_position_B_m=[tuple(map(float, r)) for r in m["rotor_position_B_m"]],
-                       rotor_axis_B=[tuple(map(float, r)) for r in m["rotor_axis_B"]],
+                       rotor_position_B_m=[P.as_vec3(r) for r in m["rotor_position_B_m"]],
+                       rotor_axis_B=[P.as_vec3(r) for r in m["rotor_axis_B"]],
                        rotor_spin=[float(x) for x in m["rotor_spin"]],
                        hover_thrust_per_rotor_n=float(m["hover_thrust_per_rotor_n"]),
                        rotor_thrust_max_n=float(m["rotor_thrust_max_n"]),
-                       body_size_m=tuple(sim.scenario.airframe.body_size_m))
+                       body_size_m=P.as_vec3(sim.scenario.airframe.body_size_m))

@@ -15,6 +15,7 @@ import json
 import math
 from pathlib import Path
 from types import SimpleNamespace
+from typing import TYPE_CHECKING, cast
 
 from ..config import Scenario
 from ..config.overrides import _set, parse_key
@@ -24,6 +25,9 @@ from ..report.load import format_label, load_study
 from ..sim import Simulator
 from ..study.cells import _apply_protocol
 from . import protocol as P
+
+if TYPE_CHECKING:
+    from ..study.spec import StudySettings
 
 
 class StudyRuns:
@@ -61,7 +65,8 @@ class StudyRuns:
         data = json.loads(json.dumps(self.meta["study"]["base"]))
         for path, value in cells[cell]["overrides"].items():
             _set(data, parse_key(path), value)
-        _apply_protocol(data, self.protocol)
+        # the namespace carries the StudySettings fields _apply_protocol reads
+        _apply_protocol(data, cast("StudySettings", self.protocol))
         return Scenario.model_validate(data)
 
     def telemetry(self, cell: int, run_index: int) -> tuple[bytes, str]:

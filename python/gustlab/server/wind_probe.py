@@ -20,7 +20,7 @@ from ..config import Scenario
 from ..errors import GustlabError
 from ..sim import Simulator
 
-SILENT = {"constant": {"velocity_mps": [0.0, 0.0, 0.0]}, "gust": {"amplitude_mps": 0.0},
+SILENT: dict[str, dict[str, Any]] = {"constant": {"velocity_mps": [0.0, 0.0, 0.0]}, "gust": {"amplitude_mps": 0.0},
           "dryden": {"wind_speed_20ft_mps": 0.0}}
 
 

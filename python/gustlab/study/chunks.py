@@ -10,12 +10,15 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .cells import Study
 from .flight_rows import fly, measure_columns, windless
+
+if TYPE_CHECKING:
+    import pyarrow
 
 _ARROW_TYPES = {"bool": "bool_", "int": "int64", "float": "float64", "string": "string"}
 
@@ -43,7 +46,7 @@ def axis_column(name: str) -> str:
     return f"axis.{name}"
 
 
-def results_schema(study: Study) -> pyarrow.Schema:  # noqa: F821
+def results_schema(study: Study) -> pyarrow.Schema:
     """Column names and types of results.parquet (and of every part)."""
     import pyarrow as pa
 
@@ -88,7 +91,7 @@ def chunk_task(study: Study, chunk: Chunk, threads: int) -> dict[str, Any]:
     }
 
 
-def run_chunk(task: dict[str, Any]) -> tuple[pyarrow.Table, float]:  # noqa: F821
+def run_chunk(task: dict[str, Any]) -> tuple[pyarrow.Table, float]:
     """Run one chunk; returns (rows as a pyarrow table, simulation wall time in s)."""
     import pyarrow as pa
 

@@ -147,9 +147,9 @@ def fly(scenario: Any, n: int, seed: int, first_run_index: int, threads: int, op
     if opts.get("sine"):
         f = float(opts["frequency_hz"])
         az = math.radians(float(opts["sine_direction_deg"]))
-        c, s = math.cos(az), math.sin(az)
-        u = rec["wind_x_mps"] * c + rec["wind_y_mps"] * s
-        y = err["delta_pos_m"][:, :, 0] * c + err["delta_pos_m"][:, :, 1] * s
+        ca, sa = math.cos(az), math.sin(az)
+        u = rec["wind_x_mps"] * ca + rec["wind_y_mps"] * sa
+        y = err["delta_pos_m"][:, :, 0] * ca + err["delta_pos_m"][:, :, 1] * sa
         resp = fm.frequency_response(t, u, y, f, start, end)
         out["frequency_hz"] = np.full(n, f)
         for k in RESPONSE_COLUMNS:

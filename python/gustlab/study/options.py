@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from ..config import Scenario
+from ..config import GustWind, Scenario
 from ..errors import Problem
 from .spec import Axis, SineSweep, StudySettings, ZipMember
 
@@ -68,7 +68,7 @@ def sine_axis(sine: SineSweep, base: Scenario, s: StudySettings, taken: list[str
 
 def _first_gust_start(sc: Scenario) -> float | None:
     for w in sc.wind:
-        if getattr(w, "type", None) == "gust":
+        if isinstance(w, GustWind):
             return float(w.start_s)
     return None
 

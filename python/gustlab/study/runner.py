@@ -28,7 +28,7 @@ class StudyOutcome:
     runs_total: int
     runs_run: int  # in this session (the rest were on disk)
     crashed: int
-    timings: dict[str, float]
+    timings: dict[str, float | None]
     meta: dict[str, Any]
 
 

@@ -104,7 +104,7 @@ class Axis(Section):
         if self.name is None:
             raise cross_error([("name", None, "a column name for the zipped axis", "missing (required)")])
         n = len(self.zip[0].values)
-        bad = [(f"zip[{i}].values", list(m.values), f"{n} values (as many as zip[0].values)",
+        bad: list[tuple[str, Any, str, str | None]] = [(f"zip[{i}].values", list(m.values), f"{n} values (as many as zip[0].values)",
                 f"{len(m.values)} values") for i, m in enumerate(self.zip) if len(m.values) != n]
         if bad:
             raise cross_error(bad)

@@ -16,12 +16,15 @@ import json
 import sys
 from collections.abc import Iterable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..errors import ConfigError, GustlabError
 from ..output import atomic_path, table_to, write_json, write_table
 from .cells import Study
 from .chunks import Chunk, results_schema
+
+if TYPE_CHECKING:
+    import pyarrow
 
 
 class StudyMismatch(ConfigError):
@@ -126,7 +129,7 @@ class StudyStore:
     def write_meta(self, meta: dict[str, Any]) -> None:
         write_json(self.meta_path, meta)
 
-    def write_part(self, chunk: Chunk, table: pyarrow.Table) -> None:  # noqa: F821
+    def write_part(self, chunk: Chunk, table: pyarrow.Table) -> None:
         """Write the part and its checksum; the checksum is in place before the part is renamed into
         place, so a part under its final name always has one."""
         final = self.parts / chunk.name
@@ -135,7 +138,7 @@ class StudyStore:
             with atomic_path(self._checksum_path(final)) as sha:
                 sha.write_text(f"{file_sha256(tmp)}  {final.name}\n", encoding="utf-8")
 
-    def finalize(self, study: Study, chunks: Iterable[Chunk]) -> pyarrow.Table:  # noqa: F821
+    def finalize(self, study: Study, chunks: Iterable[Chunk]) -> pyarrow.Table:
         """Concatenate every part (in cell, run order) into results.parquet, atomically."""
         import pyarrow as pa
         import pyarrow.parquet as pq
