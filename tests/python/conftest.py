@@ -20,3 +20,28 @@ def pytest_configure(config):
     config.addinivalue_line("filterwarnings", "error")
     # hypothesis imports libcst to print a failure; libcst trips this third-party deprecation
     config.addinivalue_line("filterwarnings", "ignore:mypy_extensions.TypedDict is deprecated:DeprecationWarning")
+
+
+def _csp_safe_wait_for_function() -> None:
+    """Let browser tests write ``page.wait_for_function("gustlab.state.t_s > 1")``.
+
+    Playwright polls a predicate given as an expression string through ``eval`` inside the page,
+    which the server's Content-Security-Policy forbids (no 'unsafe-eval'); a function is passed
+    as a function. So an expression is wrapped in an arrow function here, once for every test.
+    """
+    import re
+
+    from playwright.sync_api import Page
+
+    is_function = re.compile(r"^\s*(async\s+)?(function\b|\([^()]*\)\s*=>|[A-Za-z_$][\w$]*\s*=>)")
+    original = Page.wait_for_function
+
+    def wait_for_function(self, expression, *args, **kwargs):
+        if isinstance(expression, str) and not is_function.match(expression):
+            expression = f"() => ({expression})"
+        return original(self, expression, *args, **kwargs)
+
+    Page.wait_for_function = wait_for_function
+
+
+_csp_safe_wait_for_function()
