@@ -96,7 +96,8 @@ impl VehicleModel {
             ));
         }
         let hover_speed_rad_s = (hover_thrust_n / r.thrust_coefficient).sqrt();
-        if cfg.fidelity == Fidelity::Physical && r.speed_min_rad_s >= hover_speed_rad_s {
+        // A zero minimum lets the rotors stop, so the vehicle can always descend (also at g = 0).
+        if cfg.fidelity == Fidelity::Physical && r.speed_min_rad_s > 0.0 && r.speed_min_rad_s >= hover_speed_rad_s {
             return Err(ConfigError::new(
                 "rotor.speed_min_rad_s",
                 format!(
