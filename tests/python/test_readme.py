@@ -17,9 +17,9 @@ def test_readme_starts_with_exactly_two_setup_commands():
 
 def test_make_serve_installs_then_starts_the_simulator_and_make_fly_is_the_first_example():
     makefile = (Path(__file__).resolve().parents[2] / "Makefile").read_text()
-    recipe = re.search(r"^serve: install\n((?:\t.*\n)+)", makefile, re.M)
+    recipe = re.search(r"^serve: install(?:[ \t]+## .*)?\n((?:\t.*\n)+)", makefile, re.M)
     assert recipe is not None and recipe.group(1).split() == ["gustlab", "serve"]
-    assert re.search(r"^fly: install$", makefile, re.M)
+    assert re.search(r"^fly: install(?:[ \t]+## .*)?$", makefile, re.M)
     use = re.search(r"## Use\n\n```\n(.*?)```", README, re.S).group(1)
     assert use.splitlines()[0].split("#")[0].strip() == "make fly"
 

@@ -33,9 +33,9 @@ def test_a_batch_too_large_for_memory_is_refused_naming_n_and_the_figures(n):
 
 @pytest.mark.parametrize("kwargs", [{}, {"record": "measures"}])
 def test_a_run_too_large_for_memory_is_refused_before_a_step(kwargs):
-    s = Simulator(quad())
+    s = Simulator(quad(), n=20_000)  # a day's flight of 20,000 vehicles: terabytes of telemetry
     with pytest.raises(ConfigError) as e:
-        s.run(1e9, **kwargs)
+        s.run(86_400.0, **kwargs)
     text = str(e.value)
     assert e.value.field == "seconds"
     assert "TB" in text and "the limit is" in text
@@ -214,7 +214,7 @@ def test_extreme_scenario_values_are_refused_by_validation_or_give_a_summary(pat
     try:
         sc = quad(**{section: {key: value}})
     except ConfigError as e:  # a validation range: then it must name the field
-        assert e.field == path
+        assert e.field.startswith(path)  # the vector, or its first bad component
         return
     r = Simulator(sc).run(0.5)
     assert set(r.summary["measures"]) == {"delta_att_rad_s", "delta_alt_m", "delta_pos_m"}
@@ -239,11 +239,11 @@ def test_summaries_of_infinite_samples_are_inf_or_nan_without_warnings():
 
 
 @pytest.mark.parametrize("seconds", [0.0, 1e-300])
-def test_a_run_of_no_samples_has_an_empty_window_and_nan_measures(seconds):
-    r = Simulator(quad()).run(seconds)
-    s = r.summary
-    assert r.data.shape[1] == 0 and s["window_s"] == [] and s["samples_per_run"] == 0
-    assert math.isnan(s["measures"]["delta_pos_m"]["median"])
+def test_a_run_of_no_samples_is_refused_naming_seconds(seconds):
+    # the one run-length check (the same as `gustlab validate`): at least one telemetry period
+    with pytest.raises(ConfigError) as e:
+        Simulator(quad()).run(seconds)
+    assert e.value.field == "seconds"
 
 
 def test_a_study_seed_past_int64_is_refused_naming_the_field():

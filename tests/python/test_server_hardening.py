@@ -220,7 +220,7 @@ def test_item4_a_setpoint_outside_the_world_is_rejected_and_not_persisted(tmp_pa
                 return err, await state_after(ws, 0.3)
 
         err, s = run(go())
-    assert err["field"] == "control.setpoint_position_m[0]" and "1000000" in err["message"], err
+    assert err["field"] == "control.setpoint_position_m[0]" and "100000" in err["message"], err  # the world: ±100 km
     assert s["delta_pos_m"] is not None and s["status"] == "ok"
     assert load_scenario(persist).control.setpoint_position_m == (0.0, 0.0, 15.0)
 
@@ -231,8 +231,9 @@ def test_item4_persisted_settings_the_engine_refuses_are_ignored_at_start(tmp_pa
     from gustlab.server.serve import starting_scenario
 
     saved = tmp_path / "last.toml"
-    saved.write_text(load_preset("thesis-quad").with_updates(
-        {"control": {"setpoint_position_m": [1e308, 1e308, 1.0]}}).to_toml(), encoding="utf-8")
+    # written by hand: the scenario schema itself refuses such a set-point
+    saved.write_text('extends = "thesis-quad"\n[control]\nsetpoint_position_m = [1e308, 1e308, 1.0]\n',
+                     encoding="utf-8")
     args = argparse.Namespace(config=None, preset=None, fresh=False, overrides=[])
     sc = starting_scenario(args, saved)
     assert sc.control.setpoint_position_m == (0.0, 0.0, 15.0)

@@ -95,9 +95,9 @@ def test_a_minimum_rotor_speed_above_hover_is_refused():
     assert "hover speed" in out.stderr
 
 
-def test_a_thousand_wind_components_are_refused(tmp_path):
+def test_more_wind_components_than_the_limit_are_refused(tmp_path):
     cfg = tmp_path / "windy.toml"
-    cfg.write_text('extends = "thesis-quad"\n' + '[[wind]]\ntype = "constant"\nvelocity_mps = [3.0, 0.0, 0.0]\n' * 1000)
+    cfg.write_text('extends = "thesis-quad"\n' + '[[wind]]\ntype = "constant"\nvelocity_mps = [3.0, 0.0, 0.0]\n' * 3000)
     out = gustlab("validate", str(cfg))
     refused(out, "wind")
     assert "at most" in out.stderr

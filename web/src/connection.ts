@@ -37,7 +37,7 @@ export class Connection {
       this.setLink("lost", was ? "connection to the server lost — reconnecting…" : "server not reachable — retrying…");
       window.setTimeout(() => this.connect(), delay);
     };
-    ws.onmessage = (ev) => { for (const h of this.handlers) h(JSON.parse(ev.data as string) as ServerMessage); };
+    ws.onmessage = (ev) => this.emit(JSON.parse(ev.data as string) as ServerMessage);
   }
 
   private setLink(l: Link, detail: string): void {
@@ -46,6 +46,8 @@ export class Connection {
   }
 
   on(h: Handler): void { this.handlers.push(h); }
+  /** Hand a message to the handlers as if the server had sent it (also how tests inject states). */
+  emit(m: ServerMessage): void { for (const h of this.handlers) h(m); }
   onLink(h: (l: Link, detail: string) => void): void { this.linkHandlers.push(h); }
 
   send(m: ClientMessage): void { this.sendRaw(JSON.stringify(m)); }

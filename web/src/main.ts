@@ -214,7 +214,7 @@ function frame(now: number): void {
     const states = app.compare && app.compareStates.length === view.drawings.length ? app.compareStates : [s];
     // A state the 3D view cannot draw (non-finite or beyond the world's 1e6 m) keeps the last pose.
     const drawable = states.every((x) => within(1e7, x.t_s, x.p_W, x.q_WB_wxyz, x.rotor_speed_rad_s, x.rotor_thrust_n, x.wind_v_W));
-    if (drawable && within(1e7, pilot.setpoint)) view.update(states, pilot.setpoint, streakAir(states[0]), dt);
+    if (drawable && (!pilot.setpoint || within(1e7, pilot.setpoint))) view.update(states, pilot.setpoint, streakAir(states[0]), dt);
     // The HUD is text: 10 Hz is plenty and keeps DOM layout out of most frames.
     if (now - hudT > 100) {
       hudT = now;

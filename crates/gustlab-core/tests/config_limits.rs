@@ -81,7 +81,7 @@ fn thin_air_and_a_crowd_of_wind_components_are_refused() {
         WindComponentConfig::Constant {
             velocity_mps: [3.0, 0.0, 0.0]
         };
-        1000
+        MAX_WIND_COMPONENTS + 1
     ];
     let e = VehicleModel::new(&c).unwrap_err();
     assert_eq!(e.field, "wind", "{e}");

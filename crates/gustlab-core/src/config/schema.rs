@@ -248,7 +248,7 @@ const ANY_NUMBER: Kind = Float(Range::ANY);
 pub const WORLD_HALF_SIZE_M: f64 = 100_000.0;
 const WORLD: Range = Range::closed(-WORLD_HALF_SIZE_M, WORLD_HALF_SIZE_M);
 /// Largest number of wind components (their sum is evaluated every physics step).
-pub const MAX_WIND_COMPONENTS: usize = 16;
+pub const MAX_WIND_COMPONENTS: usize = 2048; // a sinusoidal wind is a train of ~1,200 gusts
 /// Largest number of motor failures.
 pub const MAX_FAILURES: usize = 64;
 /// Largest PID gain of any loop.
