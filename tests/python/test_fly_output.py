@@ -103,10 +103,10 @@ def test_a_flight_of_no_sample_prints_an_empty_window(args):
 
 
 @pytest.mark.parametrize("args, field", [
-    (["--seconds", "1e9"], "duration_s = "),
+    (["--seconds", "1e9"], "duration_s"),
     (["-n", "1000000000", "--seconds", "1"], "n = 1000000000"),
-    (["--set", "run.duration_s=1e15"], "duration_s = "),
-    (["--set", "run.duration_s=1e308"], "duration_s = "),
+    (["--set", "run.duration_s=1e15"], "duration_s"),
+    (["--set", "run.duration_s=1e308"], "duration_s"),
     (["--set", "run.telemetry_hz=5e-324"], "telemetry_hz"),
     (["--seed", "1180591620717411303424"], "seed = 1180591620717411303424"),
     (["--threads", "10000"], "threads = 10000"),

@@ -31,14 +31,14 @@ def test_a_batch_too_large_for_memory_is_refused_naming_n_and_the_figures(n):
     assert "the limit is" in text and "at most" in text and "batch_size" in text
 
 
-@pytest.mark.parametrize("kwargs", [{}, {"record": "measures"}])
-def test_a_run_too_large_for_memory_is_refused_before_a_step(kwargs):
-    s = Simulator(quad(), n=20_000)  # a day's flight of 20,000 vehicles: terabytes of telemetry
+@pytest.mark.parametrize("n, kwargs", [(16, {}), (20_000, {"record": "measures"})])
+def test_a_run_too_large_for_memory_is_refused_before_a_step(n, kwargs):
+    s = Simulator(quad(), n=n)  # a day's flight: tens of GB (all channels) or TB (measures, 20,000)
     with pytest.raises(ConfigError) as e:
         s.run(86_400.0, **kwargs)
     text = str(e.value)
     assert e.value.field == "seconds"
-    assert "TB" in text and "the limit is" in text
+    assert ("GB" in text or "TB" in text) and "the limit is" in text
     assert "fewer vehicles" in text and "lower telemetry rate" in text
     assert ('record="measures"' in text) == (kwargs == {})
     assert s.time_s == 0.0  # nothing ran

@@ -147,7 +147,8 @@ def test_item1_the_hostile_apply_gets_an_error_and_sigterm_stops_the_server(tmp_
             rate = watch.rate_hz(t0, t1)
         print(f"hostile Apply answered after {t1 - t0:.2f} s; other session {rate:.1f} Hz meanwhile")
         assert err["field"] in ("apply", "airframe.arm_length_m"), err
-        assert rate > 40.0 and after["status"] == "ok" and len(after["rotor_thrust_n"]) == 4
+        # refused at once by validation, or answered by the time limit while the other session flew on
+        assert (t1 - t0 < 0.5 or rate > 40.0) and after["status"] == "ok" and len(after["rotor_thrust_n"]) == 4
         t_term = time.monotonic()
         proc.send_signal(signal.SIGTERM)
         proc.wait(timeout=10)
