@@ -374,3 +374,30 @@ def test_settings_round_trip_keeps_every_wind_component():
     s = settings_of(sc)
     assert [w["type"] for w in s.wind] == ["thesis", "dryden"]
     assert apply_settings(load_preset("thesis-quad"), s).wind == sc.wind
+
+
+def test_a_stick_sent_before_keep_altitude_went_off_does_not_cut_the_thrust():
+    """The page sends ``thrust: null`` while keep altitude holds the thrust; such a message that
+    arrives after the hold went off (the page had not heard yet) leaves the hover thrust alone,
+    and the vehicle, level and in calm air, stays near its altitude for 2 s of simulated time."""
+    from gustlab.config import load_preset
+    from gustlab.server import protocol as P
+    from gustlab.server.flight import hover_thrust_stick
+    from gustlab.server.session import Session
+
+    s = Session(load_preset("thesis-quad").with_updates({"wind": []}))
+    s.paused = False
+    wall = 0.0
+    for _ in range(int(8.0 * 30)):  # climb to the 15 m set-point and settle (30 Hz wall ticks)
+        wall += 1 / 30
+        state = s.tick(wall)
+    z0 = state.p_W[2]
+    assert abs(z0 - 15.0) < 1.0  # the thesis PID settles ~0.55 m low
+    s.handle(P.SetModes(type="modes", keep_altitude=False))
+    s.handle(P.SetManual(type="manual", thrust=None, seq=1))  # stale: composed while the hold was on
+    assert s.recorder.manual[0] == hover_thrust_stick(s.sim) > 0.1
+    zs = []
+    for _ in range(int(2.0 * 30)):
+        wall += 1 / 30
+        zs.append(s.tick(wall).p_W[2])
+    assert max(abs(z - z0) for z in zs) < 1.0, zs

@@ -127,22 +127,25 @@ def test_a_lost_server_is_shown_and_the_page_reconnects(browser):
 BAR_RGB = (0x94, 0x67, 0xbd)  # the thrust bars' colour (vehicle3d.ts)
 
 
-@pytest.mark.xfail(strict=False, reason="unreliable on the merged tree: after the module's other pages the pursuit "
-                   "view shows no thrust bar (alone it passes); issue 16 item 6 is open")
 def test_the_onboard_camera_is_not_blocked_by_the_vehicle(page):
     """Issue: the front rotor's thrust bar stood in the middle of the on-board view."""
     wait_hover(page)
     page.locator("#camera").select_option("pursuit")
-    seen = pixels(page, BAR_RGB, tol=18)["fraction"]
-    assert seen > 0.0001  # the detector sees the bars from behind the vehicle
+    # the pursuit camera eases in behind the vehicle: wait (slow software frames) until the
+    # detector sees the bars from behind, then compare the on-board view with that figure
+    seen = 0.0
+    for _ in range(40):
+        seen = pixels(page, BAR_RGB, tol=18)["fraction"]
+        if seen > 0.0001:
+            break
+        time.sleep(0.25)
+    assert seen > 0.0001
     page.locator("#camera").select_option("onboard")
     time.sleep(0.3)
     onboard = pixels(page, BAR_RGB, tol=18)["fraction"]
     assert onboard < 0.1 * seen, (onboard, seen)
 
 
-@pytest.mark.xfail(strict=True, reason="known regression of the merged tree (passes on the browser work alone): "
-                   "after keep altitude goes off the thesis quad sinks ~3 m in 2 s; issue 16 item 3 is open")
 def test_turning_keep_altitude_off_starts_from_hover_thrust(page):
     """Issue: neutral stick thrust was 0.55 while hover needs about 0.17: z went 15 → 49 m in 2 s."""
     wait_hover(page, z_min=14.0, vz_max=0.2)  # settled, not mid-correction

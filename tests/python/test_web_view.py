@@ -48,10 +48,11 @@ def test_the_thesis_wind_is_shown_as_force_arrow_and_moving_streaks(page):
     assert page.evaluate("gustlab.view.world.getObjectByName('wind-arrow').visible")
     assert page.evaluate("gustlab.view.windField.lines.visible")
     before = np.array(page.evaluate("Array.from(gustlab.view.windField.snapshot())")).reshape(-1, 3)
-    air = np.array(page.evaluate("gustlab.view.streakAir_W_mps"))
+    # read in one evaluation: the streaks' air velocity and the State of the same frame
+    air, drawn_force = (np.array(v) for v in page.evaluate(
+        "[gustlab.view.streakAir_W_mps, gustlab.view.drawnState.wind_force_W_n]"))
     k = page.evaluate("gustlab.hello.wind_force_to_air_mps_per_n")
-    kf = k * np.array(page.evaluate("gustlab.state.wind_force_W_n"))  # a moment later than the frame's
-    assert k > 0 and np.linalg.norm(air[:2] - kf[:2]) < 0.5 * np.linalg.norm(kf[:2])
+    assert k > 0 and np.allclose(air, k * drawn_force, rtol=1e-12, atol=1e-12)  # air = k · force, no air wind
     time.sleep(1.5)
     after = np.array(page.evaluate("Array.from(gustlab.view.windField.snapshot())")).reshape(-1, 3)
     d = after - before

@@ -62,7 +62,8 @@ export class Pilot {
     }
     if (this.dirty && now - this.lastSetpointSent > 50) this.sendSetpoint(c, now);
     const sticks = {
-      thrust: c.keep_altitude ? 0 : Pilot.thrust(a.up, c.hover_thrust_stick),
+      // null while the hold has it: a stick sent just before the hold went off must not cut the thrust
+      thrust: c.keep_altitude ? null : Pilot.thrust(a.up, c.hover_thrust_stick),
       pitch: c.keep_position ? 0 : 0.5 * a.fwd,
       roll: c.keep_position ? 0 : -0.5 * a.left,
       yaw_rate: a.yaw,

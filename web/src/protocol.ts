@@ -165,8 +165,8 @@ export interface SetSetpoint {
 /** Stick input for what the keep-modes leave free; ``seq`` is echoed in State.input_seq. */
 export interface SetManual {
   type: "manual";
-  /** Collective thrust 0..1 */
-  thrust?: number;
+  /** Collective thrust 0..1; omitted or null while keep altitude holds it (a stick sent before the hold went off then keeps the hover thrust instead of cutting it) */
+  thrust?: number | null;
   /** Roll stick −1..1 */
   roll?: number;
   /** Pitch stick −1..1 */

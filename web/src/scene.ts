@@ -28,6 +28,8 @@ export class View {
   private setpointLine: THREE.Line;
   /** t_s of the State last drawn (tests compare the drawn pose with the file at this time). */
   drawnT_s = NaN;
+  /** The State last drawn (first vehicle): tests compare what the frame showed with what it drew from. */
+  drawnState: State | null = null;
   /** True when WebGL runs in software (the view is drawn at reduced resolution). */
   readonly software: boolean;
   /** The air velocity the streaks moved with in the last frame, W m/s. */
@@ -97,6 +99,7 @@ export class View {
   update(states: State[], setpoint: [number, number, number], air_W_mps: [number, number, number], dtFrame: number): void {
     const s = states[0];
     this.drawnT_s = s.t_s;
+    this.drawnState = s;
     states.forEach((st, i) => this.drawings[i]?.update(st, dtFrame, this.offset(i)));
     const p = this.vehicle.position;
     const speed = Math.hypot(...air_W_mps);

@@ -55,7 +55,9 @@ class SetManual(_Msg):
     """Stick input for what the keep-modes leave free; ``seq`` is echoed in State.input_seq."""
 
     type: Literal["manual"]
-    thrust: float = Field(0.0, ge=0.0, le=1.0, allow_inf_nan=False, description="Collective thrust 0..1")
+    thrust: float | None = Field(None, ge=0.0, le=1.0, allow_inf_nan=False,
+                                 description="Collective thrust 0..1; omitted or null while keep altitude holds it "
+                                 "(a stick sent before the hold went off then keeps the hover thrust instead of cutting it)")
     roll: Unit = Field(0.0, description="Roll stick −1..1")
     pitch: Unit = Field(0.0, description="Pitch stick −1..1")
     yaw_rate: Unit = Field(0.0, description="Yaw-rate stick −1..1")

@@ -187,9 +187,13 @@ class Session:
         Raises ConfigError (bad value) — the caller turns it into an Error message."""
         sc = self.sim.scenario
         if isinstance(msg, P.SetManual):
+            # thrust None: the page thinks keep altitude holds it; should the hold be off already
+            # (the page had not heard), each vehicle keeps the hover thrust it got when it went off
             for sim in self.sims:
-                sim.set_manual(msg.thrust, msg.roll, msg.pitch, msg.yaw_rate)
-            self.recorder.manual = (msg.thrust, msg.roll, msg.pitch, msg.yaw_rate)
+                thrust = hover_thrust_stick(sim) if msg.thrust is None else msg.thrust
+                sim.set_manual(thrust, msg.roll, msg.pitch, msg.yaw_rate)
+            thrust = hover_thrust_stick(self.sim) if msg.thrust is None else msg.thrust
+            self.recorder.manual = (thrust, msg.roll, msg.pitch, msg.yaw_rate)
             self.input_seq = msg.seq
             return []
         if isinstance(msg, P.SetSetpoint):
@@ -201,6 +205,7 @@ class Session:
                 _, roll, pitch, yaw_rate = self.recorder.manual
                 for sim in self.sims:
                     sim.set_manual(hover_thrust_stick(sim), roll, pitch, yaw_rate)
+                self.recorder.manual = (hover_thrust_stick(self.sim), roll, pitch, yaw_rate)
             self.persist()
             return [reply]
         if isinstance(msg, P.SetGains):
