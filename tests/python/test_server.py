@@ -376,28 +376,37 @@ def test_settings_round_trip_keeps_every_wind_component():
     assert apply_settings(load_preset("thesis-quad"), s).wind == sc.wind
 
 
-def test_a_stick_sent_before_keep_altitude_went_off_does_not_cut_the_thrust():
-    """The page sends ``thrust: null`` while keep altitude holds the thrust; such a message that
-    arrives after the hold went off (the page had not heard yet) leaves the hover thrust alone,
-    and the vehicle, level and in calm air, stays near its altitude for 2 s of simulated time."""
+@pytest.mark.parametrize("wind", ["calm", "thesis"])
+def test_keep_altitude_off_keeps_the_thrust_the_hold_gave_and_a_stale_stick_does_not_cut_it(wind):
+    """Switching keep altitude off hands the thrust stick the thrust the hold gave just then (in
+    the thesis wind that is not the nominal hover thrust), the page is told to centre its stick
+    there, and a stick composed while the hold was on (``thrust: null``) that arrives after it
+    went off keeps that thrust. The thesis quad then stays within 1 m of its altitude for 2 s."""
     from gustlab.config import load_preset
     from gustlab.server import protocol as P
     from gustlab.server.flight import hover_thrust_stick
     from gustlab.server.session import Session
 
-    s = Session(load_preset("thesis-quad").with_updates({"wind": []}))
-    s.paused = False
+    sc = load_preset("thesis-quad")
+    s = Session(sc.with_updates({"wind": []}) if wind == "calm" else sc)
     wall = 0.0
-    for _ in range(int(8.0 * 30)):  # climb to the 15 m set-point and settle (30 Hz wall ticks)
+    for _ in range(int(12.0 * 30)):  # climb to the 15 m set-point and settle (30 Hz wall ticks)
         wall += 1 / 30
         state = s.tick(wall)
     z0 = state.p_W[2]
     assert abs(z0 - 15.0) < 1.0  # the thesis PID settles ~0.55 m low
-    s.handle(P.SetModes(type="modes", keep_altitude=False))
+    thrust_now = sum(state.rotor_thrust_n) / len(state.rotor_thrust_n)
+    [reply] = s.handle(P.SetModes(type="modes", keep_altitude=False))
+    trim = reply.control.hover_thrust_stick
+    assert trim == pytest.approx(thrust_now / s.sim.scenario.thesis_model.thrust_max_n, rel=1e-12)
+    if wind == "calm":
+        assert trim == pytest.approx(hover_thrust_stick(s.sim), rel=0.02)  # level in calm air: hover
     s.handle(P.SetManual(type="manual", thrust=None, seq=1))  # stale: composed while the hold was on
-    assert s.recorder.manual[0] == hover_thrust_stick(s.sim) > 0.1
+    assert s.recorder.manual[0] == trim
     zs = []
     for _ in range(int(2.0 * 30)):
         wall += 1 / 30
         zs.append(s.tick(wall).p_W[2])
     assert max(abs(z - z0) for z in zs) < 1.0, zs
+    [back] = s.handle(P.SetModes(type="modes", keep_altitude=True))
+    assert back.control.hover_thrust_stick == hover_thrust_stick(s.sim)

@@ -76,21 +76,26 @@ def test_r_and_f_move_the_altitude_setpoint_with_keep_position_off(page):
 
 
 def test_keys_move_the_setpoint_at_the_intended_speed(page):
-    """Issue: the server's echo overwrote the page's set-point with an older one (≈ 60 % speed)."""
+    """Issue: the server's echo overwrote the page's set-point with an older one (≈ 60 % speed).
+    The hold time is the page's own key events' (a listener of the test's, not the page's code):
+    a loaded machine delivers Playwright's key presses late, so wall-clock time between them is not
+    the time the key was down in the page."""
+    page.evaluate("""window.addEventListener('keydown', e => { if (e.key === 'w' && !e.repeat) window.__w_down = e.timeStamp; });
+                     window.addEventListener('keyup', e => { if (e.key === 'w') window.__w_up = e.timeStamp; });""")
     x0 = page.evaluate("gustlab.control.setpoint_position_m[0]")
     focus_view(page)
-    t0 = time.monotonic()
     page.keyboard.down("w")
     time.sleep(2.0)
     page.keyboard.up("w")
-    held_s = time.monotonic() - t0
     # the last set-point and its echo: the server's set-point stops moving and equals the page's
     page.wait_for_function(f"gustlab.control.setpoint_position_m[0] > {x0} + 1 && "
                            "Math.abs(gustlab.control.setpoint_position_m[0] - gustlab.setpoint[0]) < 1e-9", timeout=20_000)
     time.sleep(0.5)
     x1 = page.evaluate("gustlab.control.setpoint_position_m[0]")
+    held_s = page.evaluate("(window.__w_up - window.__w_down) / 1000")
+    assert 1.5 < held_s < 4.0, held_s
     speed = (x1 - x0) / held_s
-    assert speed == pytest.approx(3.0, rel=0.12), speed  # SETPOINT_SPEED_MPS
+    assert speed == pytest.approx(3.0, rel=0.05), speed  # SETPOINT_SPEED_MPS
     assert page.evaluate("gustlab.setpoint[0]") == pytest.approx(x1, abs=1e-9)
 
 
@@ -147,17 +152,31 @@ def test_the_onboard_camera_is_not_blocked_by_the_vehicle(page):
 
 
 def test_turning_keep_altitude_off_starts_from_hover_thrust(page):
-    """Issue: neutral stick thrust was 0.55 while hover needs about 0.17: z went 15 → 49 m in 2 s."""
-    wait_hover(page, z_min=14.0, vz_max=0.2)  # settled, not mid-correction
-    z0 = page.evaluate("gustlab.state.p_W[2]")
+    """Issue: neutral stick thrust was 0.55 while hover needs about 0.17: z went 15 → 49 m in 2 s.
+    The module's earlier pages leave holds and set-points changed (the server keeps them): hold
+    position at (0, 0, 15) first and wait until the vehicle has settled there."""
+    if not page.evaluate("gustlab.control.keep_position"):
+        page.locator("#keep_position").click()
+        page.wait_for_function("gustlab.control.keep_position === true", timeout=15_000)
+    for axis, value in zip("xyz", ("0", "0", "15")):
+        page.locator(f"#sp-{axis}").fill(value)
+    page.locator("#sp-go").click()
+    page.wait_for_function("gustlab.control.setpoint_position_m.every((v, i) => v === [0, 0, 15][i])", timeout=15_000)
+    deadline = time.monotonic() + 60.0
+    while True:  # settled: a second of states near the set-point altitude, barely moving vertically
+        window = sample_states(page, 1.0)
+        if all(abs(s["p_W"][2] - 15.0) < 1.0 and abs(s["v_W"][2]) < 0.2 for s in window):
+            break
+        assert time.monotonic() < deadline, [round(s["p_W"][2], 2) for s in window]
     page.locator("#keep_altitude").click()
     page.wait_for_function("gustlab.control.keep_altitude === false", timeout=15_000)
     try:
         states = sample_states(page, 2.0)
         assert all(s["status"] == "ok" for s in states)
-        assert max(abs(s["p_W"][2] - z0) for s in states) < 2.0, [round(s["p_W"][2], 2) for s in states]
+        z0 = states[0]["p_W"][2]
+        assert max(abs(s["p_W"][2] - z0) for s in states) < 1.5, [round(s["p_W"][2], 2) for s in states]
         hover = page.evaluate("gustlab.control.hover_thrust_stick")
-        assert 0.1 < hover < 0.3  # thesis quad: 0.7 kg · g / 4 rotors / 10 N
+        assert 0.1 < hover < 0.3  # thesis quad: 0.7 kg · g / 4 rotors / 10 N, as the hold gave it
     finally:  # the server keeps the holds for the module's next pages
         page.locator("#keep_altitude").click()
         page.wait_for_function("gustlab.control.keep_altitude === true", timeout=15_000)

@@ -31,16 +31,22 @@ def interactive(sc: Scenario) -> Scenario:
     return sc
 
 
-def hover_thrust_stick(sim: Simulator) -> float:
-    """The thrust stick (0..1) whose command equals the model's hover thrust with the current
-    controller: the thesis controller commands ``stick · thesis_model.thrust_max_n`` per rotor
-    (also the cascaded one in thesis fidelity), the cascaded one ``stick · (largest collective
-    thrust)`` in physical fidelity."""
-    m = sim.model_info
+def _per_rotor_stick_max_n(sim: Simulator) -> float:
+    """Per-rotor thrust (N) of a full thrust stick: the thesis controller commands
+    ``stick · thesis_model.thrust_max_n`` per rotor (also the cascaded one in thesis fidelity),
+    the cascaded one ``stick · (largest collective thrust)`` in physical fidelity."""
     sc = sim.scenario
-    hover_per_rotor = float(m["hover_thrust_per_rotor_n"])
     if sc.control.controller == "thesis-pid" or sc.fidelity == "thesis":
-        per_rotor_max = float(sc.thesis_model.thrust_max_n)
-    else:
-        per_rotor_max = float(m["rotor_thrust_max_n"])
-    return min(1.0, max(0.0, hover_per_rotor / per_rotor_max)) if per_rotor_max > 0 else 0.5
+        return float(sc.thesis_model.thrust_max_n)
+    return float(sim.model_info["rotor_thrust_max_n"])
+
+
+def thrust_stick_for(sim: Simulator, per_rotor_n: float) -> float:
+    """The thrust stick (0..1) whose command is ``per_rotor_n`` per rotor with the current controller."""
+    per_rotor_max = _per_rotor_stick_max_n(sim)
+    return min(1.0, max(0.0, per_rotor_n / per_rotor_max)) if per_rotor_max > 0 else 0.5
+
+
+def hover_thrust_stick(sim: Simulator) -> float:
+    """The thrust stick (0..1) whose command equals the model's hover thrust (level, calm air)."""
+    return thrust_stick_for(sim, float(sim.model_info["hover_thrust_per_rotor_n"]))

@@ -20,7 +20,7 @@ from ..errors import ConfigError, GustlabError
 from ..sim import Simulator
 from . import protocol as P
 from .compare import Compare
-from .flight import hover_thrust_stick, interactive
+from .flight import hover_thrust_stick, interactive, thrust_stick_for
 from .playback import Playback, inactive_status, prepare_playback
 from .recorder import Recorder
 from .samples import SampleView
@@ -33,14 +33,17 @@ MAX_CATCH_UP_S = 0.1
 """Longest wall-clock gap simulated in one tick (a stalled loop does not cause a burst), s."""
 
 
-def control_state(sim: Simulator) -> P.ControlState:
+def control_state(sim: Simulator, thrust_trim: float | None = None) -> P.ControlState:
+    """``thrust_trim``: the thrust stick the vehicle held when keep altitude went off (the page
+    centres its thrust stick there); None: the nominal hover stick."""
     c = sim.scenario.control.to_dict()
     loops = lambda d: {k: P.Gains(**v) for k, v in d.items() if isinstance(v, dict)}  # noqa: E731
     return P.ControlState(controller=c["controller"], keep_attitude=c["keep_attitude"],
                           keep_altitude=c["keep_altitude"], keep_position=c["keep_position"],
                           setpoint_position_m=tuple(c["setpoint_position_m"]),
                           setpoint_yaw_deg=c["setpoint_yaw_deg"], pid=loops(c["pid"]),
-                          thesis_pid=loops(c["thesis_pid"]), hover_thrust_stick=hover_thrust_stick(sim))
+                          thesis_pid=loops(c["thesis_pid"]),
+                          hover_thrust_stick=hover_thrust_stick(sim) if thrust_trim is None else thrust_trim)
 
 
 class Session:
@@ -88,6 +91,9 @@ class Session:
 
     def _use(self, sim: Simulator) -> None:
         self.sim = sim
+        self.thrust_trim: float | None = None
+        """The thrust stick the live vehicle held when keep altitude went off (None: hold on, or
+        a new vehicle)."""
         self.view = SampleView(sim)
         self.channels = self.view.channels
         self.probe = WindProbe(sim.scenario)
@@ -106,7 +112,7 @@ class Session:
         per_n = 1.0 / (float(self.sim.model_info["mass_kg"]) * c) if sc.fidelity == "thesis" and c > 0 else 0.0
         return P.Hello(session=self.id, scenario_name=sc.meta.name, dt_s=self.sim.dt_s,
                        stream_hz=STREAM_HZ, model=model_of(self.sim), settings=settings_of(sc),
-                       control=control_state(self.sim), channels=self.channels, wind_types=wind_types(),
+                       control=control_state(self.sim, self.thrust_trim), channels=self.channels, wind_types=wind_types(),
                        wind_force_to_air_mps_per_n=per_n, recording_hz=self.recorder.hz,
                        study=self.study.info() if self.study is not None else None,
                        settings_fields=settings_fields(), controllers=controllers())
@@ -180,7 +186,7 @@ class Session:
             sim.set_control(upd)
         if self.compare is not None:
             self.sim.set_control(upd)  # the live vehicle keeps the pilot's set-point, holds and gains
-        return P.ControlUpdate(control=control_state(self.sim))
+        return P.ControlUpdate(control=control_state(self.sim, self.thrust_trim))
 
     def handle(self, msg: Any) -> list[Any]:
         """Apply one validated client message; returns the messages to send back.
@@ -188,24 +194,32 @@ class Session:
         sc = self.sim.scenario
         if isinstance(msg, P.SetManual):
             # thrust None: the page thinks keep altitude holds it; should the hold be off already
-            # (the page had not heard), each vehicle keeps the hover thrust it got when it went off
+            # (the page had not heard), each vehicle keeps the thrust it got when it went off
             for sim in self.sims:
-                thrust = hover_thrust_stick(sim) if msg.thrust is None else msg.thrust
-                sim.set_manual(thrust, msg.roll, msg.pitch, msg.yaw_rate)
-            thrust = hover_thrust_stick(self.sim) if msg.thrust is None else msg.thrust
-            self.recorder.manual = (thrust, msg.roll, msg.pitch, msg.yaw_rate)
+                sim.set_manual(self._thrust(sim, msg.thrust), msg.roll, msg.pitch, msg.yaw_rate)
+            self.recorder.manual = (self._thrust(self.sim, msg.thrust), msg.roll, msg.pitch, msg.yaw_rate)
             self.input_seq = msg.seq
             return []
         if isinstance(msg, P.SetSetpoint):
             return [self._control_all({"setpoint_position_m": list(msg.position_m), "setpoint_yaw_deg": msg.yaw_deg})]
         if isinstance(msg, P.SetModes):
             upd = {k: v for k, v in msg.model_dump(exclude={"type"}).items() if v is not None}
-            reply = self._control_all(upd) if upd else P.ControlUpdate(control=control_state(self.sim))
-            if msg.keep_altitude is False:  # the thrust stick takes over at hover, before the page's next stick
+            reply = self._control_all(upd) if upd else P.ControlUpdate(control=control_state(self.sim, self.thrust_trim))
+            if msg.keep_altitude is False and self.thrust_trim is None:
+                # the thrust stick takes over at the thrust the hold gave just now (not the
+                # nominal hover: in wind or tilted the hold needs more or less), before the
+                # page's next stick; the page centres its stick there
+                per_rotor_n = float(np.mean(self._sample[self.view.thrust_cols]))
+                # (no step taken yet: no thrust in the sample; the nominal hover then)
+                self.thrust_trim = thrust_stick_for(self.sim, per_rotor_n) if per_rotor_n > 0 else hover_thrust_stick(self.sim)
                 _, roll, pitch, yaw_rate = self.recorder.manual
                 for sim in self.sims:
-                    sim.set_manual(hover_thrust_stick(sim), roll, pitch, yaw_rate)
-                self.recorder.manual = (hover_thrust_stick(self.sim), roll, pitch, yaw_rate)
+                    sim.set_manual(self._thrust(sim, None), roll, pitch, yaw_rate)
+                self.recorder.manual = (self.thrust_trim, roll, pitch, yaw_rate)
+                reply = P.ControlUpdate(control=control_state(self.sim, self.thrust_trim))
+            elif msg.keep_altitude is True:
+                self.thrust_trim = None
+                reply = P.ControlUpdate(control=control_state(self.sim, self.thrust_trim))
             self.persist()
             return [reply]
         if isinstance(msg, P.SetGains):
@@ -313,7 +327,15 @@ class Session:
         out, self.outbox = self.outbox, []
         return out
 
+    def _thrust(self, sim: Simulator, stick: float | None) -> float:
+        """The thrust stick for ``sim``: ``stick``, or (None) the trim of the live vehicle, the
+        nominal hover of the others."""
+        if stick is not None:
+            return stick
+        return self.thrust_trim if sim is self.sim and self.thrust_trim is not None else hover_thrust_stick(sim)
+
     def _reset_keep_control(self) -> None:
+        self.thrust_trim = None
         c = self.sim.scenario.control
         self.sim.reset()  # clears inputs; the set-point comes back from the scenario's control
         self.sim.set_setpoint(c.setpoint_position_m, c.setpoint_yaw_deg)

@@ -409,6 +409,9 @@ pub enum ControllerKind {
     Pid,
     /// No controller: the user sets rotor speeds or a thrust-and-torque request each control step.
     OpenLoop,
+    /// Test-only (feature `test-controllers`): holds altitude, level (`control/hover_hold.rs`).
+    #[cfg(feature = "test-controllers")]
+    HoverHold,
 }
 
 /// Control modes, set-points and controller gains.

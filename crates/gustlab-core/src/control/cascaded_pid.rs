@@ -1,6 +1,6 @@
 //! `pid`: the cascaded, dt-aware PID controller (position → attitude → rate, plus altitude).
 //!
-//! Every loop is a [`PidState`] element (derivative on the measurement, filtered at
+//! Every loop is a [`PidMem`] element (derivative on the measurement, filtered at
 //! `derivative_cutoff_hz`, integrator clamped at `integral_limit_fraction` × the loop's output
 //! limit, conditional integration). dt = `plant.dt_s`. Angles are the Z-Y-X Euler roll φ, pitch θ,
 //! yaw ψ of `q_WB` (rad); `wrap` maps to (−π, π]. g = `plant.gravity_mps2` (≥ 0.1 used as divisor).
@@ -40,178 +40,15 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::pid_element::{DerivativeOf, PidMem, PidParams, PidState};
-use super::{Command, ControlPlant, ManualInput, Observation, Setpoint};
+pub use super::angles::{attitude_from_tilt_vector, euler_with_trig, fast_hypot, wrap_pi};
+use super::angles::{attitude_from_tilt_vector_of, euler_with_trig_of, fast_hypot_of, wrap_pi_of};
+pub use super::controller::InputsOf;
+use super::controller::{lane_form_of_memory, wrench_period, Controller, LaneController, VehicleView};
+use super::pid_element::{DerivativeOf, PidMem, PidParams};
+use super::{Command, ControlPlant};
 use crate::config::ControlConfig;
-use crate::math::{Quat, Quaternion, Vec3};
-use crate::simd::real::{Mask, Real, F4, LANES};
-use crate::simd::trig::{asin_with_cos_of, atan2_of, atan_of};
-
-use std::f64::consts::PI;
-
-/// Memory of the cascaded controller: one PID element per loop and axis.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct CascadedPidState {
-    pub position_x: PidState,
-    pub position_y: PidState,
-    pub altitude: PidState,
-    pub roll: PidState,
-    pub pitch: PidState,
-    pub yaw: PidState,
-    pub rate_x: PidState,
-    pub rate_y: PidState,
-    pub rate_z: PidState,
-    /// Integral of the yaw-rate stick, rad, wrapped to (−π, π]; the heading set-point is
-    /// `setpoint.yaw_rad` plus this.
-    pub yaw_stick_rad: f64,
-}
-
-/// Angle wrapped to (−π, π]; non-finite → 0.
-#[inline]
-pub fn wrap_pi(a: f64) -> f64 {
-    // Fast path, bit-identical to the general formula: for |a| < 3 < π the floor below is 0.
-    if a.abs() < 3.0 {
-        return a;
-    }
-    if !a.is_finite() {
-        return 0.0;
-    }
-    let w = a - 2.0 * PI * ((a + PI) / (2.0 * PI)).floor();
-    // w ∈ [−π, π); map −π to π.
-    if w <= -PI {
-        w + 2.0 * PI
-    } else {
-        w
-    }
-}
-
-/// [`wrap_pi`] per lane.
-#[inline(always)]
-fn wrap_pi_of<R: Real>(a: R) -> R {
-    let fast = a.abs().lt(R::splat(3.0));
-    if fast.all() {
-        return a;
-    }
-    wrap_pi_lanes(a)
-}
-
-#[cold]
-#[inline(never)]
-fn wrap_pi_lanes<R: Real>(a: R) -> R {
-    a.map(wrap_pi)
-}
-
-/// √(x² + y²) by one sqrt (within 1 ulp of `hypot`, several times cheaper); falls back to
-/// `hypot` where the squares would overflow or underflow.
-#[inline]
-pub fn fast_hypot(x: f64, y: f64) -> f64 {
-    fast_hypot_of(x, y)
-}
-
-#[inline(always)]
-fn fast_hypot_of<R: Real>(x: R, y: R) -> R {
-    let s = x * x + y * y;
-    let ok = s.is_finite() & s.gt(R::splat(1e-290));
-    let mut r = s.sqrt();
-    if !ok.all() {
-        hypot_fallback(ok, x, y, &mut r);
-    }
-    r
-}
-
-/// The lanes of [`fast_hypot_of`] not `ok`: libm's `hypot`.
-#[cold]
-#[inline(never)]
-fn hypot_fallback<R: Real>(ok: R::Mask, x: R, y: R, r: &mut R) {
-    for l in 0..R::LANES {
-        if !ok.lane(l) {
-            r.set_lane(l, x.lane(l).hypot(y.lane(l)));
-        }
-    }
-}
-
-/// Z-Y-X Euler angles (roll φ, pitch θ, yaw ψ), rad, of a unit quaternion and their sines and
-/// cosines `(sin φ, cos φ, sin θ, cos θ, sin ψ, cos ψ)`, from the rotation-matrix entries:
-/// θ = −asin R₂₀ = −atan2(R₂₀, cos θ), φ = atan2(R₂₁, R₂₂), ψ = atan2(R₁₀, R₀₀) (the arctangents of
-/// [`crate::simd::trig`], not libm); sin φ = R₂₁/ρ_φ, cos φ = R₂₂/ρ_φ with ρ_φ = √(R₂₁² + R₂₂²) (likewise
-/// for ψ; by one reciprocal each), cos θ = √((1 − R₂₀)(1 + R₂₀)). Equal to `euler_angles` + three
-/// `sin_cos` up to rounding. Near gimbal lock (ρ < 1e-6) or for non-finite input it falls back to
-/// `euler_angles` + `sin_cos`.
-#[inline]
-pub fn euler_with_trig(q: &Quat) -> ((f64, f64, f64), [f64; 6]) {
-    let ([r, p, y], t) = euler_with_trig_of([q.w, q.i, q.j, q.k]);
-    ((r, p, y), t)
-}
-
-/// [`euler_with_trig`] of the unit quaternion (w, x, y, z), per lane.
-#[inline(always)]
-fn euler_with_trig_of<R: Real>(q: [R; 4]) -> ([R; 3], [R; 6]) {
-    let s = R::splat;
-    let [w, x, y, z] = q;
-    // The entries of R(q) for a unit q (as nalgebra's to_rotation_matrix).
-    let r00 = w * w + x * x - y * y - z * z;
-    let r10 = s(2.0) * (x * y + w * z);
-    let r20 = s(2.0) * (x * z - w * y);
-    let r21 = s(2.0) * (y * z + w * x);
-    let r22 = w * w - x * x - y * y + z * z;
-    let rho_r = fast_hypot_of(r21, r22);
-    let rho_y = fast_hypot_of(r10, r00);
-    let ok = rho_r.gt(s(1e-6)) & rho_y.gt(s(1e-6)) & r20.abs().lt(s(1.0)) & rho_r.is_finite() & rho_y.is_finite();
-    let cp = ((s(1.0) - r20) * (s(1.0) + r20)).sqrt();
-    let pitch = -asin_with_cos_of(r20, cp);
-    let roll = atan2_of(r21, r22);
-    let yaw = atan2_of(r10, r00);
-    let (inv_r, inv_y) = (s(1.0) / rho_r, s(1.0) / rho_y);
-    let mut angles = [roll, pitch, yaw];
-    let mut trig = [r21 * inv_r, r22 * inv_r, -r20, cp, r10 * inv_y, r00 * inv_y];
-    if !ok.all() {
-        euler_fallback(ok, q, &mut angles, &mut trig);
-    }
-    (angles, trig)
-}
-
-/// The lanes of [`euler_with_trig_of`] not `ok`: nalgebra's `euler_angles` and libm's `sin_cos`.
-#[cold]
-#[inline(never)]
-fn euler_fallback<R: Real>(ok: R::Mask, q: [R; 4], angles: &mut [R; 3], trig: &mut [R; 6]) {
-    let [w, x, y, z] = q;
-    for l in 0..R::LANES {
-        if !ok.lane(l) {
-            let ql = Quat::new_unchecked(Quaternion::new(w.lane(l), x.lane(l), y.lane(l), z.lane(l)));
-            let (r, p, y) = ql.euler_angles();
-            let ((sr, cr), (sp, cp), (sy, cy)) = (r.sin_cos(), p.sin_cos(), y.sin_cos());
-            for (a, v) in angles.iter_mut().zip([r, p, y]) {
-                a.set_lane(l, v);
-            }
-            for (t, v) in trig.iter_mut().zip([sr, cr, sp, cp, sy, cy]) {
-                t.set_lane(l, v);
-            }
-        }
-    }
-}
-
-/// (roll, pitch), rad, of the level-yaw attitude whose thrust axis is parallel to
-/// (t_f, t_l, 1) in the yaw frame, with the tilt limited to `max_tilt_rad`.
-pub fn attitude_from_tilt_vector(t_f: f64, t_l: f64, max_tilt_rad: f64) -> (f64, f64) {
-    attitude_from_tilt_vector_of(t_f, t_l, max_tilt_rad.clamp(0.0, 1.5).tan())
-}
-
-/// [`attitude_from_tilt_vector`] per lane, with `tan_max_tilt` = tan(clamp(max_tilt, 0, 1.5)).
-#[inline(always)]
-fn attitude_from_tilt_vector_of<R: Real>(t_f: R, t_l: R, tan_max_tilt: f64) -> (R, R) {
-    let s = R::splat;
-    let t_f = t_f.finite_or(0.0);
-    let t_l = t_l.finite_or(0.0);
-    let lim = s(tan_max_tilt);
-    let n = fast_hypot_of(t_f, t_l);
-    let finite = n.is_finite();
-    let scale = R::select(n.gt(lim) & finite, lim / n, R::select(finite, s(1.0), s(0.0)));
-    let x = t_f * scale;
-    let pitch = atan_of(x);
-    // cos(atan x) = 1/√(1 + x²) (x finite here): one sqrt instead of a cos.
-    let roll = -atan_of(t_l * scale / (s(1.0) + x * x).sqrt());
-    (roll, pitch)
-}
+use crate::simd::lane_form::lane_memory;
+use crate::simd::real::Real;
 
 /// Approach-speed leash: limit the error vector (e_a, e_b) to the norm kd·v_max/kp, at which the
 /// loop's steady approach speed (a = 0 ⇒ v = kp·e/kd) is v_max; while it is active the
@@ -253,8 +90,13 @@ fn leash_1d<R: Real>(e: R, prm: &PidParams, v_max: f64) -> (R, R) {
     )
 }
 
-/// [`CascadedPidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
-#[derive(Clone, Copy, Debug)]
+/// Memory of the cascaded controller, one PID element per loop and axis, for one vehicle
+/// (`R = f64`, stored in the vehicle's state) or a lane group (`R = F4`).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(bound(
+    serialize = "R: Serialize, R::Mask: Serialize",
+    deserialize = "R: Deserialize<'de>, R::Mask: Deserialize<'de>"
+))]
 #[repr(C)]
 pub struct CascadedMem<R: Real> {
     pub position_x: PidMem<R>,
@@ -266,147 +108,26 @@ pub struct CascadedMem<R: Real> {
     pub rate_x: PidMem<R>,
     pub rate_y: PidMem<R>,
     pub rate_z: PidMem<R>,
+    /// Integral of the yaw-rate stick, rad, wrapped to (−π, π]; the heading set-point is
+    /// `setpoint.yaw_rad` plus this.
     pub yaw_stick_rad: R,
 }
 
-impl From<CascadedPidState> for CascadedMem<f64> {
-    #[inline(always)]
-    fn from(s: CascadedPidState) -> Self {
-        Self {
-            position_x: s.position_x.into(),
-            position_y: s.position_y.into(),
-            altitude: s.altitude.into(),
-            roll: s.roll.into(),
-            pitch: s.pitch.into(),
-            yaw: s.yaw.into(),
-            rate_x: s.rate_x.into(),
-            rate_y: s.rate_y.into(),
-            rate_z: s.rate_z.into(),
-            yaw_stick_rad: s.yaw_stick_rad,
-        }
-    }
-}
+lane_memory!(CascadedMem {
+    position_x,
+    position_y,
+    altitude,
+    roll,
+    pitch,
+    yaw,
+    rate_x,
+    rate_y,
+    rate_z,
+    yaw_stick_rad
+});
 
-impl From<CascadedMem<f64>> for CascadedPidState {
-    #[inline(always)]
-    fn from(m: CascadedMem<f64>) -> Self {
-        Self {
-            position_x: m.position_x.into(),
-            position_y: m.position_y.into(),
-            altitude: m.altitude.into(),
-            roll: m.roll.into(),
-            pitch: m.pitch.into(),
-            yaw: m.yaw.into(),
-            rate_x: m.rate_x.into(),
-            rate_y: m.rate_y.into(),
-            rate_z: m.rate_z.into(),
-            yaw_stick_rad: m.yaw_stick_rad,
-        }
-    }
-}
-
-impl CascadedMem<F4> {
-    /// Lane group of the controller states `s[0..4]`.
-    #[inline(always)]
-    pub fn gather(s: [&CascadedPidState; LANES]) -> Self {
-        Self {
-            position_x: PidMem::gather(s.map(|x| &x.position_x)),
-            position_y: PidMem::gather(s.map(|x| &x.position_y)),
-            altitude: PidMem::gather(s.map(|x| &x.altitude)),
-            roll: PidMem::gather(s.map(|x| &x.roll)),
-            pitch: PidMem::gather(s.map(|x| &x.pitch)),
-            yaw: PidMem::gather(s.map(|x| &x.yaw)),
-            rate_x: PidMem::gather(s.map(|x| &x.rate_x)),
-            rate_y: PidMem::gather(s.map(|x| &x.rate_y)),
-            rate_z: PidMem::gather(s.map(|x| &x.rate_z)),
-            yaw_stick_rad: F4(s.map(|x| x.yaw_stick_rad)),
-        }
-    }
-
-    /// Write lane `l` into `out`, field by field (no whole-state temporary and copy).
-    #[inline(always)]
-    pub fn write_lane(&self, l: usize, out: &mut CascadedPidState) {
-        let elements = [
-            (&self.position_x, &mut out.position_x),
-            (&self.position_y, &mut out.position_y),
-            (&self.altitude, &mut out.altitude),
-            (&self.roll, &mut out.roll),
-            (&self.pitch, &mut out.pitch),
-            (&self.yaw, &mut out.yaw),
-            (&self.rate_x, &mut out.rate_x),
-            (&self.rate_y, &mut out.rate_y),
-            (&self.rate_z, &mut out.rate_z),
-        ];
-        for (m, e) in elements {
-            e.integral = m.integral.0[l];
-            e.rate_filtered = m.rate_filtered.0[l];
-            e.prev_measurement = m.prev_measurement.0[l];
-            e.has_prev = m.has_prev.lane(l);
-        }
-        out.yaw_stick_rad = self.yaw_stick_rad.0[l];
-    }
-
-    /// Controller state of lane `l`.
-    #[inline(always)]
-    pub fn lane(&self, l: usize) -> CascadedPidState {
-        CascadedPidState {
-            position_x: self.position_x.lane(l),
-            position_y: self.position_y.lane(l),
-            altitude: self.altitude.lane(l),
-            roll: self.roll.lane(l),
-            pitch: self.pitch.lane(l),
-            yaw: self.yaw.lane(l),
-            rate_x: self.rate_x.lane(l),
-            rate_y: self.rate_y.lane(l),
-            rate_z: self.rate_z.lane(l),
-            yaw_stick_rad: self.yaw_stick_rad.0[l],
-        }
-    }
-}
-
-/// What the controller reads of one vehicle or a lane group: [`Observation`], [`Setpoint`] and
-/// [`ManualInput`] with values of type `R`; `q_WB` = (w, x, y, z), any non-zero norm (the
-/// controller normalises it, as `UnitQuaternion::new_normalize`).
-#[derive(Clone, Copy, Debug)]
-#[repr(C)]
-pub struct InputsOf<R> {
-    pub p_W: [R; 3],
-    pub v_W: [R; 3],
-    pub q_WB: [R; 4],
-    pub w_B: [R; 3],
-    pub setpoint_p_W: [R; 3],
-    pub setpoint_yaw_rad: R,
-    /// thrust, roll, pitch, yaw_rate sticks.
-    pub manual: [R; 4],
-}
-
-impl InputsOf<f64> {
-    #[inline(always)]
-    fn of(obs: &Observation, sp: &Setpoint, manual: &ManualInput) -> Self {
-        Self::of_body(&obs.p_W, &obs.v_W, &obs.q_WB, &obs.w_B, sp, manual)
-    }
-
-    /// From the body state (the engine's vehicles: the stored quaternion as it is).
-    #[inline(always)]
-    pub fn of_body(
-        p_W: &Vec3,
-        v_W: &Vec3,
-        q: &Quaternion<f64>,
-        w_B: &Vec3,
-        sp: &Setpoint,
-        manual: &ManualInput,
-    ) -> Self {
-        Self {
-            p_W: (*p_W).into(),
-            v_W: (*v_W).into(),
-            q_WB: [q.w, q.i, q.j, q.k],
-            w_B: (*w_B).into(),
-            setpoint_p_W: sp.p_W.into(),
-            setpoint_yaw_rad: sp.yaw_rad,
-            manual: [manual.thrust, manual.roll, manual.pitch, manual.yaw_rate],
-        }
-    }
-}
+/// One vehicle's memory of the cascaded controller.
+pub type CascadedPidState = CascadedMem<f64>;
 
 /// Roll and pitch references, rad, from the position loop or the sticks.
 #[inline(always)]
@@ -498,39 +219,43 @@ impl PidConstants {
     }
 }
 
-/// One control period.
-pub fn control(
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    st: &mut CascadedPidState,
-    obs: &Observation,
-    sp: &Setpoint,
-    manual: &ManualInput,
-) -> Command {
-    control_one(
-        &PidConstants::new(cfg, plant),
-        cfg,
-        plant,
-        st,
-        &InputsOf::of(obs, sp, manual),
-    )
+/// The cascaded `pid` controller (module docs), written once over [`Real`].
+pub struct CascadedPid;
+
+impl Controller for CascadedPid {
+    type Constants = PidConstants;
+    type Memory = CascadedPidState;
+
+    fn constants(cfg: &ControlConfig, plant: &ControlPlant) -> PidConstants {
+        PidConstants::new(cfg, plant)
+    }
+
+    #[inline(always)]
+    fn period(
+        k: &PidConstants,
+        cfg: &ControlConfig,
+        plant: &ControlPlant,
+        mem: &mut CascadedPidState,
+        v: &VehicleView,
+    ) -> Command {
+        wrench_period::<Self>(k, cfg, plant, mem, v)
+    }
 }
 
-/// One vehicle's control period on its inputs `x`, as a wrench command.
-#[inline(always)]
-fn control_one(
-    k: &PidConstants,
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    st: &mut CascadedPidState,
-    x: &InputsOf<f64>,
-) -> Command {
-    let mut mem = CascadedMem::<f64>::from(*st);
-    let (thrust_n, [tx, ty, tz]) = control_of(k, cfg, plant, &mut mem, x);
-    *st = mem.into();
-    Command::Wrench {
-        thrust_n,
-        torque_B: Vec3::new(tx, ty, tz),
+impl LaneController for CascadedPid {
+    type MemoryOf<R: Real> = CascadedMem<R>;
+
+    lane_form_of_memory!();
+
+    #[inline(always)]
+    fn period_of<R: Real>(
+        k: &PidConstants,
+        cfg: &ControlConfig,
+        plant: &ControlPlant,
+        mem: &mut CascadedMem<R>,
+        x: &InputsOf<R>,
+    ) -> (R, [R; 3]) {
+        control_of(k, cfg, plant, mem, x)
     }
 }
 
@@ -541,28 +266,6 @@ fn normalised<R: Real>(q: [R; 4]) -> [R; 4] {
     let [w, x, y, z] = q;
     let n = (R::splat(0.0) + ((x * x + z * z) + (y * y + w * w))).sqrt();
     [w / n, x / n, y / n, z / n]
-}
-
-/// [`control`] for an engine vehicle, with the model's constants `k`: the inputs from its body state
-/// (position, velocity, attitude, body rates), the stored quaternion
-/// as it is (normalised inside, as the lane path does).
-#[allow(clippy::too_many_arguments)]
-pub fn control_body(
-    k: &PidConstants,
-    cfg: &ControlConfig,
-    plant: &ControlPlant,
-    st: &mut CascadedPidState,
-    body: (&Vec3, &Vec3, &Quaternion<f64>, &Vec3),
-    sp: &Setpoint,
-    manual: &ManualInput,
-) -> Command {
-    control_one(
-        k,
-        cfg,
-        plant,
-        st,
-        &InputsOf::of_body(body.0, body.1, body.2, body.3, sp, manual),
-    )
 }
 
 /// One control period of one vehicle or a lane group: (collective thrust, N; body torque, N·m),
@@ -705,68 +408,4 @@ pub fn control_of<R: Real>(
         (j[2] * acc[2] + wxjw[2]).finite_or(0.0),
     ];
     (thrust_n.finite_or(0.0), torque_B)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn wrap_maps_into_half_open_interval() {
-        for (a, e) in [
-            (0.0, 0.0),
-            (PI, PI),
-            (-PI, PI),
-            (3.0 * PI, PI),
-            (0.5 - 4.0 * PI, 0.5),
-            (7.0, 7.0 - 2.0 * PI),
-        ] {
-            assert!((wrap_pi(a) - e).abs() < 1e-12, "{a} -> {} want {e}", wrap_pi(a));
-        }
-    }
-
-    #[test]
-    fn euler_with_trig_matches_euler_angles_and_sin_cos() {
-        use crate::math::quat_from_rpy;
-        let mut cases = vec![];
-        for i in 0..200 {
-            let t = i as f64;
-            cases.push(quat_from_rpy(
-                1.4 * (0.37 * t).sin(),
-                1.5 * (0.11 * t).cos(),
-                3.1 * (0.23 * t).sin(),
-            ));
-        }
-        // Gimbal lock takes the fallback.
-        cases.push(quat_from_rpy(0.3, std::f64::consts::FRAC_PI_2, 0.2));
-        for q in cases {
-            let ((r, p, y), t) = euler_with_trig(&q);
-            let (r0, p0, y0) = q.euler_angles();
-            let want = [r0.sin(), r0.cos(), p0.sin(), p0.cos(), y0.sin(), y0.cos()];
-            for (a, b) in [(r, r0), (p, p0), (y, y0)].into_iter().chain(t.into_iter().zip(want)) {
-                assert!((a - b).abs() < 1e-9, "{q:?}: {a} vs {b}");
-            }
-        }
-    }
-
-    #[test]
-    fn wrap_fast_path_is_bit_identical() {
-        for i in -3000..3000 {
-            let a = i as f64 * 1e-3;
-            let w = a - 2.0 * PI * ((a + PI) / (2.0 * PI)).floor();
-            assert_eq!(wrap_pi(a).to_bits(), w.to_bits());
-        }
-    }
-
-    #[test]
-    fn tilt_vector_decomposition_is_exact_and_limited() {
-        use crate::math::quat_from_rpy;
-        let (r, p) = attitude_from_tilt_vector(0.2, -0.3, 1.0);
-        let z = quat_from_rpy(r, p, 0.0) * Vec3::z();
-        assert!((z.x / z.z - 0.2).abs() < 1e-12 && (z.y / z.z + 0.3).abs() < 1e-12);
-        let lim = 25f64.to_radians();
-        let (r, p) = attitude_from_tilt_vector(3.0, 4.0, lim);
-        let tilt = (r.cos() * p.cos()).acos();
-        assert!((tilt - lim).abs() < 1e-12 && r.abs() <= lim && p.abs() <= lim);
-    }
 }

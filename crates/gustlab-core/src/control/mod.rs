@@ -1,9 +1,12 @@
 //! Controllers: the thesis's frame-based PID (Algorithm 2) and the cascaded dt-aware `pid`.
 //!
-//! This file is the interface and the dispatch; the controllers live in the sibling files:
-//! [`pid_element`] (the dt-aware PID element), [`thesis_pid`] (Algorithm 2 and its wiring, output
-//! [`Command::Thesis`]) and [`cascaded_pid`] (position → attitude → rate, output
-//! [`Command::Wrench`]). Each module documents its exact equations.
+//! This file holds what controllers exchange with the engine and the list of controllers
+//! ([`controllers!`]: one line each); the interface is [`controller::Controller`] (and
+//! [`controller::LaneController`] for one written over `Real`), the controllers live in the
+//! sibling files: [`thesis_pid`] (Algorithm 2 and its wiring, output [`Command::Thesis`], per
+//! vehicle) and [`cascaded_pid`] (position → attitude → rate, output [`Command::Wrench`], with a
+//! lane form), built from [`pid_element`] (the dt-aware PID element) and [`angles`]. Each module
+//! documents its exact equations.
 //!
 //! Sign conventions (all controllers): world z up; body x forward (arm 1), y left, z up (FLU);
 //! `q_WB` maps body to world; `w_B` are body rates, rad/s. Roll φ, pitch θ, yaw ψ are the Z-Y-X
@@ -16,7 +19,11 @@
 //! for finite input. For [`ControllerKind::OpenLoop`] the engine does not call it (the user supplies
 //! the commands); if called it returns a zero wrench and leaves the state untouched.
 
+pub mod angles;
 pub mod cascaded_pid;
+pub mod controller;
+#[cfg(feature = "test-controllers")]
+pub mod hover_hold;
 pub mod pid_element;
 pub mod thesis_pid;
 
@@ -24,6 +31,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{ControlConfig, ControllerKind};
 use crate::math::{Quat, Vec3};
+use controller::{Controller, LaneController, VehicleView};
 
 /// What a controller sees of one vehicle (perfect sensing).
 #[derive(Clone, Copy, Debug)]
@@ -94,17 +102,102 @@ pub enum Command {
     },
 }
 
-/// Per-vehicle controller memory (integrators, previous errors, filter states). Serialisable,
-/// fixed-size (no heap). `Default` is the state before the first control period.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ControllerState {
-    /// Memory of the `thesis-pid` controller.
-    pub thesis: thesis_pid::ThesisPidState,
-    /// Memory of the cascaded `pid` controller.
-    pub pid: cascaded_pid::CascadedPidState,
+/// The engine's controllers: `kind => type, memory field[, lanes]` (`lanes`: the type is a
+/// [`LaneController`] and lane groups run its 4-lane instance). Generates [`ControllerState`]
+/// (each controller's memory per vehicle), [`ControllerConstants`] (each controller's constants
+/// per model), [`Registered`] (where a controller finds its memory and constants), [`period`]
+/// (per-vehicle dispatch) and [`visit_lane_controller`] (the lane form of the configured one).
+macro_rules! controllers {
+    ($($(#[$attr:meta])* $kind:ident => $ty:ty, $field:ident $(, $lanes:ident)?;)+) => {
+        /// Per-vehicle controller memory of every controller (a vehicle keeps each one's memory
+        /// when the controller is switched live). Serialisable, fixed-size (no heap). `Default`
+        /// is the state before the first control period.
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+        pub struct ControllerState {
+            $($(#[$attr])* pub $field: <$ty as Controller>::Memory,)+
+        }
+
+        /// Every controller's constants for one model (derived once from the config and plant).
+        #[derive(Clone, Copy, Debug)]
+        pub struct ControllerConstants {
+            $($(#[$attr])* pub $field: <$ty as Controller>::Constants,)+
+        }
+
+        impl ControllerConstants {
+            pub fn new(cfg: &ControlConfig, plant: &ControlPlant) -> Self {
+                Self { $($(#[$attr])* $field: <$ty as Controller>::constants(cfg, plant),)+ }
+            }
+        }
+
+        $($(#[$attr])* impl Registered for $ty {
+            #[inline(always)]
+            fn memory(s: &mut ControllerState) -> &mut Self::Memory {
+                &mut s.$field
+            }
+            #[inline(always)]
+            fn memory_ref(s: &ControllerState) -> &Self::Memory {
+                &s.$field
+            }
+            #[inline(always)]
+            fn constants_of(k: &ControllerConstants) -> &Self::Constants {
+                &k.$field
+            }
+        })+
+
+        /// One control period of the configured controller for one vehicle; `None` for
+        /// [`ControllerKind::OpenLoop`] (the user supplies the commands).
+        #[inline(always)]
+        pub fn period(
+            k: &ControllerConstants,
+            cfg: &ControlConfig,
+            plant: &ControlPlant,
+            st: &mut ControllerState,
+            v: &VehicleView,
+        ) -> Option<Command> {
+            match cfg.controller {
+                $($(#[$attr])* ControllerKind::$kind => Some(<$ty as Controller>::period(&k.$field, cfg, plant, &mut st.$field, v)),)+
+                ControllerKind::OpenLoop => None,
+            }
+        }
+
+        /// Hand the configured controller's lane form to `visitor` (`visitor.per_vehicle()` when
+        /// it has none, or for open loop).
+        #[inline(always)]
+        pub fn visit_lane_controller<V: LaneVisitor>(kind: ControllerKind, visitor: V) -> V::Out {
+            match kind {
+                $($(#[$attr])* ControllerKind::$kind => controllers!(@visit visitor, $ty $(, $lanes)?),)+
+                ControllerKind::OpenLoop => visitor.per_vehicle(),
+            }
+        }
+    };
+    (@visit $v:ident, $ty:ty, lanes) => { $v.lanes::<$ty>() };
+    (@visit $v:ident, $ty:ty) => { $v.per_vehicle() };
 }
 
-/// Run the configured controller once (one control period, `plant.dt_s`).
+controllers! {
+    ThesisPid => thesis_pid::ThesisPidController, thesis;
+    Pid => cascaded_pid::CascadedPid, pid, lanes;
+    #[cfg(feature = "test-controllers")]
+    HoverHold => hover_hold::HoverHold, hover_hold, lanes;
+}
+
+/// Where a registered controller's memory and constants are (generated by [`controllers!`]).
+pub trait Registered: Controller {
+    fn memory(s: &mut ControllerState) -> &mut Self::Memory;
+    fn memory_ref(s: &ControllerState) -> &Self::Memory;
+    fn constants_of(k: &ControllerConstants) -> &Self::Constants;
+}
+
+/// What runs with the lane form of the configured controller ([`visit_lane_controller`]).
+pub trait LaneVisitor {
+    type Out;
+    fn lanes<C: LaneController + Registered>(self) -> Self::Out;
+    fn per_vehicle(self) -> Self::Out;
+}
+
+/// Run the configured controller once (one control period, `plant.dt_s`) on an observation
+/// (tests and tools; the engine calls [`period`] with the model's constants). Open loop: a zero
+/// wrench, the state untouched.
 pub fn control(
     cfg: &ControlConfig,
     plant: &ControlPlant,
@@ -113,13 +206,18 @@ pub fn control(
     setpoint: &Setpoint,
     manual: &ManualInput,
 ) -> Command {
-    match cfg.controller {
-        ControllerKind::ThesisPid => thesis_pid::control(cfg, plant, &mut state.thesis, obs, setpoint, manual),
-        ControllerKind::Pid => cascaded_pid::control(cfg, plant, &mut state.pid, obs, setpoint, manual),
-        // Not called by the engine: the user supplies the commands.
-        ControllerKind::OpenLoop => Command::Wrench {
-            thrust_n: 0.0,
-            torque_B: Vec3::zeros(),
-        },
-    }
+    let q = *obs.q_WB.quaternion();
+    let v = VehicleView {
+        t_s: obs.t_s,
+        p_W: &obs.p_W,
+        v_W: &obs.v_W,
+        q_WB: &q,
+        w_B: &obs.w_B,
+        setpoint,
+        manual,
+    };
+    period(&ControllerConstants::new(cfg, plant), cfg, plant, state, &v).unwrap_or(Command::Wrench {
+        thrust_n: 0.0,
+        torque_B: Vec3::zeros(),
+    })
 }

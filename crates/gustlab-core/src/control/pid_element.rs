@@ -22,7 +22,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::PidGains;
-use crate::simd::real::{Mask, Real, F4, LANES, M4};
+use crate::simd::lane_form::lane_memory;
+use crate::simd::real::{Mask, Real};
 
 /// Clamp that never panics: `lo > hi` yields `hi`, NaN yields `lo` (then `hi` if `lo` is NaN).
 #[inline]
@@ -167,7 +168,13 @@ impl PidState {
 }
 
 /// [`PidState`] for one vehicle (`R = f64`) or a lane group (`R = F4`).
-#[derive(Clone, Copy, Debug)]
+/// Serialisable as [`PidState`] (the same fields); `Default`, `PartialEq` and the lane form from
+/// [`lane_memory!`].
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[serde(bound(
+    serialize = "R: Serialize, R::Mask: Serialize",
+    deserialize = "R: Deserialize<'de>, R::Mask: Deserialize<'de>"
+))]
 #[repr(C)]
 pub struct PidMem<R: Real> {
     pub integral: R,
@@ -175,6 +182,13 @@ pub struct PidMem<R: Real> {
     pub prev_measurement: R,
     pub has_prev: R::Mask,
 }
+
+lane_memory!(PidMem {
+    integral,
+    rate_filtered,
+    prev_measurement,
+    has_prev
+});
 
 impl From<PidState> for PidMem<f64> {
     #[inline(always)]
@@ -196,30 +210,6 @@ impl From<PidMem<f64>> for PidState {
             rate_filtered: m.rate_filtered,
             prev_measurement: m.prev_measurement,
             has_prev: m.has_prev,
-        }
-    }
-}
-
-impl PidMem<F4> {
-    /// Lane group of the elements `s[0..4]`.
-    #[inline(always)]
-    pub fn gather(s: [&PidState; LANES]) -> Self {
-        Self {
-            integral: F4(s.map(|x| x.integral)),
-            rate_filtered: F4(s.map(|x| x.rate_filtered)),
-            prev_measurement: F4(s.map(|x| x.prev_measurement)),
-            has_prev: M4::from_bools(s.map(|x| x.has_prev)),
-        }
-    }
-
-    /// Element of lane `l`.
-    #[inline(always)]
-    pub fn lane(&self, l: usize) -> PidState {
-        PidState {
-            integral: self.integral.0[l],
-            rate_filtered: self.rate_filtered.0[l],
-            prev_measurement: self.prev_measurement.0[l],
-            has_prev: self.has_prev.lane(l),
         }
     }
 }

@@ -31,6 +31,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::controller::{Controller, VehicleView};
 use super::pid_element::{clamp, finite_or};
 use super::{Command, ControlPlant, ManualInput, Observation, Setpoint};
 use crate::config::{ControlConfig, PidGains};
@@ -68,6 +69,22 @@ pub struct ThesisPidState {
     pub attitude_x: ThesisPid,
     pub attitude_y: ThesisPid,
     pub yaw: ThesisPid,
+}
+
+/// The `thesis-pid` controller (module docs): per vehicle only (no lane form; its memory and
+/// loops are plain `f64`).
+pub struct ThesisPidController;
+
+impl Controller for ThesisPidController {
+    type Constants = ();
+    type Memory = ThesisPidState;
+
+    fn constants(_: &ControlConfig, _: &ControlPlant) {}
+
+    #[inline]
+    fn period(_: &(), cfg: &ControlConfig, plant: &ControlPlant, mem: &mut ThesisPidState, v: &VehicleView) -> Command {
+        control(cfg, plant, mem, &v.observation(), v.setpoint, v.manual)
+    }
 }
 
 /// Attitude references (degrees) the position loop (or the sticks) ask for: (roll, pitch).

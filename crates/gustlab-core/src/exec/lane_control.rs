@@ -1,20 +1,21 @@
-//! The cascaded `pid` controller and the mixer for a lane group of 4 vehicles at once.
+//! A lane controller ([`LaneController`]) and the mixer for a lane group of 4 vehicles at once.
 //!
-//! The controller ([`crate::control::cascaded_pid::control_of`]) and the mixer's unsaturated path
+//! The controller's period and the mixer's unsaturated path
 //! ([`crate::model::allocation::Mixer::allocate_unsaturated`]) are written once over [`Real`]; the
 //! per-vehicle path instantiates them with `f64`, this module with [`F4`]. Both perform the same
 //! operations per lane (see [`crate::simd::real`]), so a vehicle's commands are bit-identical whichever
-//! path computed them (`tests/lanes_differential.rs`).
+//! path computed them (`tests/lanes_differential.rs`). The controller's memory moves between the
+//! states and the lanes by its [`LaneForm`].
 //!
 //! Lanes whose request saturates the mixer's first stage take the per-vehicle allocation (with
 //! the lane's thrust and torque, which are the per-vehicle controller's bits). Lanes of the group
 //! that are not due (frozen, open loop, or padding) carry copies of a due vehicle and are
-//! discarded. Covered: controller `pid`, physical fidelity, no yaw servo (the mixer's unsaturated
-//! path has no servo actuator).
+//! discarded. Covered: a controller with a lane form, physical fidelity, no yaw servo (the
+//! mixer's unsaturated path has no servo actuator).
 
-use crate::config::{ControllerKind, Fidelity};
-use crate::control::cascaded_pid::{control_of, CascadedMem, InputsOf};
-use crate::control::Command;
+use crate::config::Fidelity;
+use crate::control::controller::{InputsOf, LaneController};
+use crate::control::{Command, ControllerState, Registered};
 use crate::exec::lanes::{Kernel, MotionLanes};
 use crate::exec::vehicle;
 use crate::math::Vec3;
@@ -22,9 +23,10 @@ use crate::model::VehicleModel;
 use crate::physics::state::VehicleState;
 use crate::simd::real::{avx2_available, Mask, Real, F4, LANES};
 
-/// Whether the lane controller can run this model's controller.
+/// Whether a lane group can run this model's controller in lanes, given that it has a lane form
+/// (physical fidelity, no yaw servo).
 pub fn supported(m: &VehicleModel) -> bool {
-    m.controller() == ControllerKind::Pid && m.cfg.fidelity == Fidelity::Physical && m.airframe.servo.is_none()
+    m.cfg.fidelity == Fidelity::Physical && m.airframe.servo.is_none()
 }
 
 /// What one lane-group control period yields; lane type `L` ([`F4`] or the AVX2 build's, one
@@ -42,8 +44,13 @@ struct Output<L: Real, const R: usize> {
 
 /// One control period of R-rotor vehicles (R = the model's rotor count: the loops unroll).
 #[inline(always)]
-fn period<L: Real, const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<L>, x: &InputsOf<L>) -> Output<L, R> {
-    let (thrust_n, torque_B) = control_of(&m.pid_constants, &m.cfg.control, &m.plant, mem, x);
+fn period<C: LaneController + Registered, L: Real, const R: usize>(
+    m: &VehicleModel,
+    mem: &mut C::MemoryOf<L>,
+    x: &InputsOf<L>,
+) -> Output<L, R> {
+    let k = C::constants_of(&m.controller_constants);
+    let (thrust_n, torque_B) = C::period_of::<L>(k, &m.cfg.control, &m.plant, mem, x);
     let (fits, rotor_thrust_n, _) = m
         .mixer
         .allocate_unsaturated_n::<L, R>(R, thrust_n, torque_B)
@@ -63,40 +70,49 @@ fn period<L: Real, const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<L>, x
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn period_avx2<const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4, R> {
+unsafe fn period_avx2<C: LaneController + Registered, const R: usize>(
+    m: &VehicleModel,
+    mem: &mut C::MemoryOf<F4>,
+    x: &InputsOf<F4>,
+) -> Output<F4, R> {
     use crate::simd::avx4::{recast, recast_mut, recast_ref, Avx4};
-    // SAFETY: CascadedMem, InputsOf and Output are repr(C) over their lane type; F4/M4 and
-    // Avx4/AvxMask share a layout.
-    let (mem, x): (&mut CascadedMem<Avx4>, &InputsOf<Avx4>) = unsafe { (recast_mut(mem), recast_ref(x)) };
-    let out = period::<Avx4, R>(m, mem, x);
+    // SAFETY: a LaneController's MemoryOf, InputsOf and Output are repr(C) over their lane type;
+    // F4/M4 and Avx4/AvxMask share a layout.
+    let (mem, x): (&mut C::MemoryOf<Avx4>, &InputsOf<Avx4>) = unsafe { (recast_mut(mem), recast_ref(x)) };
+    let out = period::<C, Avx4, R>(m, mem, x);
     // SAFETY: as above.
     unsafe { recast(&out) }
 }
 
 #[inline(never)]
-fn period_portable<const R: usize>(m: &VehicleModel, mem: &mut CascadedMem<F4>, x: &InputsOf<F4>) -> Output<F4, R> {
-    period(m, mem, x)
+fn period_portable<C: LaneController + Registered, const R: usize>(
+    m: &VehicleModel,
+    mem: &mut C::MemoryOf<F4>,
+    x: &InputsOf<F4>,
+) -> Output<F4, R> {
+    period::<C, F4, R>(m, mem, x)
 }
 
 /// A full lane group's controller memory held in lanes across the control periods of one step
 /// call: gathered from the states when every lane is due, written back ([`Self::release`]) when
 /// that stops or the call ends. Only the controller reads or writes this memory, so the states
 /// need it back only then; the gather and scatter of every period are saved.
-pub struct HeldMemory {
-    mem: CascadedMem<F4>,
+pub struct HeldMemory<C: LaneController> {
+    mem: C::MemoryOf<F4>,
     held: bool,
 }
 
-impl Default for HeldMemory {
+impl<C: LaneController + Registered> Default for HeldMemory<C> {
     fn default() -> Self {
+        let fresh = ControllerState::default();
         Self {
-            mem: CascadedMem::gather([&Default::default(); LANES]),
+            mem: C::gather([C::memory_ref(&fresh); LANES]),
             held: false,
         }
     }
 }
 
-impl HeldMemory {
+impl<C: LaneController + Registered> HeldMemory<C> {
     /// Whether memory is held (the states' controller memory is stale).
     #[inline]
     pub fn is_held(&self) -> bool {
@@ -108,7 +124,7 @@ impl HeldMemory {
     pub fn release(&mut self, group: &mut [VehicleState]) {
         if self.held {
             for (l, st) in group.iter_mut().enumerate() {
-                self.mem.write_lane(l, &mut st.controller.pid);
+                C::write_lane(&self.mem, l, C::memory(&mut st.controller));
             }
             self.held = false;
         }
@@ -124,12 +140,12 @@ impl HeldMemory {
 /// group's bodies as the caller holds them in lanes (every lane due; the states' bodies are then
 /// stale), else `None` (read from the states).
 #[inline(always)] // into the group loop (built with AVX2 there)
-pub fn control_group<const R: usize>(
+pub fn control_group<C: LaneController + Registered, const R: usize>(
     kernel: Kernel,
     m: &VehicleModel,
     group: &mut [VehicleState],
     due: [bool; LANES],
-    held: &mut HeldMemory,
+    held: &mut HeldMemory<C>,
     motion: Option<&MotionLanes<'_>>,
 ) {
     let Some(first) = due.iter().position(|d| *d) else {
@@ -180,27 +196,29 @@ pub fn control_group<const R: usize>(
         ],
     };
     let mut local;
+    let gather =
+        |st: [&VehicleState; LANES]| -> C::MemoryOf<F4> { C::gather(st.map(|s| C::memory_ref(&s.controller))) };
     let mem = if all {
         if !held.held {
-            held.mem = CascadedMem::gather(st.map(|s| &s.controller.pid));
+            held.mem = gather(st);
             held.held = true;
         }
         &mut held.mem
     } else {
-        local = CascadedMem::gather(st.map(|s| &s.controller.pid));
+        local = gather(st);
         &mut local
     };
     #[cfg(target_arch = "x86_64")]
     let out = if kernel == Kernel::LanesAvx2 && avx2_available() {
         // SAFETY: the CPU supports AVX2 (checked just above).
-        unsafe { period_avx2::<R>(m, mem, &x) }
+        unsafe { period_avx2::<C, R>(m, mem, &x) }
     } else {
-        period_portable::<R>(m, mem, &x)
+        period_portable::<C, R>(m, mem, &x)
     };
     #[cfg(not(target_arch = "x86_64"))]
     let out = {
         let _ = kernel;
-        period_portable::<R>(m, mem, &x)
+        period_portable::<C, R>(m, mem, &x)
     };
 
     for (l, st) in group.iter_mut().enumerate() {
@@ -208,7 +226,7 @@ pub fn control_group<const R: usize>(
             continue;
         }
         if !all {
-            mem.write_lane(l, &mut st.controller.pid);
+            C::write_lane(&*mem, l, C::memory(&mut st.controller));
         }
         if out.fits.lane(l) {
             for (c, w) in st.rotor_cmd_rad_s.iter_mut().zip(&out.rotor_cmd_rad_s) {

@@ -26,6 +26,9 @@
 //! choice ([`Kernel`]) is made once per model, so it is the same for every vehicle of a batch.
 
 use crate::config::Fidelity;
+use crate::control::cascaded_pid::CascadedPid;
+use crate::control::controller::LaneController;
+use crate::control::{LaneVisitor, Registered};
 use crate::exec::vehicle;
 use crate::model::VehicleModel;
 use crate::physics::finish::in_air_and_power_of;
@@ -287,35 +290,93 @@ pub fn step_group(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], 
     }
 }
 
-/// The group loop compiled for the kernel: with AVX2 the whole loop (the per-vehicle bookkeeping,
-/// wind and checks inlined into it) is built with AVX2 enabled, which only changes the
-/// instructions chosen (no FMA contraction: the same bits).
+/// The group loop for the configured controller's lane form (or none) and compiled for the
+/// kernel: with AVX2 the whole loop (the per-vehicle bookkeeping, wind and checks inlined into
+/// it) is built with AVX2 enabled, which only changes the instructions chosen (no FMA
+/// contraction: the same bits).
 #[inline]
 fn step_group_dispatch<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
+    crate::control::visit_lane_controller(
+        m.controller(),
+        GroupLoop::<R> {
+            kernel,
+            m,
+            group,
+            steps,
+        },
+    )
+}
+
+/// [`step_group_dispatch`] once the controller is known.
+struct GroupLoop<'a, const R: usize> {
+    kernel: Kernel,
+    m: &'a VehicleModel,
+    group: &'a mut [VehicleState],
+    steps: u64,
+}
+
+impl<const R: usize> LaneVisitor for GroupLoop<'_, R> {
+    type Out = ();
+
+    #[inline(always)]
+    fn lanes<C: LaneController + Registered>(self) {
+        let lane_control = crate::exec::lane_control::supported(self.m);
+        group_loop_for_kernel::<C, R>(self.kernel, self.m, self.group, self.steps, lane_control);
+    }
+
+    #[inline(always)]
+    fn per_vehicle(self) {
+        // Every vehicle runs its own controller; `CascadedPid` only names the (unused) type of
+        // the held controller memory, so this is the same instance as the `pid` loop's.
+        group_loop_for_kernel::<CascadedPid, R>(self.kernel, self.m, self.group, self.steps, false);
+    }
+}
+
+#[inline(always)]
+fn group_loop_for_kernel<C: LaneController + Registered, const R: usize>(
+    kernel: Kernel,
+    m: &VehicleModel,
+    group: &mut [VehicleState],
+    steps: u64,
+    lane_control: bool,
+) {
     #[cfg(target_arch = "x86_64")]
     {
         if kernel == Kernel::LanesAvx2 && avx2_available() {
             // SAFETY: the CPU supports AVX2 (checked just above).
-            return unsafe { step_group_avx2::<R>(kernel, m, group, steps) };
+            return unsafe { step_group_avx2::<C, R>(kernel, m, group, steps, lane_control) };
         }
     }
-    step_group_n::<R>(kernel, m, group, steps)
+    step_group_n::<C, R>(kernel, m, group, steps, lane_control)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn step_group_avx2<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
-    step_group_n::<R>(kernel, m, group, steps)
+unsafe fn step_group_avx2<C: LaneController + Registered, const R: usize>(
+    kernel: Kernel,
+    m: &VehicleModel,
+    group: &mut [VehicleState],
+    steps: u64,
+    lane_control: bool,
+) {
+    step_group_n::<C, R>(kernel, m, group, steps, lane_control)
 }
 
+/// The group loop; `lane_control`: the vehicles due run controller `C` in lanes (else each runs
+/// its own controller per vehicle).
 #[inline(always)]
-fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [VehicleState], steps: u64) {
+fn step_group_n<C: LaneController + Registered, const R: usize>(
+    kernel: Kernel,
+    m: &VehicleModel,
+    group: &mut [VehicleState],
+    steps: u64,
+    lane_control: bool,
+) {
     let dt = m.dt_s();
     // Scratch reused over the steps (built once, not per step; stays zero without wind).
     let mut winds = [WindSample::default(); LANES];
-    let lane_control = crate::exec::lane_control::supported(m);
     // The group's controller memory, held in lanes while every lane is lane-controlled.
-    let mut held = crate::exec::lane_control::HeldMemory::default();
+    let mut held = crate::exec::lane_control::HeldMemory::<C>::default();
     // The group's bodies, held in lanes while every step is a plain one.
     let mut bodies = HeldBodies::<R>::new();
     // The group's Dryden turbulence, held in lanes while the bodies are.
@@ -334,11 +395,18 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
             let due = controlled.iter().filter(|c| **c).count();
             if due == LANES && bodies.is_held() {
                 let motion = bodies.motion();
-                crate::exec::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, Some(&motion));
+                crate::exec::lane_control::control_group::<C, R>(
+                    kernel,
+                    m,
+                    group,
+                    controlled,
+                    &mut held,
+                    Some(&motion),
+                );
             } else if due >= 2 {
                 // Per-vehicle control may run below for the others: the states need their bodies.
                 bodies.release(group);
-                crate::exec::lane_control::control_group::<R>(kernel, m, group, controlled, &mut held, None);
+                crate::exec::lane_control::control_group::<C, R>(kernel, m, group, controlled, &mut held, None);
             } else {
                 if control_step {
                     // Per-vehicle control may run below: give the states their memory back.

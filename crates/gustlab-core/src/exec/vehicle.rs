@@ -3,6 +3,7 @@
 //! loop lives in [`crate::exec::batch`]. Never allocates, never panics on any state.
 
 use crate::config::{ControllerKind, Fidelity};
+use crate::control::controller::VehicleView;
 use crate::control::{self, Command, ManualInput, Observation, Setpoint};
 use crate::math::{quat_from_rpy, tilt_angle, Vec3};
 use crate::model::airframe::MAX_ROTORS;
@@ -168,29 +169,17 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
         }
         OpenLoop::Wrench { thrust_n, torque_B } => apply_command(m, st, Command::Wrench { thrust_n, torque_B }),
         OpenLoop::None => {
-            if m.controller() == ControllerKind::Pid {
-                // The pid controller with the model's precomputed constants, on the body state.
-                let (c, i) = (&mut st.controller.pid, &st.inputs);
-                let cmd = control::cascaded_pid::control_body(
-                    &m.pid_constants,
-                    &m.cfg.control,
-                    &m.plant,
-                    c,
-                    (&st.body.p_W, &st.body.v_W, &st.body.q_WB, &st.body.w_B),
-                    &i.setpoint,
-                    &i.manual,
-                );
-                apply_command(m, st, cmd);
-            } else if m.controller() != ControllerKind::OpenLoop {
-                let obs = observe(m, st);
-                let cmd = control::control(
-                    &m.cfg.control,
-                    &m.plant,
-                    &mut st.controller,
-                    &obs,
-                    &st.inputs.setpoint,
-                    &st.inputs.manual,
-                );
+            let v = VehicleView {
+                t_s: st.step_index as f64 * m.dt_s(),
+                p_W: &st.body.p_W,
+                v_W: &st.body.v_W,
+                q_WB: &st.body.q_WB,
+                w_B: &st.body.w_B,
+                setpoint: &st.inputs.setpoint,
+                manual: &st.inputs.manual,
+            };
+            let c = &m.cfg.control;
+            if let Some(cmd) = control::period(&m.controller_constants, c, &m.plant, &mut st.controller, &v) {
                 apply_command(m, st, cmd);
             }
         }

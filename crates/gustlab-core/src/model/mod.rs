@@ -25,7 +25,8 @@ pub struct VehicleModel {
     pub wind: WindModel,
     pub plant: ControlPlant,
     /// Constants of the `pid` controller for this configuration.
-    pub pid_constants: crate::control::cascaded_pid::PidConstants,
+    /// Every controller's constants (derived once from the config and plant).
+    pub controller_constants: crate::control::ControllerConstants,
     /// Physics steps per control period.
     pub steps_per_control: u64,
     /// Gravity vector, world, m/s².
@@ -132,7 +133,7 @@ impl VehicleModel {
             mixer,
             wind,
             plant,
-            pid_constants: crate::control::cascaded_pid::PidConstants::new(&cfg.control, &plant),
+            controller_constants: crate::control::ControllerConstants::new(&cfg.control, &plant),
             steps_per_control,
             g_W: Vec3::new(0.0, 0.0, -g),
             inv_mass_per_kg,

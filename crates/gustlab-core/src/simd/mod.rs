@@ -3,6 +3,7 @@
 //! [`Kernel`], which instance of the kernel a batch runs. Imports nothing else of the engine.
 
 pub(crate) mod avx4;
+pub mod lane_form;
 pub mod real;
 pub mod trig;
 
