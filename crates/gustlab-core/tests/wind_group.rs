@@ -1,6 +1,6 @@
 #![allow(non_snake_case)]
-//! The lane-group wind (`WindModel::advance_group`, the Dryden updates 4-wide) equals the
-//! per-vehicle wind (`WindModel::advance`) bit for bit: samples and the states they leave, over
+//! The lane-group wind (`WindModel::advance_group`, the Dryden updates 4-wide, from the states
+//! or held in lanes) equals the per-vehicle wind (`WindModel::advance`) bit for bit: samples and the states they leave, over
 //! many steps, with every case a group can hold — lanes not stepped, a state made by another
 //! model, vehicles whose Dryden updates fall on different steps, a fixed and a vehicle altitude,
 //! airspeeds from hover to far beyond the expm1 series' range, a NaN velocity, a zero step.
@@ -82,21 +82,22 @@ fn compare(m: &WindModel, kernel: Kernel, dt_s: f64, steps: u64) {
         let stepped: [bool; LANES] = std::array::from_fn(|l| !(l == 0 && k % 5 == 3));
         let p_W: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).0);
         let v_W: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).1);
-        let mut out = [Vec3::repeat(9.0); LANES];
         let mut states: [Option<&mut WindState>; LANES] = std::array::from_fn(|_| None);
         for ((s, st), on) in states.iter_mut().zip(group.iter_mut()).zip(stepped) {
             if on {
                 *s = Some(st);
             }
         }
-        m.advance_group(kernel, states, t, dt_s, p_W.each_ref(), v_W.each_ref(), &mut out);
+        let out = m
+            .advance_group(kernel, None, states, t, dt_s, &lanes_of(&p_W), &lanes_of(&v_W))
+            .expect("from the states: every group");
         for l in 0..LANES {
             if stepped[l] {
                 let want = m.advance(&mut single[l], t, dt_s, &p_W[l], &v_W[l]);
                 // The group gives the air velocity only: physical fidelity has no direct force
                 // or torque.
                 let got = WindSample {
-                    v_wind_W: out[l],
+                    v_wind_W: Vec3::new(out[0].lane(l), out[1].lane(l), out[2].lane(l)),
                     ..Default::default()
                 };
                 assert_eq!(
@@ -105,7 +106,8 @@ fn compare(m: &WindModel, kernel: Kernel, dt_s: f64, steps: u64) {
                     "{kernel:?} dt {dt_s}: sample of lane {l} at step {k}"
                 );
             } else {
-                assert_eq!(out[l], Vec3::repeat(9.0), "a lane not stepped was written");
+                let got = [out[0].lane(l), out[1].lane(l), out[2].lane(l)];
+                assert_eq!(got, [0.0; 3], "a lane not stepped is not 0");
             }
             assert_eq!(
                 state_bits(&group[l]),
@@ -158,7 +160,8 @@ fn lanes_of(v: &[Vec3; LANES]) -> [F4; 3] {
     [0, 1, 2].map(|i| F4([v[0][i], v[1][i], v[2][i], v[3][i]]))
 }
 
-/// The held group wind (`WindModel::advance_group_held`, the Dryden turbulence kept in lanes)
+/// The held group wind (`WindModel::advance_group` with `held: Some`, the Dryden turbulence kept
+/// in lanes)
 /// gives every lane the per-vehicle air velocity bit for bit at every step, and once released
 /// leaves the states (RNG position, noise coordinates, filters, held sample, countdown) and
 /// the last samples as the per-vehicle path does.
@@ -176,8 +179,9 @@ fn held_group_wind_equals_per_vehicle_wind_bit_for_bit() {
                 let p: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).0);
                 let v: [Vec3; LANES] = std::array::from_fn(|l| motion(l, k).1);
                 let [a, b, c, d] = &mut group[..] else { unreachable!() };
+                let states = [Some(a), Some(b), Some(c), Some(d)];
                 let air = m
-                    .advance_group_held(kernel, &mut held, [a, b, c, d], t, dt_s, &lanes_of(&p), &lanes_of(&v))
+                    .advance_group(kernel, Some(&mut held), states, t, dt_s, &lanes_of(&p), &lanes_of(&v))
                     .expect("covered");
                 for l in 0..LANES {
                     let want = m.advance(&mut single[l], t, dt_s, &p[l], &v[l]);
@@ -217,7 +221,8 @@ fn held_group_wind_declines_what_it_does_not_cover() {
         let before: Vec<String> = group.iter().map(state_bits).collect();
         let mut held = HeldWind::default();
         let [a, b, c, d] = &mut group[..] else { unreachable!() };
-        let out = m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero);
+        let states = [Some(a), Some(b), Some(c), Some(d)];
+        let out = m.advance_group(Kernel::LanesPortable, Some(&mut held), states, 0.0, 1e-3, &zero, &zero);
         assert_eq!(
             group.iter().map(state_bits).collect::<Vec<_>>(),
             before,
@@ -239,10 +244,18 @@ fn held_group_wind_declines_what_it_does_not_cover() {
     m.advance(&mut g[1], 0.0, 1e-3, &p, &v); // its countdown now differs
     assert_eq!(try_held(&m, &mut g), (false, false), "updates out of step");
     let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
+    let before: Vec<String> = g.iter().map(state_bits).collect();
+    let mut held = HeldWind::default();
+    let [a, b, _, d] = &mut g[..] else { unreachable!() };
+    let out = m.advance_group(Kernel::LanesPortable, Some(&mut held), [Some(a), Some(b), None, Some(d)], 0.0, 1e-3, &zero, &zero);
+    assert_eq!((out.is_some(), held.is_held()), (false, false), "a lane not stepped");
+    assert_eq!(g.iter().map(state_bits).collect::<Vec<_>>(), before, "a declined call advanced a state");
+    let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
     let covered = {
         let mut held = HeldWind::default();
         let [a, b, c, d] = &mut g[..] else { unreachable!() };
-        m.advance_group_held(Kernel::LanesPortable, &mut held, [a, b, c, d], 0.0, 1e-3, &zero, &zero)
+        let states = [Some(a), Some(b), Some(c), Some(d)];
+        m.advance_group(Kernel::LanesPortable, Some(&mut held), states, 0.0, 1e-3, &zero, &zero)
             .is_some()
             && held.is_held()
     };

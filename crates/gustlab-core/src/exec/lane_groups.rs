@@ -3,6 +3,7 @@
 //! wind samples when it is not held (`exec::lanes`'s group loop uses them).
 
 use crate::exec::lanes::{BodyLanes, Kernel};
+use crate::math::Vec3;
 use crate::model::VehicleModel;
 use crate::physics::state::VehicleState;
 use crate::simd::real::{Real, F4, LANES};
@@ -123,9 +124,9 @@ impl<const R: usize> HeldBodies<R> {
 
 /// The wind samples of the `active` vehicles of a group (`first` the first of them) for this
 /// step, into `winds` (and each vehicle's `wind_v_W`): all at once
-/// ([`crate::wind::WindModel::advance_group`], the same samples as per vehicle). Vehicles at
-/// different steps (only possible if a caller set their states apart) take it one by one.
-/// `held`: the group's motion when its bodies are held in lanes (the states' are stale).
+/// ([`crate::wind::WindModel::advance_group`] from the states, the same samples as per vehicle).
+/// Vehicles at different steps (only possible if a caller set their states apart) take it one by
+/// one. `held`: the group's motion when its bodies are held in lanes (the states' are stale).
 #[inline(always)]
 pub(super) fn group_wind(
     kernel: Kernel,
@@ -142,27 +143,27 @@ pub(super) fn group_wind(
         // Zero samples (`winds` starts so and is never written then), as advance_into gives.
         for (st, a) in group.iter_mut().zip(active) {
             if *a {
-                st.wind_v_W = crate::math::Vec3::zeros();
+                st.wind_v_W = Vec3::zeros();
             }
         }
         return;
     }
     // The motion of each lane (held lanes: their own; else the state's, and lanes not active
     // take the first vehicle's).
-    let mut p_W = [crate::math::Vec3::zeros(); LANES];
-    let mut v_W = [crate::math::Vec3::zeros(); LANES];
-    for l in 0..LANES {
-        match held {
-            Some(x) => {
-                p_W[l] = crate::math::Vec3::new(x.p_W[0].0[l], x.p_W[1].0[l], x.p_W[2].0[l]);
-                v_W[l] = crate::math::Vec3::new(x.v_W[0].0[l], x.v_W[1].0[l], x.v_W[2].0[l]);
-            }
-            None => {
+    let (p_W, v_W) = match held {
+        Some(x) => (*x.p_W, *x.v_W),
+        None => {
+            let mut p_W = [F4::splat(0.0); 3];
+            let mut v_W = [F4::splat(0.0); 3];
+            for l in 0..LANES {
                 let b = &group[if l < group.len() && active[l] { l } else { first }].body;
-                (p_W[l], v_W[l]) = (b.p_W, b.v_W);
+                for i in 0..3 {
+                    (p_W[i].0[l], v_W[i].0[l]) = (b.p_W[i], b.v_W[i]);
+                }
             }
+            (p_W, v_W)
         }
-    }
+    };
     if group.iter().zip(active).all(|(st, a)| !a || st.step_index == step) {
         let mut states: [Option<&mut crate::wind::WindState>; LANES] = std::array::from_fn(|_| None);
         for (l, st) in group.iter_mut().enumerate() {
@@ -170,28 +171,24 @@ pub(super) fn group_wind(
                 states[l] = Some(&mut st.wind);
             }
         }
-        let mut air = [crate::math::Vec3::zeros(); LANES];
-        m.wind.advance_group(
-            kernel,
-            states,
-            step as f64 * dt,
-            dt,
-            [&p_W[0], &p_W[1], &p_W[2], &p_W[3]],
-            [&v_W[0], &v_W[1], &v_W[2], &v_W[3]],
-            &mut air,
-        );
+        let air = m
+            .wind
+            .advance_group(kernel, None, states, step as f64 * dt, dt, &p_W, &v_W)
+            .expect("the group wind from the states covers every group");
         // Physical fidelity (the lane path's): the air velocity is the whole sample (the direct
         // force and torque stay zero in `winds`).
-        for ((w, a), v) in winds.iter_mut().zip(active).zip(&air) {
+        for (l, (w, a)) in winds.iter_mut().zip(active).enumerate() {
             if *a {
-                w.v_wind_W = *v;
+                w.v_wind_W = Vec3::new(air[0].lane(l), air[1].lane(l), air[2].lane(l));
             }
         }
     } else {
         for (l, ((st, w), a)) in group.iter_mut().zip(winds.iter_mut()).zip(active).enumerate() {
             if *a {
                 let t = st.step_index as f64 * dt;
-                m.wind.advance_into(&mut st.wind, t, dt, &p_W[l], &v_W[l], w);
+                let p = Vec3::new(p_W[0].0[l], p_W[1].0[l], p_W[2].0[l]);
+                let v = Vec3::new(v_W[0].0[l], v_W[1].0[l], v_W[2].0[l]);
+                m.wind.advance_into(&mut st.wind, t, dt, &p, &v, w);
             }
         }
     }

@@ -86,9 +86,9 @@ pub struct WindModel {
     /// Physics steps per Dryden update (≥ 1; 1 = every step). See
     /// `SimulationConfig::wind_update_hz`.
     dryden_update_steps: u64,
-    /// Index of the Dryden component when there is exactly one (the held group path's case).
+    /// Index of the Dryden component when there is exactly one (the held group wind's case).
     dryden_index: Option<usize>,
-    /// Whether the held group path covers this model (at most one Dryden component).
+    /// Whether the held group wind covers this model (at most one Dryden component).
     holdable: bool,
 }
 
@@ -120,7 +120,7 @@ impl WindState {
 }
 
 /// A full, synchronised lane group's Dryden turbulence held in lanes across the steps of one
-/// call ([`WindModel::advance_group_held`]): the filter states, the held sample and the common
+/// call ([`WindModel::advance_group`] with `held: Some`): the filter states, the held sample and the common
 /// update countdown of the model's Dryden component (the held path covers models with at most
 /// one), and the last step's air velocity. Meanwhile the vehicles' Dryden states and `wind_v_W`
 /// are stale; [`Self::release`] writes them back (the caller does so before any other wind code
@@ -401,26 +401,99 @@ impl WindModel {
         v
     }
 
-    /// [`Self::advance_group`] for a full group of vehicles at the same step, with the Dryden
-    /// turbulence held in lanes (`held`, gathered from the states on the first call): the air
-    /// velocity lanes (world, m/s; also left in `held.air_W`), from the vehicles' positions `p_W`
-    /// and velocities `v_W` as lanes. The same operations per vehicle in the same order, so the
-    /// same bits and states once released. `None` (nothing held, nothing advanced) when the held
-    /// path does not cover the model or the states (more than one Dryden component, a state of
-    /// another model, updates not in step).
+    /// [`Self::advance_into`]'s air velocity (`v_wind_W`, world, m/s) for the vehicles of a lane
+    /// group at the same step [t_s, t_s + dt_s), as lanes: lane `l` is vehicle `states[l]` at
+    /// `p_W`, `v_W` (world, m and m/s, as lanes). The same air velocities and states as per
+    /// vehicle, bit for bit (the arithmetic is the same per lane and each vehicle draws from its
+    /// own stream in the same order). The direct force and torque are not produced (in physical
+    /// fidelity, the lane path's, every component's are zero). `kernel` picks AVX2 or portable
+    /// for the 4-wide Dryden updates.
+    ///
+    /// The Dryden turbulence is kept in one of two ways:
+    /// * `held: None`: read from and written to the states at every call. Covers every group:
+    ///   lanes not stepped (`None`: left as they are; their output lane is 0), states of another
+    ///   model (their mismatched components add nothing), any number of Dryden components,
+    ///   updates out of step. Updates due for two or more vehicles at one step run 4-wide
+    ///   ([`DrydenWind::update_group`]), their normals still drawn vehicle by vehicle. Always
+    ///   `Some`.
+    /// * `held: Some(h)`: a full, synchronised group's turbulence held in lanes in `h` across the
+    ///   calls of a group loop (gathered from the states on the first call; meanwhile the
+    ///   states' Dryden states and `wind_v_W` are stale, see [`HeldWind`]); the air velocity is
+    ///   also left in `h`. `None` (nothing held, nothing advanced) when that does not cover the
+    ///   model or the states (more than one Dryden component, a lane not stepped, a state of
+    ///   another model, updates not in step).
     #[inline(always)] // into the group loop (built with AVX2 there)
-    #[allow(clippy::too_many_arguments)] // as advance_group, with the held lanes
-    pub fn advance_group_held(
+    #[allow(clippy::too_many_arguments)] // as advance_into, as lanes, plus the kernel and the held lanes
+    pub fn advance_group(
         &self,
         kernel: Kernel,
-        held: &mut HeldWind,
-        mut states: [&mut WindState; LANES],
+        held: Option<&mut HeldWind>,
+        mut states: [Option<&mut WindState>; LANES],
         t_s: f64,
         dt_s: f64,
         p_W: &[F4; 3],
         v_W: &[F4; 3],
     ) -> Option<[F4; 3]> {
-        if !self.holdable {
+        let held = match held {
+            Some(h) => Some(self.hold(h, &states)?),
+            None => None,
+        };
+        // Pass 1 per vehicle (its own components and stream).
+        let mut mean = [Vec3::zeros(); LANES];
+        for (m, st) in mean.iter_mut().zip(states.iter_mut()) {
+            if let Some(st) = st.as_deref_mut() {
+                *m = self.mean_air(st, t_s);
+            }
+        }
+        let mean_W = [0, 1, 2].map(|i| F4([mean[0][i], mean[1][i], mean[2][i], mean[3][i]]));
+        // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
+        let v_rel_W = [mean_W[0] - v_W[0], mean_W[1] - v_W[1], mean_W[2] - v_W[2]];
+        let Some((h, dryden)) = held else {
+            self.add_turbulence_from_states(kernel, &mut states, dt_s, p_W, &v_rel_W, &mut mean);
+            return Some([0, 1, 2].map(|i| F4([mean[0][i], mean[1][i], mean[2][i], mean[3][i]])));
+        };
+        let air_W = match dryden {
+            None => mean_W,
+            Some(model) => {
+                if h.steps_to_update == 0 {
+                    // The update (as advance_held → advance): sample, propagate over the interval.
+                    let every = self.dryden_update_steps;
+                    let interval_s = dt_s * every as f64;
+                    let n = DrydenWind::propagates(interval_s).then(|| {
+                        let mut n = [[0.0; 5]; LANES];
+                        for (n, st) in n.iter_mut().zip(states.iter_mut()) {
+                            if let Some(st) = st.as_deref_mut() {
+                                *n = DrydenWind::draw_normals(&mut st.rng);
+                            }
+                        }
+                        [0, 1, 2, 3, 4].map(|k| F4([n[0][k], n[1][k], n[2][k], n[3][k]]))
+                    });
+                    let h_m = match model.altitude_m {
+                        Some(a) => F4::splat(a),
+                        None => p_W[2],
+                    };
+                    h.held_v_W = model.update_lanes(kernel, &mut h.filters, h_m, v_rel_W, interval_s, n);
+                    h.steps_to_update = every.max(1) - 1;
+                } else {
+                    h.steps_to_update -= 1;
+                }
+                [mean_W[0] + h.held_v_W[0], mean_W[1] + h.held_v_W[1], mean_W[2] + h.held_v_W[2]]
+            }
+        };
+        h.air_W = air_W;
+        Some(air_W)
+    }
+
+    /// [`Self::advance_group`]'s held lanes: `h` (its Dryden lanes gathered from `states` unless
+    /// already held) and the model's Dryden component, if any; `None` (nothing changed) when the
+    /// held lanes do not cover the model or the states.
+    #[inline(always)]
+    fn hold<'h>(
+        &self,
+        h: &'h mut HeldWind,
+        states: &[Option<&mut WindState>; LANES],
+    ) -> Option<(&'h mut HeldWind, Option<&DrydenWind>)> {
+        if !self.holdable || states.iter().any(|s| s.is_none()) {
             return None;
         }
         let dryden = match self.dryden_index {
@@ -430,11 +503,11 @@ impl WindModel {
             },
             None => None,
         };
-        if !held.held {
+        if !h.held {
             if let Some((c, _)) = dryden {
                 let mut s = [None; LANES];
                 for (l, st) in states.iter().enumerate() {
-                    match st.components.get(c) {
+                    match st.as_deref().and_then(|st| st.components.get(c)) {
                         Some(ComponentState::Dryden(d)) => s[l] = Some(*d),
                         _ => return None,
                     }
@@ -444,88 +517,42 @@ impl WindModel {
                     return None;
                 }
                 let f4 = |g: &dyn Fn(&DrydenState) -> f64| F4([g(&s[0]), g(&s[1]), g(&s[2]), g(&s[3])]);
-                held.filters = dryden::FiltersOf {
+                h.filters = dryden::FiltersOf {
                     x_u: f4(&|d| d.x_u),
                     x_v: [f4(&|d| d.x_v[0]), f4(&|d| d.x_v[1])],
                     x_w: [f4(&|d| d.x_w[0]), f4(&|d| d.x_w[1])],
                 };
-                held.held_v_W = [f4(&|d| d.held_v_W.x), f4(&|d| d.held_v_W.y), f4(&|d| d.held_v_W.z)];
-                held.steps_to_update = s[0].steps_to_update;
+                h.held_v_W = [f4(&|d| d.held_v_W.x), f4(&|d| d.held_v_W.y), f4(&|d| d.held_v_W.z)];
+                h.steps_to_update = s[0].steps_to_update;
             }
-            held.held = true;
+            h.held = true;
         }
-        // Pass 1 per vehicle (its own components and stream), as lanes.
-        let mut mean = [Vec3::zeros(); LANES];
-        for (m, st) in mean.iter_mut().zip(states.iter_mut()) {
-            *m = self.mean_air(st, t_s);
-        }
-        let mean_W = [0, 1, 2].map(|i| F4([mean[0][i], mean[1][i], mean[2][i], mean[3][i]]));
-        let air_W = match dryden {
-            None => mean_W,
-            Some((_, model)) => {
-                if held.steps_to_update == 0 {
-                    // The update (as advance_held → advance): sample, propagate over the interval.
-                    let every = self.dryden_update_steps;
-                    let interval_s = dt_s * every as f64;
-                    let n = DrydenWind::propagates(interval_s).then(|| {
-                        let mut n = [[0.0; 5]; LANES];
-                        for (n, st) in n.iter_mut().zip(states.iter_mut()) {
-                            *n = DrydenWind::draw_normals(&mut st.rng);
-                        }
-                        [0, 1, 2, 3, 4].map(|k| F4([n[0][k], n[1][k], n[2][k], n[3][k]]))
-                    });
-                    let h_m = match model.altitude_m {
-                        Some(h) => F4::splat(h),
-                        None => p_W[2],
-                    };
-                    let v_rel = [mean_W[0] - v_W[0], mean_W[1] - v_W[1], mean_W[2] - v_W[2]];
-                    held.held_v_W = model.update_lanes(kernel, &mut held.filters, h_m, v_rel, interval_s, n);
-                    held.steps_to_update = every.max(1) - 1;
-                } else {
-                    held.steps_to_update -= 1;
-                }
-                [
-                    mean_W[0] + held.held_v_W[0],
-                    mean_W[1] + held.held_v_W[1],
-                    mean_W[2] + held.held_v_W[2],
-                ]
-            }
-        };
-        held.air_W = air_W;
-        Some(air_W)
+        Some((h, dryden.map(|(_, d)| d)))
     }
 
-    /// [`Self::advance_into`]'s air velocity (`v_wind_W`, world, m/s) for the vehicles of a
-    /// lane group (`states[l]`, `None` for a lane
-    /// not stepped: its entry is left as it is; `p_W`, `v_W` as in `advance_into`) at the same
-    /// step [t_s, t_s + dt_s): the same air velocities and states, bit for bit (the arithmetic is
-    /// the same per lane and each vehicle draws from its own stream in the same order). The
-    /// direct force and torque are not produced (in physical fidelity, the lane path's, every
-    /// component's are zero). The Dryden
-    /// updates of two or more vehicles at one step run 4-wide ([`DrydenWind::update_group`];
-    /// `kernel` picks AVX2 or portable), their normals still drawn vehicle by vehicle.
-    #[inline(always)] // into the group loop (built with AVX2 there)
-    #[allow(clippy::too_many_arguments)] // as advance_into, per lane, plus the kernel
-    pub fn advance_group(
+    /// [`Self::advance_group`]'s pass 2 from the states (`held: None`): each Dryden component's
+    /// sample added to `air` (pass 1's air velocity per lane), in component order, for the lanes
+    /// stepped.
+    #[inline(always)]
+    fn add_turbulence_from_states(
         &self,
         kernel: Kernel,
-        mut states: [Option<&mut WindState>; LANES],
-        t_s: f64,
+        states: &mut [Option<&mut WindState>; LANES],
         dt_s: f64,
-        p_W: [&Vec3; LANES],
-        v_W: [&Vec3; LANES],
-        out: &mut [Vec3; LANES],
+        p_W: &[F4; 3],
+        v_rel_W: &[F4; 3],
+        air: &mut [Vec3; LANES],
     ) {
-        // The air velocities are built here and written to `out` once (reading back fields just
-        // stored one by one as vectors stalls store forwarding).
-        let mut air = [Vec3::zeros(); LANES];
-        let mut v_rel_W = [Vec3::zeros(); LANES];
-        for l in 0..LANES {
-            if let Some(st) = states[l].as_deref_mut() {
-                air[l] = self.mean_air(st, t_s);
-                v_rel_W[l] = air[l] - v_W[l];
-            }
+        if self.holdable && self.dryden_index.is_none() {
+            return; // no Dryden component
         }
+        let mut p = [Vec3::zeros(); LANES];
+        let mut v_rel = [Vec3::zeros(); LANES];
+        for l in 0..LANES {
+            p[l] = Vec3::new(p_W[0].0[l], p_W[1].0[l], p_W[2].0[l]);
+            v_rel[l] = Vec3::new(v_rel_W[0].0[l], v_rel_W[1].0[l], v_rel_W[2].0[l]);
+        }
+        let p_W = [&p[0], &p[1], &p[2], &p[3]];
         let every = self.dryden_update_steps;
         for (c, comp) in self.components.iter().enumerate() {
             let Component::Dryden(model) = comp else { continue };
@@ -541,21 +568,16 @@ impl WindModel {
             let due: [bool; LANES] =
                 std::array::from_fn(|l| lanes[l].as_ref().is_some_and(|(s, _)| s.steps_to_update == 0));
             let updated = (due.iter().filter(|d| **d).count() >= 2)
-                .then(|| model.update_group(kernel, &mut lanes, due, &p_W, &v_rel_W, dt_s * every as f64, every));
-            for l in 0..LANES {
-                if let Some((s, rng)) = &mut lanes[l] {
+                .then(|| model.update_group(kernel, &mut lanes, due, &p_W, &v_rel, dt_s * every as f64, every));
+            for (l, (lane, a)) in lanes.iter_mut().zip(air.iter_mut()).enumerate() {
+                if let Some((s, rng)) = lane {
                     let held = match updated {
                         // What update_group stored as the lane's held sample.
                         Some(v) if due[l] => Vec3::new(v[0].lane(l), v[1].lane(l), v[2].lane(l)),
-                        _ => model.advance_held(s, rng, dt_s, every, p_W[l], &v_rel_W[l]),
+                        _ => model.advance_held(s, rng, dt_s, every, p_W[l], &v_rel[l]),
                     };
-                    air[l] += held;
+                    *a += held;
                 }
-            }
-        }
-        for l in 0..LANES {
-            if states[l].is_some() {
-                out[l] = air[l];
             }
         }
     }
