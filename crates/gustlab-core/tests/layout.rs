@@ -25,12 +25,7 @@ const MAX_LINES: usize = 600;
 
 /// Files still longer than [`MAX_LINES`] (each to be split; listed so that no other file grows
 /// past the limit meanwhile).
-const TOO_LONG_FOR_NOW: &[&str] = &[
-    "config/mod.rs",
-    "config/schema.rs",
-    "control/cascaded_pid.rs",
-    "wind/dryden.rs",
-];
+const TOO_LONG_FOR_NOW: &[&str] = &["control/cascaded_pid.rs"];
 
 fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
     for e in std::fs::read_dir(dir).unwrap() {
