@@ -21,10 +21,10 @@ fn wrench_from_geometry(m: &VehicleModel, t: &[f64], servo_rad: f64) -> [f64; 4]
     let af = &m.airframe;
     let ratio = m.cfg.rotor.torque_coefficient / m.cfg.rotor.thrust_coefficient;
     let (mut f, mut tau) = (Vec3::zeros(), Vec3::zeros());
-    for k in 0..af.n {
+    for (k, &t_k) in t.iter().enumerate().take(af.n) {
         let a = af.axis_with_servo(k, servo_rad);
-        f += a * t[k];
-        tau += af.p_rotor_B[k].cross(&(a * t[k])) - a * (af.spin[k] * ratio * t[k]);
+        f += a * t_k;
+        tau += af.p_rotor_B[k].cross(&(a * t_k)) - a * (af.spin[k] * ratio * t_k);
     }
     [f.z, tau.x, tau.y, tau.z]
 }

@@ -76,13 +76,15 @@ fn thin_air_and_a_crowd_of_wind_components_are_refused() {
     let mut c = SimConfig::default();
     c.aero.air_density_kg_m3 = 1e-300;
     assert_eq!(field_of(&c), "aero.air_density_kg_m3");
-    let mut c = SimConfig::default();
-    c.wind = vec![
-        WindComponentConfig::Constant {
-            velocity_mps: [3.0, 0.0, 0.0]
-        };
-        MAX_WIND_COMPONENTS + 1
-    ];
+    let mut c = SimConfig {
+        wind: vec![
+            WindComponentConfig::Constant {
+                velocity_mps: [3.0, 0.0, 0.0]
+            };
+            MAX_WIND_COMPONENTS + 1
+        ],
+        ..Default::default()
+    };
     let e = VehicleModel::new(&c).unwrap_err();
     assert_eq!(e.field, "wind", "{e}");
     assert!(e.message.contains(&MAX_WIND_COMPONENTS.to_string()), "{e}");

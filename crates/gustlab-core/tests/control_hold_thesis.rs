@@ -22,8 +22,10 @@ use gustlab_core::config::{ControllerKind, Fidelity, SimConfig};
 const SP: [f64; 3] = [0.0, 0.0, 15.0];
 
 fn config(n: usize) -> SimConfig {
-    let mut c = SimConfig::default();
-    c.fidelity = Fidelity::Thesis;
+    let mut c = SimConfig {
+        fidelity: Fidelity::Thesis,
+        ..Default::default()
+    };
     c.control.controller = ControllerKind::ThesisPid;
     c.control.rate_hz = 50.0;
     c.thesis_model.frame_rate_hz = 50.0;

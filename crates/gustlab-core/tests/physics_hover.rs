@@ -50,8 +50,8 @@ fn vehicle_at_hover_speeds_stays_put() {
             let m = b.model().clone();
             let a = m.mixer.allocate(m.airframe.mass_kg * 9.81, &Vec3::zeros());
             let mut rad_s = [0.0; 12];
-            for k in 0..n {
-                rad_s[k] = (a.thrust_n[k] / cfg.rotor.thrust_coefficient).sqrt();
+            for (w, t) in rad_s.iter_mut().zip(&a.thrust_n).take(n) {
+                *w = (t / cfg.rotor.thrust_coefficient).sqrt();
             }
             b.states_mut()[0].body.rotor_w = rad_s;
             b.set_open_loop(

@@ -47,7 +47,7 @@ mod reference {
         let mut f_B = Vec3::zeros();
         let mut tau_B = Vec3::zeros();
         let mut rotor_w = [0.0; MAX_ROTORS];
-        for k in 0..af.n {
+        for (k, w_dot) in rotor_w.iter_mut().enumerate().take(af.n) {
             let omega = x.rotor_w[k].max(0.0);
             let axis = af.axis_with_servo(k, x.servo_rad);
             let rotor_z_W = if rc.ground_effect {
@@ -71,7 +71,7 @@ mod reference {
                 f_B += h;
                 tau_B += af.p_rotor_B[k].cross(&h);
             }
-            rotor_w[k] = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / rc.motor_time_constant_s;
+            *w_dot = (u.rotor_cmd_rad_s[k] - x.rotor_w[k]) / rc.motor_time_constant_s;
         }
         for i in 0..3 {
             let vi = v_rel_B[i];

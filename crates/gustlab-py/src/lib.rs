@@ -25,6 +25,9 @@ use gustlab_core::state::OpenLoop;
 use gustlab_core::telemetry::{self, Layout};
 use gustlab_core::vehicle;
 
+/// What `Batch.kinematics` returns: the body states (N, 13) and the status codes (N,).
+type Kinematics<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u8>>);
+
 create_exception!(
     _core,
     CoreConfigError,
@@ -434,7 +437,7 @@ impl Batch {
     /// The body states and status codes in one copy each: `(body, status)` with body (N, 13) =
     /// position (m, world), velocity (m/s, world), q_WB (w, x, y, z), body rates (rad/s), and
     /// status (N,) uint8 (0 ok, 1 crashed, 2 diverged). The lean read of `state()` for stepping loops.
-    fn kinematics<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<u8>>)> {
+    fn kinematics<'py>(&self, py: Python<'py>) -> PyResult<Kinematics<'py>> {
         let st = self.inner.states();
         let mut out = Vec::with_capacity(st.len() * 13);
         for s in st {

@@ -142,9 +142,6 @@ impl<const R: usize> BodyLanes<R> {
     }
 }
 
-/// `a + h·b` entry-wise, as a loop: `std::array::from_fn` and closures are not inlined into the
-/// `#[target_feature]` entry points, and their calls pass every lane through memory (and call the
-
 impl<const R: usize> InputLanes<R> {
     /// Lane group of what the vehicles `st` hold over this step (their R rotors): the rotor
     /// commands in force, the rotor health (as [`vehicle::held_inputs`]) and the wind samples

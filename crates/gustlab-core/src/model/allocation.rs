@@ -113,7 +113,8 @@ impl Mixer {
             .map(|s| s.singular_values)
             .ok_or_else(|| ConfigError::new("airframe", "the effectiveness matrix's SVD did not converge"))?;
         let (smax, smin) = (sv.max(), sv.min());
-        if !(smin > 1e-9 * smax) {
+        // Not greater, NaN included: a non-finite singular value is refused too.
+        if smin.partial_cmp(&(1e-9 * smax)) != Some(std::cmp::Ordering::Greater) {
             return Err(ConfigError::new(
                 "airframe",
                 "this rotor layout cannot produce independent thrust, roll, pitch and yaw (rank-deficient \
@@ -223,6 +224,9 @@ impl Mixer {
     /// [`Self::allocate_unsaturated`] into `N` ≥ `n` = the rotor count entries (the lane
     /// controller's N = n is a constant: its loops unroll).
     #[inline(always)]
+    // Index loops on purpose: inlined into the `#[target_feature]` group loop, where chained
+    // iterators are not inlined (docs/architecture.md, "Written once, run at two widths").
+    #[allow(clippy::needless_range_loop)]
     pub fn allocate_unsaturated_n<R: Real, const N: usize>(
         &self,
         n: usize,
@@ -350,8 +354,8 @@ impl Mixer {
             attitude_scale: s_rp,
             yaw_scale: s_y,
         };
-        for k in 0..self.n {
-            out.thrust_n[k] = u[k].clamp(self.thrust_min_n, self.thrust_max_n);
+        for (t, &uk) in out.thrust_n.iter_mut().zip(&u).take(self.n) {
+            *t = uk.clamp(self.thrust_min_n, self.thrust_max_n);
         }
         if let Some((rotor, tan_max)) = self.servo {
             let axial = u[rotor].max(0.0);

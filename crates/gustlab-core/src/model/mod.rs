@@ -154,7 +154,7 @@ impl VehicleModel {
         if k.is_power_of_two() {
             step_index & (k - 1) == 0
         } else {
-            step_index % k == 0
+            step_index.is_multiple_of(k)
         }
     }
 

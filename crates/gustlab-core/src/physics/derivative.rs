@@ -317,6 +317,9 @@ fn servo_rotor<L: Real>(
 
 /// Physical-fidelity derivative.
 #[inline(always)]
+// The rotor loop indexes several per-rotor arrays on purpose: it is inlined into the
+// `#[target_feature]` entry points, where chained iterators are not (docs/architecture.md).
+#[allow(clippy::needless_range_loop)]
 fn derivative_physical<L: Real, const R: usize>(
     m: &VehicleModel,
     x: &BodyOf<L, R>,

@@ -41,8 +41,8 @@ impl BodyState {
     #[inline(always)]
     pub fn add_scaled(&self, d: &BodyState, h: f64, n: usize) -> BodyState {
         let mut rotor_w = self.rotor_w;
-        for k in 0..n {
-            rotor_w[k] += h * d.rotor_w[k];
+        for (w, dw) in rotor_w.iter_mut().zip(&d.rotor_w).take(n) {
+            *w += h * dw;
         }
         BodyState {
             p_W: self.p_W + d.p_W * h,
