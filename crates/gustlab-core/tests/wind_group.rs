@@ -247,9 +247,21 @@ fn held_group_wind_declines_what_it_does_not_cover() {
     let before: Vec<String> = g.iter().map(state_bits).collect();
     let mut held = HeldWind::default();
     let [a, b, _, d] = &mut g[..] else { unreachable!() };
-    let out = m.advance_group(Kernel::LanesPortable, Some(&mut held), [Some(a), Some(b), None, Some(d)], 0.0, 1e-3, &zero, &zero);
+    let out = m.advance_group(
+        Kernel::LanesPortable,
+        Some(&mut held),
+        [Some(a), Some(b), None, Some(d)],
+        0.0,
+        1e-3,
+        &zero,
+        &zero,
+    );
     assert_eq!((out.is_some(), held.is_held()), (false, false), "a lane not stepped");
-    assert_eq!(g.iter().map(state_bits).collect::<Vec<_>>(), before, "a declined call advanced a state");
+    assert_eq!(
+        g.iter().map(state_bits).collect::<Vec<_>>(),
+        before,
+        "a declined call advanced a state"
+    );
     let mut g: Vec<WindState> = (0..LANES as u64).map(|i| m.init_state(7, i)).collect();
     let covered = {
         let mut held = HeldWind::default();

@@ -370,7 +370,12 @@ fn step_group_n<const R: usize>(kernel: Kernel, m: &VehicleModel, group: &mut [V
                 if bodies.is_held() && !m.wind.is_calm() && [&b, &c, &d].iter().all(|s| s.step_index == step) =>
             {
                 let x = bodies.motion();
-                let states = [Some(&mut a.wind), Some(&mut b.wind), Some(&mut c.wind), Some(&mut d.wind)];
+                let states = [
+                    Some(&mut a.wind),
+                    Some(&mut b.wind),
+                    Some(&mut c.wind),
+                    Some(&mut d.wind),
+                ];
                 m.wind
                     .advance_group(kernel, Some(&mut wind), states, step as f64 * dt, dt, x.p_W, x.v_W)
             }

@@ -477,7 +477,11 @@ impl WindModel {
                 } else {
                     h.steps_to_update -= 1;
                 }
-                [mean_W[0] + h.held_v_W[0], mean_W[1] + h.held_v_W[1], mean_W[2] + h.held_v_W[2]]
+                [
+                    mean_W[0] + h.held_v_W[0],
+                    mean_W[1] + h.held_v_W[1],
+                    mean_W[2] + h.held_v_W[2],
+                ]
             }
         };
         h.air_W = air_W;
