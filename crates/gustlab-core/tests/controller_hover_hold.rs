@@ -87,3 +87,15 @@ fn hover_hold_settles_level_at_each_set_point() {
         );
     }
 }
+
+#[test]
+fn hover_hold_reaches_the_schema_and_the_config_accepts_it() {
+    let schema: serde_json::Value = serde_json::from_str(&gustlab_core::config::schema::schema_json()).unwrap();
+    let listed = schema["controllers"].as_array().unwrap();
+    assert!(listed.iter().any(|c| c["name"] == "hover-hold"), "{listed:?}");
+    let control = &schema["structs"]["ControlConfig"]["fields"];
+    let field = control.as_array().unwrap().iter().find(|f| f["name"] == "controller").unwrap();
+    assert!(field.to_string().contains("hover-hold"), "{field}");
+    let cfg = SimConfig::from_json(r#"{"control": {"controller": "hover-hold"}}"#).unwrap();
+    assert_eq!(cfg.control.controller, ControllerKind::HoverHold);
+}

@@ -145,9 +145,6 @@ impl<const R: usize> BodyLanes<R> {
     }
 }
 
-/// `a + h·b` entry-wise, as a loop: `std::array::from_fn` and closures are not inlined into the
-/// `#[target_feature]` entry points, and their calls pass every lane through memory (and call the
-
 impl<const R: usize> InputLanes<R> {
     /// Lane group of what the vehicles `st` hold over this step (their R rotors): the rotor
     /// commands in force, the rotor health (as [`vehicle::held_inputs`]) and the wind samples
@@ -441,9 +438,14 @@ fn step_group_n<C: LaneController + Registered, const R: usize>(
                 if bodies.is_held() && !m.wind.is_calm() && [&b, &c, &d].iter().all(|s| s.step_index == step) =>
             {
                 let x = bodies.motion();
-                let states = [&mut a.wind, &mut b.wind, &mut c.wind, &mut d.wind];
+                let states = [
+                    Some(&mut a.wind),
+                    Some(&mut b.wind),
+                    Some(&mut c.wind),
+                    Some(&mut d.wind),
+                ];
                 m.wind
-                    .advance_group_held(kernel, &mut wind, states, step as f64 * dt, dt, x.p_W, x.v_W)
+                    .advance_group(kernel, Some(&mut wind), states, step as f64 * dt, dt, x.p_W, x.v_W)
             }
             _ => None,
         };
