@@ -94,7 +94,12 @@ fn hover_hold_reaches_the_schema_and_the_config_accepts_it() {
     let listed = schema["controllers"].as_array().unwrap();
     assert!(listed.iter().any(|c| c["name"] == "hover-hold"), "{listed:?}");
     let control = &schema["structs"]["ControlConfig"]["fields"];
-    let field = control.as_array().unwrap().iter().find(|f| f["name"] == "controller").unwrap();
+    let field = control
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["name"] == "controller")
+        .unwrap();
     assert!(field.to_string().contains("hover-hold"), "{field}");
     let cfg = SimConfig::from_json(r#"{"control": {"controller": "hover-hold"}}"#).unwrap();
     assert_eq!(cfg.control.controller, ControllerKind::HoverHold);

@@ -112,8 +112,9 @@ pub fn apply_command(m: &VehicleModel, st: &mut VehicleState, cmd: Command) {
 /// Hold the rotor speed commands that give thrusts `thrust_n` (N, per rotor) and the servo command.
 #[inline]
 pub fn set_rotor_thrusts(m: &VehicleModel, st: &mut VehicleState, thrust_n: &[f64; MAX_ROTORS], servo_rad: f64) {
-    for k in 0..m.airframe.n {
-        st.rotor_cmd_rad_s[k] = rotor_speed_for_thrust(m, thrust_n[k]);
+    let n = m.airframe.n;
+    for (cmd, t) in st.rotor_cmd_rad_s[..n].iter_mut().zip(&thrust_n[..n]) {
+        *cmd = rotor_speed_for_thrust(m, *t);
     }
     st.servo_cmd_rad = servo_rad;
 }
@@ -145,13 +146,10 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
     match st.inputs.open_loop {
         OpenLoop::RotorSpeeds { rad_s, servo_rad } => {
             let rc = &m.cfg.rotor;
-            for k in 0..m.airframe.n {
-                let w = if rad_s[k].is_finite() {
-                    rad_s[k]
-                } else {
-                    rc.speed_min_rad_s
-                };
-                st.rotor_cmd_rad_s[k] = w.clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
+            let n = m.airframe.n;
+            for (cmd, w) in st.rotor_cmd_rad_s[..n].iter_mut().zip(&rad_s[..n]) {
+                let w = if w.is_finite() { *w } else { rc.speed_min_rad_s };
+                *cmd = w.clamp(rc.speed_min_rad_s, rc.speed_max_rad_s);
             }
             let lim = m.airframe.servo.map_or(0.0, |s| s.max_angle_rad);
             st.servo_cmd_rad = if servo_rad.is_finite() {

@@ -144,7 +144,11 @@ pub const CONTROLLERS: &[(&str, Option<&str>, &str)] = &[
         "No controller: the user sets rotor speeds or a thrust-and-torque request",
     ),
     #[cfg(feature = "test-controllers")]
-    ("hover-hold", None, "Test-only: holds altitude, level (control/hover_hold.rs)"),
+    (
+        "hover-hold",
+        None,
+        "Test-only: holds altitude, level (control/hover_hold.rs)",
+    ),
 ];
 
 /// The config values of [`CONTROLLERS`], in order.
