@@ -446,10 +446,11 @@ impl WindModel {
             }
         }
         let mean_W = [0, 1, 2].map(|i| F4([mean[0][i], mean[1][i], mean[2][i], mean[3][i]]));
-        // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind.
-        let v_rel_W = [mean_W[0] - v_W[0], mean_W[1] - v_W[1], mean_W[2] - v_W[2]];
+        // Pass 2: turbulence, carried past the vehicle at the airspeed relative to the mean wind
+        // (computed where an update needs it: the held lanes update only every few steps).
+        let v_rel = || [mean_W[0] - v_W[0], mean_W[1] - v_W[1], mean_W[2] - v_W[2]];
         let Some((h, dryden)) = held else {
-            self.add_turbulence_from_states(kernel, &mut states, dt_s, p_W, &v_rel_W, &mut mean);
+            self.add_turbulence_from_states(kernel, &mut states, dt_s, p_W, &v_rel(), &mut mean);
             return Some([0, 1, 2].map(|i| F4([mean[0][i], mean[1][i], mean[2][i], mean[3][i]])));
         };
         let air_W = match dryden {
@@ -472,7 +473,7 @@ impl WindModel {
                         Some(a) => F4::splat(a),
                         None => p_W[2],
                     };
-                    h.held_v_W = model.update_lanes(kernel, &mut h.filters, h_m, v_rel_W, interval_s, n);
+                    h.held_v_W = model.update_lanes(kernel, &mut h.filters, h_m, v_rel(), interval_s, n);
                     h.steps_to_update = every.max(1) - 1;
                 } else {
                     h.steps_to_update -= 1;
