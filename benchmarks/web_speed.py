@@ -80,10 +80,10 @@ def page_figures(base: str, seconds: float = 8.0) -> dict[str, dict]:
         for name, setup in (("single vehicle", None), ("compare, 4 vehicles", COMPARE_4)):
             page = browser.new_page(viewport={"width": 1280, "height": 720})
             page.goto(base)
-            page.wait_for_function("window.gustlab && gustlab.states > 10", timeout=60_000)
+            page.wait_for_function("() => window.gustlab && gustlab.states > 10", timeout=60_000)
             if setup:
                 page.evaluate(setup)
-                page.wait_for_function("gustlab.compare && gustlab.compareStates.length === 4", timeout=30_000)
+                page.wait_for_function("() => gustlab.compare && gustlab.compareStates.length === 4", timeout=30_000)
             page.wait_for_timeout(3000)
             # The page sends its stick state (with a sequence number) at least every 250 ms and
             # records, per message, the time until the first streamed state that carries it.

@@ -161,6 +161,9 @@ def save_figure(fig: Figure, folder: Path, name: str) -> dict[str, Path]:
             with atomic_path(path) as tmp:
                 fig.savefig(tmp, format=fmt, **kw)
             out[fmt] = path
+            # the constrained layout is solved once (it is most of a save's time): the SVG keeps
+            # the PNG's axes positions
+            fig.set_layout_engine("none")
     return out
 
 
