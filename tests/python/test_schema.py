@@ -19,14 +19,25 @@ from hypothesis import strategies as st
 from pydantic import BaseModel
 
 from gustlab import _core
-from gustlab.config import ConfigError, SimConfig, airframe, control, engine_schema, models, physics, scenario, wind
+from gustlab.config import (
+    ConfigError,
+    SimConfig,
+    airframe,
+    control,
+    engine_schema,
+    models,
+    physics,
+    reference,
+    scenario,
+    wind,
+)
 from gustlab.config._base import Section
 from gustlab.server.settings import WIND_EXAMPLES
 
 
 def _sections() -> list[type[Section]]:
     out = []
-    for mod in (airframe, control, models, physics, scenario, wind):
+    for mod in (airframe, control, models, physics, reference, scenario, wind):
         for obj in vars(mod).values():
             if isinstance(obj, type) and issubclass(obj, Section) and vars(obj).get("schema_struct") \
                     and obj not in out:
@@ -39,7 +50,8 @@ def test_every_schema_struct_has_a_model_with_exactly_its_fields():
     covered = {m.schema_struct for m in sections}
     assert covered == set(engine_schema.SCHEMA["structs"]), covered ^ set(engine_schema.SCHEMA["structs"])
     for model in sections:
-        names = [n for n in model.model_fields if n != "type"]
+        tagged = engine_schema.struct(model.schema_struct)["tag"] is not None
+        names = [n for n in model.model_fields if not (tagged and n == "type")]
         assert names == [f["name"] for f in engine_schema.struct(model.schema_struct)["fields"]], model
 
 

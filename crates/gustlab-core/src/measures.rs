@@ -1,13 +1,19 @@
-//! The thesis stability measures (§7.2), per vehicle and sample.
+//! The thesis stability measures (§7.2), per vehicle and sample, against the reference.
 
+use crate::model::VehicleModel;
 use crate::physics::state::VehicleState;
 
 /// The thesis stability measures (§7.2) in our frames: δ_att = |ω_x| + |ω_y| (body roll and pitch
-/// rates, rad/s), δ_alt = |z − z_sp| (m), δ_pos = |x − x_sp| + |y − y_sp| (m).
+/// rates, rad/s), δ_alt = |z − z_ref| (m), δ_pos = |x − x_ref| + |y − y_ref| (m), where the
+/// reference position is the set-point for a hover reference and the tracked point of the
+/// trajectory at the vehicle's time otherwise (so δ_alt and δ_pos are the tracking errors).
 #[inline]
-pub fn measures(st: &VehicleState) -> [f64; 3] {
+pub fn measures(m: &VehicleModel, st: &VehicleState) -> [f64; 3] {
     let b = &st.body;
-    let sp = &st.inputs.setpoint.p_W;
+    let sp = &m
+        .reference
+        .sample(st.step_index as f64 * m.dt_s(), &st.inputs.setpoint)
+        .p_W;
     [
         b.w_B.x.abs() + b.w_B.y.abs(),
         (b.p_W.z - sp.z).abs(),

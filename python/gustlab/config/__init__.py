@@ -13,7 +13,7 @@ Every failure is a :class:`gustlab.errors.ConfigError` naming field, value and w
 
 from ..errors import ConfigError
 from .airframe import AirframeConfig, SpinExplicit, YawServoConfig
-from .control import CascadedPidConfig, ControlConfig, PidGains, ThesisPidConfig
+from .control import CascadedPidConfig, ControlConfig, PidGains, Se3Config, ThesisPidConfig
 from .loading import load_scenario, loads_scenario
 from .models import SimConfig
 from .overrides import apply_overrides, parse_override
@@ -27,6 +27,7 @@ from .physics import (
     ThesisModelConfig,
 )
 from .presets import list_presets, load_preset, preset_names
+from .reference import ReferenceConfig, WaypointConfig
 from .scenario import Meta, Run, Scenario
 from .wind import ConstantWind, DrydenWind, GustWind, ThesisWind
 
@@ -36,6 +37,6 @@ __all__ = [
     "apply_overrides", "parse_override",
     "AirframeConfig", "YawServoConfig", "SpinExplicit", "RotorConfig", "AeroConfig", "ThesisModelConfig",
     "ThesisWind", "ConstantWind", "GustWind", "DrydenWind", "PidGains", "CascadedPidConfig",
-    "ThesisPidConfig", "ControlConfig", "InitialConfig", "GroundConfig", "MotorFailureConfig",
+    "ThesisPidConfig", "Se3Config", "ControlConfig", "ReferenceConfig", "WaypointConfig", "InitialConfig", "GroundConfig", "MotorFailureConfig",
     "SimulationConfig",
 ]

@@ -1,5 +1,5 @@
 """Control modes, set-points and gains (mirrors ``ControlConfig``, ``CascadedPidConfig``,
-``ThesisPidConfig``, ``PidGains`` and ``ControllerKind``; defaults, ranges, units and docs from the
+``ThesisPidConfig``, ``Se3Config``, ``PidGains`` and ``ControllerKind``; defaults, ranges, units and docs from the
 engine's schema)."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from typing import Literal
 from ._base import Bool, Float, Section, Vec3
 from .engine_schema import schema_field
 
-ControllerKind = Literal["thesis-pid", "pid", "open-loop"]
+ControllerKind = Literal["thesis-pid", "pid", "se3", "open-loop"]
 
 
 class PidGains(Section):
@@ -54,6 +54,22 @@ class ThesisPidConfig(Section):
     yaw: PidGains = _loop("ThesisPidConfig", "yaw")
 
 
+class Se3Config(Section):
+    """Gains of the geometric ``se3`` tracking controller (Lee, Leok & McClamroch 2010)."""
+
+    schema_struct = "Se3Config"
+    position: PidGains = _loop("Se3Config", "position")
+    altitude: PidGains = _loop("Se3Config", "altitude")
+    attitude_kr: Float = schema_field("Se3Config", "attitude_kr")
+    rate_kw: Float = schema_field("Se3Config", "rate_kw")
+    yaw_kr: Float = schema_field("Se3Config", "yaw_kr")
+    yaw_kw: Float = schema_field("Se3Config", "yaw_kw")
+    integral_limit_mps2: Float = schema_field("Se3Config", "integral_limit_mps2")
+    max_horizontal_speed_mps: Float = schema_field("Se3Config", "max_horizontal_speed_mps")
+    max_vertical_speed_mps: Float = schema_field("Se3Config", "max_vertical_speed_mps")
+    max_rate_rad_s: Float = schema_field("Se3Config", "max_rate_rad_s")
+
+
 class ControlConfig(Section):
     """Control modes, set-points and controller gains."""
 
@@ -69,3 +85,4 @@ class ControlConfig(Section):
     max_yaw_rate_deg_s: Float = schema_field("ControlConfig", "max_yaw_rate_deg_s")
     pid: CascadedPidConfig = schema_field("ControlConfig", "pid", model=CascadedPidConfig)
     thesis_pid: ThesisPidConfig = schema_field("ControlConfig", "thesis_pid", model=ThesisPidConfig)
+    se3: Se3Config = schema_field("ControlConfig", "se3", model=Se3Config)

@@ -15,7 +15,7 @@ from pydantic import model_validator
 
 from ._base import Section, cross_error
 from .airframe import AirframeConfig, MassMode, Spin, SpinExplicit, YawServoConfig
-from .control import CascadedPidConfig, ControlConfig, ControllerKind, PidGains, ThesisPidConfig
+from .control import CascadedPidConfig, ControlConfig, ControllerKind, PidGains, Se3Config, ThesisPidConfig
 from .engine_schema import schema_field, spec
 from .physics import (
     AeroConfig,
@@ -29,13 +29,14 @@ from .physics import (
     dividing_rates,
     rate_divides,
 )
+from .reference import ReferenceConfig, ReferenceKind, WaypointConfig
 from .wind import WIND_TYPES, ConstantWind, DrydenWind, GustWind, ThesisWind, WindComponent
 
 Fidelity = Literal["physical", "thesis"]
 
 SIM_SECTIONS: tuple[str, ...] = (
-    "fidelity", "airframe", "rotor", "aero", "thesis_model", "wind", "control", "initial", "ground",
-    "failures", "simulation",
+    "fidelity", "airframe", "rotor", "aero", "thesis_model", "wind", "control", "reference", "initial",
+    "ground", "failures", "simulation",
 )
 """The top-level keys of ``SimConfig`` in config.rs order."""
 
@@ -53,6 +54,7 @@ class SimSections(Section):
         "SimConfig", "wind", allowed='a list of at most {} wind tables, each with type = "thesis", "constant", '
         '"gust" or "dryden"'.format(spec("SimConfig", "wind")["max_items"]))
     control: ControlConfig = schema_field("SimConfig", "control", model=ControlConfig)
+    reference: ReferenceConfig = schema_field("SimConfig", "reference", model=ReferenceConfig)
     initial: InitialConfig = schema_field("SimConfig", "initial", model=InitialConfig)
     ground: GroundConfig = schema_field("SimConfig", "ground", model=GroundConfig)
     failures: tuple[MotorFailureConfig, ...] = schema_field(
@@ -112,6 +114,7 @@ __all__ = [
     "SimConfig", "SimSections", "SIM_SECTIONS", "Fidelity", "AirframeConfig", "YawServoConfig", "Spin",
     "SpinExplicit", "MassMode", "RotorConfig", "AeroConfig", "ThesisModelConfig", "WindComponent",
     "ThesisWind", "ConstantWind", "GustWind", "DrydenWind", "WIND_TYPES", "PidGains", "CascadedPidConfig",
-    "ThesisPidConfig", "ControlConfig", "ControllerKind", "InitialConfig", "GroundConfig",
+    "ThesisPidConfig", "Se3Config", "ControlConfig", "ControllerKind", "ReferenceConfig", "ReferenceKind",
+    "WaypointConfig", "InitialConfig", "GroundConfig",
     "MotorFailureConfig", "SimulationConfig", "Integrator",
 ]

@@ -296,7 +296,7 @@ class Gains(_Msg):
 class ControlState(_Msg):
     """The control section the server is flying with right now."""
 
-    controller: Literal["thesis-pid", "pid", "open-loop"]
+    controller: Literal["thesis-pid", "pid", "se3", "open-loop"]
     keep_attitude: bool
     keep_altitude: bool
     keep_position: bool

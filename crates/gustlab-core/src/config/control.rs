@@ -108,6 +108,53 @@ impl Default for ThesisPidConfig {
     }
 }
 
+/// Gains of the geometric `se3` tracking controller (Lee, Leok & McClamroch 2010), normalised by
+/// mass and inertia so that one set flies every airframe (`control/se3.rs` has the equations).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Se3Config {
+    /// Horizontal position PID on the reference: kp 1/s² (error m → m/s²), ki 1/s³, kd 1/s on
+    /// the velocity error.
+    pub position: PidGains,
+    /// Vertical, as `position`.
+    pub altitude: PidGains,
+    /// Attitude error e_R → angular acceleration, 1/s² (roll, pitch), scaled by inertia.
+    pub attitude_kr: f64,
+    /// Body-rate error → angular acceleration, 1/s (roll, pitch), scaled by inertia.
+    pub rate_kw: f64,
+    /// Yaw component of `attitude_kr`, 1/s² (yaw torque is weaker than roll and pitch torque).
+    pub yaw_kr: f64,
+    /// Yaw component of `rate_kw`, 1/s.
+    pub yaw_kw: f64,
+    /// Clamp of each integral term, m/s².
+    pub integral_limit_mps2: f64,
+    /// Approach-speed leash (as `pid`): the horizontal error is limited to kd·v/kp, m/s.
+    pub max_horizontal_speed_mps: f64,
+    /// Approach-speed leash of the vertical error, m/s.
+    pub max_vertical_speed_mps: f64,
+    /// Body-rate command at full stick in rate mode (keep_attitude off), rad/s.
+    pub max_rate_rad_s: f64,
+}
+
+impl Default for Se3Config {
+    fn default() -> Self {
+        // The pid's position and altitude gains; the attitude gains equal the pid's cascade
+        // (8 rad/s per rad into 25 /s: 200 /s² and 25 /s; yaw 3 into 10: 30 /s² and 10 /s).
+        Self {
+            position: PidGains::new(3.0, 1.0, 3.0),
+            altitude: PidGains::new(4.0, 0.2, 3.0),
+            attitude_kr: 200.0,
+            rate_kw: 25.0,
+            yaw_kr: 30.0,
+            yaw_kw: 10.0,
+            integral_limit_mps2: 3.0,
+            max_horizontal_speed_mps: 5.0,
+            max_vertical_speed_mps: 3.0,
+            max_rate_rad_s: 6.0,
+        }
+    }
+}
+
 /// Which controller drives the vehicle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -116,6 +163,8 @@ pub enum ControllerKind {
     ThesisPid,
     /// Cascaded, dt-aware PID with a rate inner loop.
     Pid,
+    /// Geometric tracking controller on SE(3) (Lee, Leok & McClamroch 2010).
+    Se3,
     /// No controller: the user sets rotor speeds or a thrust-and-torque request each control step.
     OpenLoop,
     /// Test-only (feature `test-controllers`): holds altitude, level (`control/hover_hold.rs`).
@@ -146,6 +195,7 @@ pub struct ControlConfig {
     pub max_yaw_rate_deg_s: f64,
     pub pid: CascadedPidConfig,
     pub thesis_pid: ThesisPidConfig,
+    pub se3: Se3Config,
 }
 
 impl Default for ControlConfig {
@@ -162,6 +212,7 @@ impl Default for ControlConfig {
             max_yaw_rate_deg_s: 90.0,
             pid: CascadedPidConfig::default(),
             thesis_pid: ThesisPidConfig::default(),
+            se3: Se3Config::default(),
         }
     }
 }

@@ -8,12 +8,14 @@
 //! never panics.
 //!
 //! One file per section, as the Python package's models: `airframe.rs`, `physics.rs` (rotor,
-//! aero, thesis model, initial state, ground, failures, stepping), `control.rs`, `wind.rs`; the
+//! aero, thesis model, initial state, ground, failures, stepping), `control.rs`, `reference.rs`,
+//! `wind.rs`; the
 //! root [`SimConfig`] and [`Fidelity`] here. Every type is re-exported at `config::…`.
 
 mod airframe;
 mod control;
 mod physics;
+mod reference;
 pub mod schema;
 pub mod validate;
 mod wind;
@@ -24,6 +26,7 @@ use crate::error::ConfigError;
 pub use airframe::*;
 pub use control::*;
 pub use physics::*;
+pub use reference::*;
 pub use wind::*;
 
 /// Which physics and control model the vehicle uses.
@@ -48,6 +51,7 @@ pub struct SimConfig {
     pub thesis_model: ThesisModelConfig,
     pub wind: Vec<WindComponentConfig>,
     pub control: ControlConfig,
+    pub reference: ReferenceConfig,
     pub initial: InitialConfig,
     pub ground: GroundConfig,
     pub failures: Vec<MotorFailureConfig>,
@@ -64,6 +68,7 @@ impl Default for SimConfig {
             thesis_model: ThesisModelConfig::default(),
             wind: Vec::new(),
             control: ControlConfig::default(),
+            reference: ReferenceConfig::default(),
             initial: InitialConfig::default(),
             ground: GroundConfig::default(),
             failures: Vec::new(),

@@ -177,6 +177,45 @@ impl SimConfig {
             gains(&format!("control.thesis_pid.{name}"), g)?;
         }
 
+        let rf = &self.reference;
+        let rs = &s::REFERENCE;
+        for (name, v) in [
+            ("radius_m", rf.radius_m),
+            ("period_s", rf.period_s),
+            ("start_s", rf.start_s),
+            ("ramp_s", rf.ramp_s),
+            ("speed_mps", rf.speed_mps),
+        ] {
+            rs.check("reference", name, v)?;
+        }
+        rs.field("waypoints")
+            .check_len("reference.waypoints", rf.waypoints.len())?;
+        for (i, w) in rf.waypoints.iter().enumerate() {
+            s::WAYPOINT.check_vec(&format!("reference.waypoints[{i}]"), "offset_m", &w.offset_m)?;
+        }
+        if rf.kind == ReferenceKind::Waypoints && rf.waypoints.is_empty() {
+            return Err(ConfigError::new(
+                "reference.waypoints",
+                "got an empty list; type = \"waypoints\" needs at least one [[reference.waypoints]] table with offset_m",
+            ));
+        }
+
+        let se = &c.se3;
+        gains("control.se3.position", &se.position)?;
+        gains("control.se3.altitude", &se.altitude)?;
+        for (name, v) in [
+            ("attitude_kr", se.attitude_kr),
+            ("rate_kw", se.rate_kw),
+            ("yaw_kr", se.yaw_kr),
+            ("yaw_kw", se.yaw_kw),
+            ("integral_limit_mps2", se.integral_limit_mps2),
+            ("max_horizontal_speed_mps", se.max_horizontal_speed_mps),
+            ("max_vertical_speed_mps", se.max_vertical_speed_mps),
+            ("max_rate_rad_s", se.max_rate_rad_s),
+        ] {
+            s::SE3.check("control.se3", name, v)?;
+        }
+
         let ini = &self.initial;
         let is = &s::INITIAL;
         is.check_vec("initial", "position_m", &ini.position_m)?;

@@ -148,8 +148,8 @@ fn attitude_reference<R: Real>(
         let a_lim = pc.max_horizontal_accel_mps2;
         let prm = k.position;
         let (e_x, e_y, ki) = leash_xy(
-            x.setpoint_p_W[0] - x.p_W[0],
-            x.setpoint_p_W[1] - x.p_W[1],
+            x.ref_p_W[0] - x.p_W[0],
+            x.ref_p_W[1] - x.p_W[1],
             &prm,
             pc.max_horizontal_speed_mps,
         );
@@ -295,7 +295,7 @@ pub fn control_of<R: Real>(
     // Altitude → collective thrust.
     let thrust_n = if cfg.keep_altitude {
         let prm = k.altitude;
-        let (e, ki) = leash_1d(x.setpoint_p_W[2] - x.p_W[2], &prm, pc.max_vertical_speed_mps);
+        let (e, ki) = leash_1d(x.ref_p_W[2] - x.p_W[2], &prm, pc.max_vertical_speed_mps);
         let a_z = st.altitude.update(&prm, ki, alpha, e, DerivativeOf::Rate(x.v_W[2])).out;
         let c = (cr * cp).max(s(0.5));
         (s(m) * (s(g) + a_z) / c).clamp_to(0.0, t_max)
@@ -307,7 +307,7 @@ pub fn control_of<R: Real>(
     let w_cmd = if cfg.keep_attitude {
         let (roll_ref, pitch_ref) = attitude_reference(cfg, plant, st, x, (sy, cy), k);
         st.yaw_stick_rad = wrap_pi_of(st.yaw_stick_rad + x.manual[3].clamp_to(-1.0, 1.0) * s(max_yaw_rate) * s(dt));
-        let yaw_sp = wrap_pi_of(x.setpoint_yaw_rad + st.yaw_stick_rad);
+        let yaw_sp = wrap_pi_of(x.ref_yaw_rad + st.yaw_stick_rad);
 
         // Measured Euler rates (for the D terms), cos θ kept away from 0.
         let cp_safe = R::select(cp.abs().lt(s(1e-3)), cp.map(|c| 1e-3_f64.copysign(c)), cp);

@@ -12,7 +12,8 @@
 
 use serde::{de::DeserializeOwned, Serialize};
 
-use super::{Command, ControlPlant, ManualInput, Observation, Setpoint};
+use super::reference::ReferenceSample;
+use super::{Command, ControlPlant, ManualInput, Observation};
 use crate::config::ControlConfig;
 use crate::math::{Quat, Quaternion, Vec3};
 #[allow(unused_imports)] // named in the docs
@@ -20,7 +21,8 @@ use crate::simd::lane_form::LaneForm;
 use crate::simd::real::{Real, F4, LANES};
 
 /// What a controller reads of one engine vehicle: its body as stored (the quaternion of any
-/// non-zero norm, as integrated), the time, the set-point and the sticks.
+/// non-zero norm, as integrated), the time, the reference at that time (the set-point for a
+/// hover reference) and the sticks.
 #[derive(Clone, Copy, Debug)]
 pub struct VehicleView<'a> {
     /// Simulation time, s.
@@ -29,7 +31,7 @@ pub struct VehicleView<'a> {
     pub v_W: &'a Vec3,
     pub q_WB: &'a Quaternion<f64>,
     pub w_B: &'a Vec3,
-    pub setpoint: &'a Setpoint,
+    pub reference: ReferenceSample,
     pub manual: &'a ManualInput,
 }
 
@@ -54,8 +56,10 @@ impl VehicleView<'_> {
             v_W: (*self.v_W).into(),
             q_WB: [self.q_WB.w, self.q_WB.i, self.q_WB.j, self.q_WB.k],
             w_B: (*self.w_B).into(),
-            setpoint_p_W: self.setpoint.p_W.into(),
-            setpoint_yaw_rad: self.setpoint.yaw_rad,
+            ref_p_W: self.reference.p_W.into(),
+            ref_v_W: self.reference.v_W.into(),
+            ref_a_W: self.reference.a_W.into(),
+            ref_yaw_rad: self.reference.yaw_rad,
             manual: [
                 self.manual.thrust,
                 self.manual.roll,
@@ -67,8 +71,9 @@ impl VehicleView<'_> {
 }
 
 /// What a lane-form controller reads of one vehicle (`R = f64`) or a lane group (`R = F4`):
-/// the body, set-point and sticks with values of type `R`; `q_WB` = (w, x, y, z), any non-zero
-/// norm (the controller normalises it if it needs to).
+/// the body, the reference (position, velocity, acceleration, heading; world frame) and the
+/// sticks with values of type `R`; `q_WB` = (w, x, y, z), any non-zero norm (the controller
+/// normalises it if it needs to).
 #[derive(Clone, Copy, Debug)]
 #[repr(C)]
 pub struct InputsOf<R> {
@@ -76,8 +81,10 @@ pub struct InputsOf<R> {
     pub v_W: [R; 3],
     pub q_WB: [R; 4],
     pub w_B: [R; 3],
-    pub setpoint_p_W: [R; 3],
-    pub setpoint_yaw_rad: R,
+    pub ref_p_W: [R; 3],
+    pub ref_v_W: [R; 3],
+    pub ref_a_W: [R; 3],
+    pub ref_yaw_rad: R,
     /// thrust, roll, pitch, yaw_rate sticks.
     pub manual: [R; 4],
 }

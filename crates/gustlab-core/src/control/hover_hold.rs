@@ -71,7 +71,7 @@ impl LaneController for HoverHold {
         x: &InputsOf<R>,
     ) -> (R, [R; 3]) {
         let s = R::splat;
-        let e_z = x.setpoint_p_W[2] - x.p_W[2];
+        let e_z = x.ref_p_W[2] - x.p_W[2];
         mem.z_integral_m_s = (mem.z_integral_m_s + e_z * s(plant.dt_s)).finite_or(0.0);
         let a_z = s(KP_Z) * e_z + s(KI_Z) * mem.z_integral_m_s - s(KD_Z) * x.v_W[2];
         let thrust_n = (s(plant.mass_kg) * (s(plant.gravity_mps2) + a_z)).clamp_to(0.0, plant.max_thrust_n.max(0.0));

@@ -25,6 +25,8 @@ pub mod controller;
 #[cfg(feature = "test-controllers")]
 pub mod hover_hold;
 pub mod pid_element;
+pub mod reference;
+pub mod se3;
 pub mod thesis_pid;
 
 use serde::{Deserialize, Serialize};
@@ -177,6 +179,7 @@ macro_rules! controllers {
 controllers! {
     ThesisPid => thesis_pid::ThesisPidController, thesis;
     Pid => cascaded_pid::CascadedPid, pid, lanes;
+    Se3 => se3::Se3, se3, lanes;
     #[cfg(feature = "test-controllers")]
     HoverHold => hover_hold::HoverHold, hover_hold, lanes;
 }
@@ -213,7 +216,7 @@ pub fn control(
         v_W: &obs.v_W,
         q_WB: &q,
         w_B: &obs.w_B,
-        setpoint,
+        reference: reference::ReferenceSample::hold(setpoint),
         manual,
     };
     period(&ControllerConstants::new(cfg, plant), cfg, plant, state, &v).unwrap_or(Command::Wrench {

@@ -83,7 +83,11 @@ impl Controller for ThesisPidController {
 
     #[inline]
     fn period(_: &(), cfg: &ControlConfig, plant: &ControlPlant, mem: &mut ThesisPidState, v: &VehicleView) -> Command {
-        control(cfg, plant, mem, &v.observation(), v.setpoint, v.manual)
+        let sp = Setpoint {
+            p_W: v.reference.p_W,
+            yaw_rad: v.reference.yaw_rad,
+        };
+        control(cfg, plant, mem, &v.observation(), &sp, v.manual)
     }
 }
 

@@ -15,6 +15,7 @@
 
 use crate::config::Fidelity;
 use crate::control::controller::{InputsOf, LaneController};
+use crate::control::reference::ReferenceSample;
 use crate::control::{Command, ControllerState, Registered};
 use crate::exec::lanes::{Kernel, MotionLanes};
 use crate::exec::vehicle;
@@ -181,13 +182,36 @@ pub fn control_group<C: LaneController + Registered, const R: usize>(
             )
         }
     };
+    // The reference: the set-points themselves for a hover reference, else each lane's sample
+    // at its own clock.
+    let (ref_p_W, ref_v_W, ref_a_W, ref_yaw_rad) = if m.reference.is_hover() {
+        let zero = [F4::splat(0.0); 3];
+        (
+            v3(|s| &s.inputs.setpoint.p_W),
+            zero,
+            zero,
+            f(|s| s.inputs.setpoint.yaw_rad),
+        )
+    } else {
+        let dt = m.dt_s();
+        let r = st.map(|s| m.reference.sample(s.step_index as f64 * dt, &s.inputs.setpoint));
+        let lanes = |g: fn(&ReferenceSample) -> &Vec3| -> [F4; 3] { std::array::from_fn(|i| F4(r.map(|s| g(&s)[i]))) };
+        (
+            lanes(|s| &s.p_W),
+            lanes(|s| &s.v_W),
+            lanes(|s| &s.a_W),
+            F4(r.map(|s| s.yaw_rad)),
+        )
+    };
     let x = InputsOf {
         p_W,
         v_W,
         q_WB,
         w_B,
-        setpoint_p_W: v3(|s| &s.inputs.setpoint.p_W),
-        setpoint_yaw_rad: f(|s| s.inputs.setpoint.yaw_rad),
+        ref_p_W,
+        ref_v_W,
+        ref_a_W,
+        ref_yaw_rad,
         manual: [
             f(|s| s.inputs.manual.thrust),
             f(|s| s.inputs.manual.roll),

@@ -9,7 +9,9 @@ use crate::physics::state::VehicleState;
 /// What each sample holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Layout {
-    /// Time, state, rotors, wind, measures, status, energy.
+    /// Time, state, rotors, wind, reference position, tracking errors (distance to the reference,
+    /// m; angle from the reference's flat attitude, rad: `ReferenceSample::flat_attitude`),
+    /// measures, status, energy.
     Full,
     /// Time, the three δ measures, status and energy only (large batches).
     Measures,
@@ -49,7 +51,16 @@ pub fn channel_names(m: &VehicleModel, layout: Layout) -> Vec<String> {
         if m.airframe.servo.is_some() {
             c.push("servo_rad".into());
         }
-        for s in ["wind_x_mps", "wind_y_mps", "wind_z_mps"] {
+        for s in [
+            "wind_x_mps",
+            "wind_y_mps",
+            "wind_z_mps",
+            "ref_x_m",
+            "ref_y_m",
+            "ref_z_m",
+            "track_pos_m",
+            "track_att_rad",
+        ] {
             c.push(s.into());
         }
     }
@@ -64,7 +75,7 @@ pub fn channel_names(m: &VehicleModel, layout: Layout) -> Vec<String> {
 pub fn width(m: &VehicleModel, layout: Layout) -> usize {
     match layout {
         Layout::Measures => 6,
-        Layout::Full => 1 + 16 + 2 * m.airframe.n + usize::from(m.airframe.servo.is_some()) + 3 + 4 + 1,
+        Layout::Full => 1 + 16 + 2 * m.airframe.n + usize::from(m.airframe.servo.is_some()) + 3 + 5 + 4 + 1,
     }
 }
 
@@ -107,8 +118,14 @@ pub fn write_sample(m: &VehicleModel, st: &VehicleState, layout: Layout, out: &m
         for v in st.wind_v_W.iter() {
             put(*v);
         }
+        let r = m.reference.sample(st.step_index as f64 * m.dt_s(), &st.inputs.setpoint);
+        for v in r.p_W.iter() {
+            put(*v);
+        }
+        put((b.p_W - r.p_W).norm());
+        put(r.flat_attitude(m.cfg.simulation.gravity_mps2).angle_to(&q));
     }
-    for d in measures(st) {
+    for d in measures(m, st) {
         put(d);
     }
     put(st.status as u8 as f64);

@@ -167,13 +167,14 @@ fn run_control(m: &VehicleModel, st: &mut VehicleState) {
         }
         OpenLoop::Wrench { thrust_n, torque_B } => apply_command(m, st, Command::Wrench { thrust_n, torque_B }),
         OpenLoop::None => {
+            let t_s = st.step_index as f64 * m.dt_s();
             let v = VehicleView {
-                t_s: st.step_index as f64 * m.dt_s(),
+                t_s,
                 p_W: &st.body.p_W,
                 v_W: &st.body.v_W,
                 q_WB: &st.body.q_WB,
                 w_B: &st.body.w_B,
-                setpoint: &st.inputs.setpoint,
+                reference: m.reference.sample(t_s, &st.inputs.setpoint),
                 manual: &st.inputs.manual,
             };
             let c = &m.cfg.control;

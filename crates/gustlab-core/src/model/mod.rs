@@ -4,7 +4,8 @@ pub mod airframe;
 pub mod allocation;
 pub mod rotors;
 
-use crate::config::{ControllerKind, Fidelity, Integrator, SimConfig};
+use crate::config::{ControllerKind, Fidelity, Integrator, ReferenceKind, SimConfig};
+use crate::control::reference::Reference;
 use crate::control::ControlPlant;
 use crate::error::ConfigError;
 use crate::math::Vec3;
@@ -27,6 +28,8 @@ pub struct VehicleModel {
     /// Constants of the `pid` controller for this configuration.
     /// Every controller's constants (derived once from the config and plant).
     pub controller_constants: crate::control::ControllerConstants,
+    /// What the position loops track (`cfg.reference`, ready to evaluate).
+    pub reference: Reference,
     /// Physics steps per control period.
     pub steps_per_control: u64,
     /// Gravity vector, world, m/s².
@@ -44,6 +47,34 @@ pub struct VehicleModel {
     pub axis_z_sum: f64,
     /// Ideal (momentum-theory) hover power of the whole vehicle, W: n·T^{3/2}/√(2ρA).
     pub hover_power_w: f64,
+}
+
+/// The configured reference, if no sample of it asks for more acceleration than the tilt limit
+/// gives in level flight (g·tan max_tilt); otherwise an error naming the field that sets its pace.
+fn reference_within_tilt(cfg: &SimConfig) -> Result<Reference, ConfigError> {
+    let c = &cfg.reference;
+    let r = Reference::new(c);
+    let peak = r.peak_accel_mps2();
+    let limit = cfg.simulation.gravity_mps2 * cfg.control.max_tilt_deg.to_radians().tan();
+    if peak > limit {
+        let (field, value, what) = match c.kind {
+            ReferenceKind::Waypoints => ("reference.speed_mps", c.speed_mps, "a lower speed or longer legs"),
+            _ => (
+                "reference.period_s",
+                c.period_s,
+                "a longer period or a smaller radius_m",
+            ),
+        };
+        return Err(ConfigError::new(
+            field,
+            format!(
+                "got {value}; the {} reference then needs up to {peak:.3} m/s² but the tilt limit                  control.max_tilt_deg = {} allows {limit:.3} m/s² (g·tan max_tilt); choose {what}",
+                crate::config::schema::REFERENCE_TYPES[c.kind as usize],
+                cfg.control.max_tilt_deg
+            ),
+        ));
+    }
+    Ok(r)
 }
 
 impl VehicleModel {
@@ -126,6 +157,7 @@ impl VehicleModel {
             thesis_torque_input_max: cfg.thesis_model.torque_input_max,
         };
         let inv_mass_per_kg = 1.0 / airframe.mass_kg;
+        let reference = reference_within_tilt(cfg)?;
         Ok(Self {
             cfg: cfg.clone(),
             rotors: RotorSet::new(&airframe, &cfg.rotor),
@@ -134,6 +166,7 @@ impl VehicleModel {
             wind,
             plant,
             controller_constants: crate::control::ControllerConstants::new(&cfg.control, &plant),
+            reference,
             steps_per_control,
             g_W: Vec3::new(0.0, 0.0, -g),
             inv_mass_per_kg,

@@ -129,6 +129,62 @@ pub const THESIS_PID: StructSpec = StructSpec {
     ],
 };
 
+pub const SE3: StructSpec = StructSpec {
+    name: "Se3Config",
+    tag: None,
+    doc: "Geometric tracking controller on SE(3) (Lee, Leok & McClamroch 2010), gains normalised by mass and inertia",
+    fields: &[
+        loop_(
+            "position",
+            "1/s², 1/s³, 1/s",
+            "Horizontal position PID on the reference, world frame: kp (m → m/s²), ki, kd on the velocity error",
+        ),
+        loop_(
+            "altitude",
+            "1/s², 1/s³, 1/s",
+            "Vertical position PID on the reference, as position",
+        ),
+        F::new(
+            "attitude_kr",
+            nonneg(MAX_GAIN),
+            "1/s²",
+            "Attitude error e_R → angular acceleration, roll and pitch (torque = J·(−k_R·e_R − k_Ω·ω) + ω × Jω)",
+        ),
+        F::new(
+            "rate_kw",
+            nonneg(MAX_GAIN),
+            "1/s",
+            "Body-rate error → angular acceleration, roll and pitch",
+        ),
+        F::new("yaw_kr", nonneg(MAX_GAIN), "1/s²", "Yaw component of attitude_kr"),
+        F::new("yaw_kw", nonneg(MAX_GAIN), "1/s", "Yaw component of rate_kw"),
+        F::new(
+            "integral_limit_mps2",
+            nonneg(1000.0),
+            "m/s²",
+            "Clamp of each integral term",
+        ),
+        F::new(
+            "max_horizontal_speed_mps",
+            pos(1000.0),
+            "m/s",
+            "Approach-speed leash: the horizontal error is limited to kd·v/kp and the integrator holds meanwhile",
+        ),
+        F::new(
+            "max_vertical_speed_mps",
+            pos(1000.0),
+            "m/s",
+            "Approach-speed leash of the vertical error",
+        ),
+        F::new(
+            "max_rate_rad_s",
+            pos(1000.0),
+            "rad/s",
+            "Body-rate command at full stick in rate mode (keep_attitude off)",
+        ),
+    ],
+};
+
 /// The controllers: (config value, the `control` key holding its gains, description). A
 /// controller without gains has `None`.
 pub const CONTROLLERS: &[(&str, Option<&str>, &str)] = &[
@@ -138,6 +194,11 @@ pub const CONTROLLERS: &[(&str, Option<&str>, &str)] = &[
         "Thesis Algorithm 2, frame-based (no dt)",
     ),
     ("pid", Some("pid"), "Cascaded position → attitude → rate, dt-aware"),
+    (
+        "se3",
+        Some("se3"),
+        "Geometric tracking on SE(3) (Lee, Leok & McClamroch 2010): position, velocity and acceleration references",
+    ),
     (
         "open-loop",
         None,
@@ -171,7 +232,7 @@ pub const CONTROL: StructSpec = StructSpec {
             "controller",
             Kind::Enum(&CONTROLLER_NAMES),
             "–",
-            "Controller: \"thesis-pid\" (Algorithm 2, frame-based), \"pid\" (cascaded, dt-aware) or \"open-loop\" (user sets rotor commands)",
+            "Controller: \"thesis-pid\" (Algorithm 2, frame-based), \"pid\" (cascaded, dt-aware), \"se3\" (geometric tracking) or \"open-loop\" (user sets rotor commands)",
         ),
         F::new(
             "rate_hz",
@@ -213,5 +274,6 @@ pub const CONTROL: StructSpec = StructSpec {
         ),
         F::new("pid", Table(&CASCADED_PID), "table", "Gains of the cascaded pid controller"),
         F::new("thesis_pid", Table(&THESIS_PID), "table", "Gains of the thesis-pid controller"),
+        F::new("se3", Table(&SE3), "table", "Gains of the se3 controller"),
     ],
 };

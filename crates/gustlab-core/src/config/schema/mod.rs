@@ -14,6 +14,7 @@ mod airframe;
 mod control;
 mod fields;
 mod physics;
+mod reference;
 mod run;
 mod wind;
 
@@ -25,6 +26,7 @@ pub use control::*;
 pub use fields::{tagged_item_error, Bound, FieldSpec, Kind, Range, StructSpec, WORLD_HALF_SIZE_M};
 use fields::{Table, F};
 pub use physics::*;
+pub use reference::*;
 pub use run::*;
 pub use wind::*;
 
@@ -67,6 +69,12 @@ pub const SIM: StructSpec = StructSpec {
             Table(&CONTROL),
             "table",
             "Control modes, set-points and gains",
+        ),
+        F::new(
+            "reference",
+            Table(&REFERENCE),
+            "table",
+            "What the position loops track: the set-point, waypoints, a circle or a figure-8",
         ),
         F::new("initial", Table(&INITIAL), "table", "Initial state"),
         F::new("ground", Table(&GROUND), "table", "Ground plane and crash rules"),
@@ -133,7 +141,9 @@ fn default_of(name: &str) -> Value {
         "PidGains" => serde_json::to_value(PidGains::default()),
         "CascadedPidConfig" => serde_json::to_value(CascadedPidConfig::default()),
         "ThesisPidConfig" => serde_json::to_value(ThesisPidConfig::default()),
+        "Se3Config" => serde_json::to_value(Se3Config::default()),
         "ControlConfig" => serde_json::to_value(ControlConfig::default()),
+        "ReferenceConfig" => serde_json::to_value(ReferenceConfig::default()),
         "InitialConfig" => serde_json::to_value(InitialConfig::default()),
         "GroundConfig" => serde_json::to_value(GroundConfig::default()),
         "SimulationConfig" => serde_json::to_value(SimulationConfig::default()),
