@@ -91,7 +91,7 @@ export interface Gains {
 
 /** The control section the server is flying with right now. */
 export interface ControlState {
-  controller: "thesis-pid" | "pid" | "open-loop";
+  controller: "thesis-pid" | "pid" | "se3" | "open-loop";
   keep_attitude: boolean;
   keep_altitude: boolean;
   keep_position: boolean;

@@ -138,11 +138,13 @@ pub struct Se3Config {
 
 impl Default for Se3Config {
     fn default() -> Self {
-        // The pid's position and altitude gains; the attitude gains equal the pid's cascade
-        // (8 rad/s per rad into 25 /s: 200 /s² and 25 /s; yaw 3 into 10: 30 /s² and 10 /s).
+        // Position and altitude: the pid's horizontal gains, s³ + 3s² + 3s + 1 = (s + 1)³ (a
+        // triple pole at −1 rad/s: no overshoot, and a bias the climb leaves in the integral
+        // decays in seconds, not the ~20 s of the pid's altitude ki = 0.2). Attitude: the pid's
+        // cascade (8 rad/s per rad into 25 /s: 200 /s² and 25 /s; yaw 3 into 10: 30 and 10).
         Self {
             position: PidGains::new(3.0, 1.0, 3.0),
-            altitude: PidGains::new(4.0, 0.2, 3.0),
+            altitude: PidGains::new(3.0, 1.0, 3.0),
             attitude_kr: 200.0,
             rate_kw: 25.0,
             yaw_kr: 30.0,

@@ -6,7 +6,8 @@
 //! yaw ψ of `q_WB` (rad); `wrap` maps to (−π, π]. g = `plant.gravity_mps2` (≥ 0.1 used as divisor).
 //!
 //! **Position** (keep_position && keep_attitude), world xy, m → m/s²:
-//! `a_x = PID_pos(e_x; D from v_x)`, `a_y` likewise, where the error vector (x_sp − x, y_sp − y)
+//! `a_x = PID_pos(e_x; D from v_x) + kd·v_ref,x + a_ref,x`, `a_y` likewise (the feed-forward of a
+//! moving reference, zero while hovering), where the error vector (x_sp − x, y_sp − y)
 //! is first limited in norm to the leash `kd·max_horizontal_speed_mps/kp` (steady approach speed
 //! ≤ that speed; the integrator holds while the leash is active); the vector (a_x, a_y) is clamped to
 //! `|a| ≤ max_horizontal_accel_mps2`, rotated into the yaw frame
@@ -18,7 +19,10 @@
 //! scaling (a_f, a_l); each angle is then within the limit too. Without keep_position:
 //! `φ_ref = manual.roll·max_tilt`, `θ_ref = manual.pitch·max_tilt`, combined tilt limited the same way.
 //!
-//! **Altitude** (keep_altitude): `a_z = PID_alt(e_z; D from v_z)`, e_z = z_sp − z limited to the
+//! The set-point here is the reference position at the vehicle's time (`control::reference`).
+//!
+//! **Altitude** (keep_altitude): `a_z = PID_alt(e_z; D from v_z) + kd·v_ref,z + a_ref,z`,
+//! e_z = z_sp − z limited to the
 //! leash `±kd·max_vertical_speed_mps/kp` (integrator holds while limited), clamped to
 //! `[−0.8 g, max(max_thrust_n/m − g, 0)]`;
 //! `T = m (g + a_z) / max(cos φ cos θ, 0.5)` clamped to `[0, max_thrust_n]` (N, along body z).
@@ -161,6 +165,10 @@ fn attitude_reference<R: Real>(
             .position_y
             .update(&prm, ki, alpha, e_y, DerivativeOf::Rate(x.v_W[1]))
             .out;
+        // Feed-forward of a moving reference (zero for hover): kd·v_ref makes the D term act on
+        // the velocity error, a_ref is the reference's own acceleration.
+        let a_x = a_x + (s(prm.gains.kd) * x.ref_v_W[0] + x.ref_a_W[0]);
+        let a_y = a_y + (s(prm.gains.kd) * x.ref_v_W[1] + x.ref_a_W[1]);
         let n = fast_hypot_of(a_x, a_y);
         let lim = R::select(n.gt(s(a_lim)) & n.gt(s(0.0)), s(a_lim) / n, s(1.0));
         let (a_x, a_y) = (a_x * lim, a_y * lim);
@@ -296,7 +304,8 @@ pub fn control_of<R: Real>(
     let thrust_n = if cfg.keep_altitude {
         let prm = k.altitude;
         let (e, ki) = leash_1d(x.ref_p_W[2] - x.p_W[2], &prm, pc.max_vertical_speed_mps);
-        let a_z = st.altitude.update(&prm, ki, alpha, e, DerivativeOf::Rate(x.v_W[2])).out;
+        let a_z = st.altitude.update(&prm, ki, alpha, e, DerivativeOf::Rate(x.v_W[2])).out
+            + (s(prm.gains.kd) * x.ref_v_W[2] + x.ref_a_W[2]);
         let c = (cr * cp).max(s(0.5));
         (s(m) * (s(g) + a_z) / c).clamp_to(0.0, t_max)
     } else {

@@ -59,6 +59,7 @@ impl VehicleView<'_> {
             ref_p_W: self.reference.p_W.into(),
             ref_v_W: self.reference.v_W.into(),
             ref_a_W: self.reference.a_W.into(),
+            ref_j_W: self.reference.j_W.into(),
             ref_yaw_rad: self.reference.yaw_rad,
             manual: [
                 self.manual.thrust,
@@ -71,7 +72,7 @@ impl VehicleView<'_> {
 }
 
 /// What a lane-form controller reads of one vehicle (`R = f64`) or a lane group (`R = F4`):
-/// the body, the reference (position, velocity, acceleration, heading; world frame) and the
+/// the body, the reference (position, velocity, acceleration, jerk, heading; world frame) and the
 /// sticks with values of type `R`; `q_WB` = (w, x, y, z), any non-zero norm (the controller
 /// normalises it if it needs to).
 #[derive(Clone, Copy, Debug)]
@@ -84,6 +85,7 @@ pub struct InputsOf<R> {
     pub ref_p_W: [R; 3],
     pub ref_v_W: [R; 3],
     pub ref_a_W: [R; 3],
+    pub ref_j_W: [R; 3],
     pub ref_yaw_rad: R,
     /// thrust, roll, pitch, yaw_rate sticks.
     pub manual: [R; 4],

@@ -5,18 +5,20 @@
 //! and starts there at rest at `start_s`; τ = t − start_s. Before τ = 0 the reference is the
 //! set-point with zero velocity and acceleration, as for `hover` always.
 //!
-//! **Circle and figure-8**: `p = p_sp + f(θ)`, `v = f'(θ)·θ̇`, `a = f''(θ)·θ̇² + f'(θ)·θ̈` with
+//! **Circle and figure-8**: `p = p_sp + f(θ)`, `v = f'(θ)·θ̇`, `a = f''(θ)·θ̇² + f'(θ)·θ̈`,
+//! jerk `j = f'''(θ)·θ̇³ + 3·f''(θ)·θ̇·θ̈ + f'(θ)·θ⃛` with
 //! - circle: `f = r·(cos θ − 1, sin θ, 0)` (CCW through the set-point),
 //! - figure-8 (lemniscate of Gerono): `f = (r·sin θ, (r/2)·sin 2θ, 0)`,
 //!
 //! and the phase θ at the lap rate ω = 2π/period_s reached smoothly over the ramp T_r:
-//! `θ̇ = ω·(3u² − 2u³)`, `θ̈ = 6ω·(u − u²)/T_r`, `θ = ω·T_r·(u³ − u⁴/2)` for u = τ/T_r < 1, then
-//! `θ = ω·(τ − T_r/2)`, `θ̇ = ω`, `θ̈ = 0` (acceleration continuous at both ends).
+//! `θ̇ = ω·(3u² − 2u³)`, `θ̈ = 6ω·(u − u²)/T_r`, `θ⃛ = 6ω·(1 − 2u)/T_r²`,
+//! `θ = ω·T_r·(u³ − u⁴/2)` for u = τ/T_r < 1, then `θ = ω·(τ − T_r/2)`, `θ̇ = ω`, `θ̈ = θ⃛ = 0`
+//! (acceleration continuous at both ends).
 //!
 //! **Waypoints**: legs from the set-point through each waypoint offset `w_k`; a leg of length d
 //! takes `T = 1.875·d/speed` (so its peak speed is `speed_mps`) along the minimum-jerk profile
 //! `s(u) = 10u³ − 15u⁴ + 6u⁵`, u = (τ − τ_k)/T: `p = w_{k−1} + (w_k − w_{k−1})·s`, `v = Δw·s'/T`,
-//! `a = Δw·s''/T²` (rest at every waypoint; peak acceleration 5.774·d/T²). After the last leg it
+//! `a = Δw·s''/T²`, `j = Δw·s'''/T³` (rest at every waypoint; peak acceleration 5.774·d/T²). After the last leg it
 //! holds the last waypoint.
 //!
 //! The heading reference is the set-point's heading throughout.
@@ -27,12 +29,14 @@ use crate::config::{ReferenceConfig, ReferenceKind};
 use crate::control::Setpoint;
 use crate::math::{Mat3, Quat, Vec3};
 
-/// The reference at one time: position, velocity, acceleration (world, m, m/s, m/s²), heading.
+/// The reference at one time: position, velocity, acceleration, jerk (world; m, m/s, m/s², m/s³),
+/// heading.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ReferenceSample {
     pub p_W: Vec3,
     pub v_W: Vec3,
     pub a_W: Vec3,
+    pub j_W: Vec3,
     /// Heading, rad, CCW from +x.
     pub yaw_rad: f64,
 }
@@ -45,6 +49,7 @@ impl ReferenceSample {
             p_W: sp.p_W,
             v_W: Vec3::zeros(),
             a_W: Vec3::zeros(),
+            j_W: Vec3::zeros(),
             yaw_rad: sp.yaw_rad,
         }
     }
@@ -132,7 +137,7 @@ impl Reference {
         if self.kind == ReferenceKind::Hover || !(tau > 0.0) {
             return ReferenceSample::hold(sp);
         }
-        let (f, v, a) = match self.kind {
+        let (f, v, a, j) = match self.kind {
             ReferenceKind::Hover => unreachable!("returned above"),
             ReferenceKind::Circle | ReferenceKind::Lemniscate => self.lap(tau),
             ReferenceKind::Waypoints => self.waypoints(tau),
@@ -141,13 +146,14 @@ impl Reference {
             p_W: sp.p_W + f,
             v_W: v,
             a_W: a,
+            j_W: j,
             yaw_rad: sp.yaw_rad,
         }
     }
 
-    /// Phase θ, θ̇, θ̈ at τ > 0 (module docs).
+    /// Phase θ, θ̇, θ̈, θ⃛ at τ > 0 (module docs).
     #[inline]
-    fn phase(&self, tau: f64) -> (f64, f64, f64) {
+    fn phase(&self, tau: f64) -> (f64, f64, f64, f64) {
         let (w, tr) = (self.omega_rad_s, self.ramp_s);
         if tau < tr {
             let u = tau / tr;
@@ -155,23 +161,33 @@ impl Reference {
                 w * tr * (u * u * u - 0.5 * u * u * u * u),
                 w * u * u * (3.0 - 2.0 * u),
                 6.0 * w * u * (1.0 - u) / tr,
+                6.0 * w * (1.0 - 2.0 * u) / (tr * tr),
             )
         } else {
-            (w * (tau - 0.5 * tr), w, 0.0)
+            (w * (tau - 0.5 * tr), w, 0.0, 0.0)
         }
     }
 
-    /// Offset, velocity, acceleration of the circle or figure-8 at τ > 0.
+    /// Times at which the jerk steps (the ramp's or a leg's ends), s; for the tests.
+    #[cfg(test)]
+    fn jerk_steps_s(&self) -> Vec<f64> {
+        let mut t = vec![self.start_s, self.start_s + self.ramp_s];
+        t.extend(self.legs.iter().map(|l| self.start_s + l.start_s + l.duration_s));
+        t
+    }
+
+    /// Offset, velocity, acceleration, jerk of the circle or figure-8 at τ > 0.
     #[inline]
-    fn lap(&self, tau: f64) -> (Vec3, Vec3, Vec3) {
-        let (th, thd, thdd) = self.phase(tau);
+    fn lap(&self, tau: f64) -> (Vec3, Vec3, Vec3, Vec3) {
+        let (th, thd, thdd, thddd) = self.phase(tau);
         let r = self.radius_m;
         let (s, c) = th.sin_cos();
-        let (f, d1, d2) = if self.kind == ReferenceKind::Circle {
+        let (f, d1, d2, d3) = if self.kind == ReferenceKind::Circle {
             (
                 Vec3::new(r * (c - 1.0), r * s, 0.0),
                 Vec3::new(-r * s, r * c, 0.0),
                 Vec3::new(-r * c, -r * s, 0.0),
+                Vec3::new(r * s, -r * c, 0.0),
             )
         } else {
             let (s2, c2) = (2.0 * th).sin_cos();
@@ -179,17 +195,23 @@ impl Reference {
                 Vec3::new(r * s, 0.5 * r * s2, 0.0),
                 Vec3::new(r * c, r * c2, 0.0),
                 Vec3::new(-r * s, -2.0 * r * s2, 0.0),
+                Vec3::new(-r * c, -4.0 * r * c2, 0.0),
             )
         };
-        (f, d1 * thd, d2 * (thd * thd) + d1 * thdd)
+        (
+            f,
+            d1 * thd,
+            d2 * (thd * thd) + d1 * thdd,
+            d3 * (thd * thd * thd) + d2 * (3.0 * thd * thdd) + d1 * thddd,
+        )
     }
 
-    /// Offset, velocity, acceleration along the waypoint legs at τ > 0.
+    /// Offset, velocity, acceleration, jerk along the waypoint legs at τ > 0.
     #[inline]
-    fn waypoints(&self, tau: f64) -> (Vec3, Vec3, Vec3) {
+    fn waypoints(&self, tau: f64) -> (Vec3, Vec3, Vec3, Vec3) {
         let Some(leg) = self.legs.iter().find(|l| tau < l.start_s + l.duration_s) else {
             let last = self.legs.last().map_or(Vec3::zeros(), |l| l.to);
-            return (last, Vec3::zeros(), Vec3::zeros());
+            return (last, Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
         };
         let t = leg.duration_s;
         let u = ((tau - leg.start_s) / t).clamp(0.0, 1.0);
@@ -197,26 +219,24 @@ impl Reference {
         let s = u3 * (10.0 - 15.0 * u + 6.0 * u2);
         let s1 = 30.0 * u2 * (1.0 - u) * (1.0 - u) / t;
         let s2 = 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (t * t);
+        let s3 = 60.0 * (1.0 - 6.0 * u + 6.0 * u2) / (t * t * t);
         let d = leg.to - leg.from;
-        (leg.from + d * s, d * s1, d * s2)
+        (leg.from + d * s, d * s1, d * s2, d * s3)
     }
 
-    /// The largest acceleration the reference asks for, m/s² (circle: r·ω²; figure-8: the
-    /// maximum of r·ω²·√(sin²θ + 4 sin²2θ); waypoints: the steepest leg's 5.774·d/T²), for the
-    /// configuration check against what the tilt limit allows. The ramp only lowers it.
+    /// The largest acceleration the reference asks for, m/s², for the configuration check against
+    /// what the tilt limit allows: circle and figure-8 sampled densely (2·10⁴ points) over the ramp
+    /// and one lap after it (the ramp's tangential acceleration can exceed the lap's); waypoints
+    /// the steepest leg's exact 5.774·d/T².
     pub fn peak_accel_mps2(&self) -> f64 {
-        let rw2 = self.radius_m * self.omega_rad_s * self.omega_rad_s;
         match self.kind {
             ReferenceKind::Hover => 0.0,
-            ReferenceKind::Circle => rw2,
-            ReferenceKind::Lemniscate => {
-                (0..=2000)
-                    .map(|i| {
-                        let th = i as f64 * std::f64::consts::PI / 2000.0;
-                        (th.sin().powi(2) + 4.0 * (2.0 * th).sin().powi(2)).sqrt()
-                    })
+            ReferenceKind::Circle | ReferenceKind::Lemniscate => {
+                let span = self.ramp_s + std::f64::consts::TAU / self.omega_rad_s;
+                const N: usize = 20_000;
+                (1..=N)
+                    .map(|i| self.lap(span * i as f64 / N as f64).2.norm())
                     .fold(0.0, f64::max)
-                    * rw2
             }
             ReferenceKind::Waypoints => self
                 .legs
@@ -256,7 +276,8 @@ mod tests {
         }
     }
 
-    /// Velocity and acceleration are the time derivatives of position and velocity (central
+    /// Velocity, acceleration and jerk are the time derivatives of position, velocity and
+    /// acceleration (central
     /// differences, h = 1e-5 s), across the ramp, the legs and their joins.
     #[test]
     fn derivatives_match_finite_differences() {
@@ -283,6 +304,15 @@ mod tests {
                     "{kind:?} t={t}: a {:?} vs {:?}",
                     b.a_W,
                     a_fd
+                );
+                // The jerk steps where the ramp or a leg begins or ends.
+                let j_fd = (c.a_W - a.a_W) / (2.0 * h);
+                let at_step = r.jerk_steps_s().iter().any(|k| (t - k).abs() < 2.0 * h);
+                assert!(
+                    at_step || (j_fd - b.j_W).norm() < 1e-3,
+                    "{kind:?} t={t}: j {:?} vs {:?}",
+                    b.j_W,
+                    j_fd
                 );
                 assert_eq!(b.yaw_rad, 0.3);
             }
@@ -350,7 +380,7 @@ mod tests {
             let seen = (0..20000)
                 .map(|i| r.sample(1.0 + i as f64 * 0.001, &sp()).a_W.norm())
                 .fold(0.0, f64::max);
-            assert!(seen <= peak * (1.0 + 1e-6), "{kind:?}: {seen} > {peak}");
+            assert!(seen <= peak * (1.0 + 1e-4), "{kind:?}: {seen} > {peak}");
             assert!(seen >= 0.99 * peak, "{kind:?}: {seen} ≪ {peak}");
         }
     }

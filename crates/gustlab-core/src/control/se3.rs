@@ -11,7 +11,8 @@
 //! **Force** (keep_position, keep_altitude):
 //! ```text
 //! e   = p_r − p  (horizontal part limited in norm to kd·max_horizontal_speed/kp,
-//!                 vertical to kd·max_vertical_speed/kp; the integral holds while limited)
+//!                 vertical to kd·max_vertical_speed/kp; the integral holds while limited and
+//!                 while |v_r − v| exceeds half that speed)
 //! I  += e·dt,    |ki·I| ≤ integral_limit_mps2 per axis
 //! a_c = a_r + kp·e + ki·I + kd·(v_r − v)
 //! a_c,z clamped to [−0.8 g, T_max/m − g];  |a_c,xy| ≤ (g + a_c,z)·tan(max_tilt)
@@ -25,14 +26,17 @@
 //! **Attitude** (keep_attitude): ψ_c = ψ_r + Ψ_stick (the yaw-rate stick integrated, as `pid`),
 //! ```text
 //! b₃ = F/|F|,  b₂ = b₃ × (cos ψ_c, sin ψ_c, 0) / |…|,  b₁ = b₂ × b₃,  R_d = [b₁ b₂ b₃]
-//! e_R = ½·(R_dᵀR − RᵀR_d)^∨,   e_Ω = ω
+//! e_R = ½·(R_dᵀR − RᵀR_d)^∨
+//! ḃ₃  = m·(j_r − (b₃·j_r)·b₃)/|F|,   Ω_d = (−b₂·ḃ₃, b₁·ḃ₃, 0)   (reference jerk j_r; F's feedback
+//!                                     part is not differentiated)
+//! e_Ω = ω − RᵀR_d·Ω_d
 //! τ   = J·(−K_R·e_R − K_Ω·e_Ω) + ω × Jω,   K_R = diag(k_R, k_R, k_R,yaw), K_Ω likewise
 //! ```
-//! The desired angular velocity and acceleration Ω_d, Ω̇_d of the paper (from the reference's
-//! jerk and snap) are taken as zero: the references here are smooth and slow against the attitude
-//! loop, and the tracking tests state the error this leaves. With k_R,yaw = k_R and
-//! k_Ω,yaw = k_Ω the attitude loop is the paper's with J = I (τ is scaled by J), so its
-//! exponential stability from any error with Ψ = ½ tr(I − R_dᵀR) < 2 holds as stated there.
+//! The paper's Ω̇_d terms (from the reference's snap) and the heading rate in Ω_d are left out:
+//! the references here are smooth against the attitude loop, and the tracking tests state the
+//! error that leaves. In hover Ω_d = 0, and with k_R,yaw = k_R and k_Ω,yaw = k_Ω the attitude
+//! loop is the paper's with J = I (τ is scaled by J), so its exponential stability from any
+//! error with Ψ = ½ tr(I − R_dᵀR) < 2 holds as stated there.
 //! Keep attitude off (rate mode): `τ = J·(−K_Ω·(ω − ω_c)) + ω × Jω`,
 //! ω_c = sticks × (max_rate, max_rate, max_yaw_rate).
 
@@ -190,6 +194,12 @@ pub fn control_of<R: Real>(
     );
     let (scale_v, run_v) = leash(e[2].abs(), pv.kp, pv.kd, c.max_vertical_speed_mps);
     e = [e[0] * scale_h, e[1] * scale_h, e[2] * scale_v];
+    // The integral also holds while the vehicle approaches at more than half the leash speed
+    // (a climb's approach would otherwise wind it up into an overshoot).
+    let ev: [R; 3] = std::array::from_fn(|i| x.ref_v_W[i] - x.v_W[i]);
+    let run_h =
+        run_h & (ev[0] * ev[0] + ev[1] * ev[1]).lt(s(0.25 * c.max_horizontal_speed_mps * c.max_horizontal_speed_mps));
+    let run_v = run_v & ev[2].abs().lt(s(0.5 * c.max_vertical_speed_mps));
     let gains = [ph, ph, pv];
     let run = [run_h, run_h, run_v];
     let mut a_c = [s(0.0); 3];
@@ -200,7 +210,7 @@ pub fn control_of<R: Real>(
             let next = (st.integral_m_s[i] + e[i] * s(dt)).clamp_to(-lim, lim);
             st.integral_m_s[i] = R::select(run[i], next, st.integral_m_s[i]).finite_or(0.0);
         }
-        a_c[i] = x.ref_a_W[i] + s(gi.kp) * e[i] + s(gi.ki) * st.integral_m_s[i] + s(gi.kd) * (x.ref_v_W[i] - x.v_W[i]);
+        a_c[i] = x.ref_a_W[i] + s(gi.kp) * e[i] + s(gi.ki) * st.integral_m_s[i] + s(gi.kd) * ev[i];
     }
     a_c[2] = a_c[2].clamp_to(-0.8 * g, k.climb_max_mps2);
     if !(cfg.keep_position && cfg.keep_attitude) {
@@ -247,10 +257,23 @@ pub fn control_of<R: Real>(
             s(0.5) * (dot(b1, r3) - dot(b3, r1)),
             s(0.5) * (dot(b2, r1) - dot(b1, r2)),
         ];
+        // Ω_d from the reference's jerk (Ḟ ≈ m·j_r): ḃ₃ = m·(j_r − (b₃·j_r)·b₃)/|F|,
+        // Ω_d = (−b₂·ḃ₃, b₁·ḃ₃, 0) in the desired frame; e_Ω = ω − RᵀR_dΩ_d.
+        let e_w = if cfg.keep_position && cfg.keep_attitude {
+            let jr = x.ref_j_W;
+            let k_f = s(m) / dot(f_w, f_w).sqrt().max(s(0.1 * m * g.max(0.1)));
+            let b3j = dot(b3, jr);
+            let b3_dot: [R; 3] = std::array::from_fn(|i| (jr[i] - b3j * b3[i]) * k_f);
+            let (wd1, wd2) = (-dot(b2, b3_dot), dot(b1, b3_dot));
+            let wd_w: [R; 3] = std::array::from_fn(|i| b1[i] * wd1 + b2[i] * wd2);
+            [w[0] - dot(r1, wd_w), w[1] - dot(r2, wd_w), w[2] - dot(r3, wd_w)]
+        } else {
+            w
+        };
         [
-            s(-c.attitude_kr) * e_r[0] - s(c.rate_kw) * w[0],
-            s(-c.attitude_kr) * e_r[1] - s(c.rate_kw) * w[1],
-            s(-c.yaw_kr) * e_r[2] - s(c.yaw_kw) * w[2],
+            s(-c.attitude_kr) * e_r[0] - s(c.rate_kw) * e_w[0],
+            s(-c.attitude_kr) * e_r[1] - s(c.rate_kw) * e_w[1],
+            s(-c.yaw_kr) * e_r[2] - s(c.yaw_kw) * e_w[2],
         ]
     } else {
         let w_c = [

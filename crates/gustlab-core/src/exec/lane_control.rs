@@ -184,10 +184,11 @@ pub fn control_group<C: LaneController + Registered, const R: usize>(
     };
     // The reference: the set-points themselves for a hover reference, else each lane's sample
     // at its own clock.
-    let (ref_p_W, ref_v_W, ref_a_W, ref_yaw_rad) = if m.reference.is_hover() {
+    let (ref_p_W, ref_v_W, ref_a_W, ref_j_W, ref_yaw_rad) = if m.reference.is_hover() {
         let zero = [F4::splat(0.0); 3];
         (
             v3(|s| &s.inputs.setpoint.p_W),
+            zero,
             zero,
             zero,
             f(|s| s.inputs.setpoint.yaw_rad),
@@ -200,6 +201,7 @@ pub fn control_group<C: LaneController + Registered, const R: usize>(
             lanes(|s| &s.p_W),
             lanes(|s| &s.v_W),
             lanes(|s| &s.a_W),
+            lanes(|s| &s.j_W),
             F4(r.map(|s| s.yaw_rad)),
         )
     };
@@ -211,6 +213,7 @@ pub fn control_group<C: LaneController + Registered, const R: usize>(
         ref_p_W,
         ref_v_W,
         ref_a_W,
+        ref_j_W,
         ref_yaw_rad,
         manual: [
             f(|s| s.inputs.manual.thrust),

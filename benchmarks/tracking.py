@@ -1,0 +1,79 @@
+"""Tracking figures (measured, not asserted): the RMS and largest distance to the reference and the
+RMS attitude tracking error of `se3` and `pid` on the f450 preset, for each reference shape, in
+still air and in the preset's Table-1 thesis wind, 30 seeds each (the wind differs per seed).
+
+    python benchmarks/tracking.py          # writes benchmarks/results/tracking.md
+
+Each run: 30 s; the reference leaves the set-point at 8 s (after the climb from the ground);
+errors over 12–30 s. Figure-8 and circle: radius 2 m, 10 s a lap, 2 s ramp; waypoints: (3, 0, 0),
+(3, 3, 2), (0, 0, 0) m from the set-point at 2 m/s.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+import gustlab
+
+ROOT = Path(__file__).resolve().parents[1]
+SEEDS = 30
+SHAPES = {
+    "hover": {},
+    "circle": {},
+    "lemniscate": {},
+    "waypoints": {"waypoints": [{"offset_m": [3.0, 0.0, 0.0]}, {"offset_m": [3.0, 3.0, 2.0]},
+                                {"offset_m": [0.0, 0.0, 0.0]}]},
+}
+
+
+def errors(controller: str, shape: str, wind: bool) -> tuple[float, float, float]:
+    base = gustlab.load_preset("f450")
+    ref = {"type": shape, "start_s": 8.0, **SHAPES[shape]}
+    sc = base.with_updates({"control": {"controller": controller}, "reference": ref})
+    if not wind:
+        sc = sc.model_copy(update={"wind": ()})
+    r = gustlab.Simulator(sc, n=SEEDS, seed=1).run(30.0)
+    t = r.channel("t_s")[0]
+    keep = t >= 12.0
+    d = r.channel("track_pos_m")[:, keep]
+    a = r.channel("track_att_rad")[:, keep]
+    return float(np.sqrt((d**2).mean())), float(d.max()), float(np.degrees(np.sqrt((a**2).mean())))
+
+
+def main() -> None:
+    rows = []
+    for wind in (False, True):
+        for shape in SHAPES:
+            for c in ("se3", "pid"):
+                rms, mx, att = errors(c, shape, wind)
+                rows.append(f"| {'thesis Table 1' if wind else 'still air'} | {shape} | {c} | {rms:.3f} | {mx:.3f} | {att:.2f} |")
+                print(rows[-1], flush=True)
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    text = "\n".join([
+        "# Tracking figures (`python benchmarks/tracking.py`)",
+        "",
+        f"- date: {dt.datetime.now(dt.timezone.utc).isoformat(timespec='seconds')}; gustlab {gustlab.__version__}; "
+        f"load average {load}",
+        f"- f450 preset, {SEEDS} seeds per row, 30 s runs; the reference leaves the set-point at 8 s; errors over "
+        "12–30 s. Figure-8 and circle: radius 2 m, 10 s a lap (figure-8: peak 1.8 m/s, 1.6 m/s²); waypoints "
+        "(3, 0, 0), (3, 3, 2), (0, 0, 0) m at 2 m/s peak.",
+        "- distance = |p − p_ref| (m); attitude = angle between the body attitude and the reference's flat "
+        "attitude (thrust axis along a_ref + g, reference heading), degrees.",
+        "",
+        "| wind | reference | controller | RMS distance, m | max distance, m | RMS attitude error, ° |",
+        "|---|---|---|---:|---:|---:|",
+        *rows,
+        "",
+    ])
+    out = ROOT / "benchmarks" / "results" / "tracking.md"
+    out.write_text(text)
+    print(f"wrote {out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

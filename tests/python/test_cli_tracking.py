@@ -1,0 +1,70 @@
+"""Tracking a reference with the se3 controller from the command line, as a user types it, and
+the messages for a reference or controller that cannot be."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+
+def gustlab(*args):
+    return subprocess.run([sys.executable, "-m", "gustlab", *args], capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("controller", ["se3", "pid"])
+def test_fly_tracks_the_figure_eight_and_records_the_reference(tmp_path, controller):
+    out = gustlab("fly", "--preset", "f450", "--set", f"control.controller={controller}", "--set",
+                  "reference.type=lemniscate", "--set", "reference.start_s=8", "--seconds", "30",
+                  "--out", str(tmp_path), "--json")
+    assert out.returncode == 0, out.stderr
+    t = pq.read_table(tmp_path / "telemetry.parquet").to_pandas()
+    for col in ["ref_x_m", "ref_y_m", "ref_z_m", "track_pos_m", "track_att_rad"]:
+        assert col in t.columns
+    before, flying = t[t.t_s < 8.0], t[t.t_s >= 12.0]
+    # Before start_s the reference is the set-point; then it traces the figure-8 of half-length 2 m.
+    assert np.allclose(before[["ref_x_m", "ref_y_m", "ref_z_m"]].to_numpy(), [0.0, 0.0, 15.0])
+    assert flying.ref_x_m.max() > 1.9 and flying.ref_x_m.min() < -1.9 and flying.ref_y_m.abs().max() > 0.9
+    # The vehicle follows it: δ_pos is the L1 error against the reference, track_pos_m its distance.
+    assert np.allclose(t.delta_pos_m, (t.x_m - t.ref_x_m).abs() + (t.y_m - t.ref_y_m).abs(), atol=1e-9)
+    rms = float(np.sqrt((flying.track_pos_m ** 2).mean()))
+    assert rms < (0.15 if controller == "se3" else 0.6), rms
+    assert json.loads(out.stdout)["crashed"] == 0
+
+
+def test_se3_tracks_better_than_pid_on_the_figure_eight(tmp_path):
+    rms = {}
+    for c in ["se3", "pid"]:
+        out = gustlab("fly", "--preset", "f450", "--set", f"control.controller={c}", "--set",
+                      "reference.type=lemniscate", "--set", "reference.start_s=8", "--seconds", "30",
+                      "--out", str(tmp_path / c))
+        assert out.returncode == 0, out.stderr
+        t = pq.read_table(tmp_path / c / "telemetry.parquet").to_pandas()
+        rms[c] = float(np.sqrt((t[t.t_s >= 12.0].track_pos_m ** 2).mean()))
+    # se3 feeds the reference's velocity and acceleration forward; pid sees only its position.
+    assert rms["se3"] < 0.5 * rms["pid"], rms
+
+
+@pytest.mark.parametrize(
+    "sets, needles",
+    [
+        (["control.controller=lqr"], ["control.controller", "lqr", "se3", "thesis-pid"]),
+        (["reference.type=spiral"], ["reference.type", "spiral", "lemniscate", "waypoints"]),
+        (["reference.type=circle", "reference.period_s=1"],
+         ["reference.period_s = 1", "tilt limit", "control.max_tilt_deg"]),
+        (["reference.radius_m=-1"], ["reference.radius_m", "-1"]),
+        (["reference.type=waypoints"], ["reference.waypoints", "at least one"]),
+        (["control.se3.attitude_kr=-5"], ["control.se3.attitude_kr", "-5"]),
+    ],
+)
+def test_a_reference_or_controller_that_cannot_be_is_refused_by_name(sets, needles):
+    args = ["fly", "--preset", "f450", "--seconds", "1"]
+    for s in sets:
+        args += ["--set", s]
+    out = gustlab(*args)
+    assert out.returncode == 2, (out.returncode, out.stdout, out.stderr)
+    for n in needles:
+        assert n in out.stderr, (n, out.stderr)
+    assert "Traceback" not in out.stderr
