@@ -1,44 +1,100 @@
 // The world the vehicle flies in, in W coordinates (z up, metres): the ground (the clear colour), a sky dome
 // with a horizon, a two-level grid whose lines fade out with distance (no moiré far out), and
-// 10 m poles banded every metre as scale and height references. Unlit materials and fades baked
-// into vertex colours: with software WebGL every per-pixel operation costs frame rate.
+// 10 m poles banded every metre as scale and height references. Unlit materials, fades in vertex
+// colours or computed per line pixel: with software WebGL every per-pixel operation costs frame
+// rate, and so does every primitive and every draw call (a 1-cell-per-segment grid of 9,000 line
+// segments cost more than the rest of the scene; a pole of 10 meshes was 10 draw calls).
 import * as THREE from "three";
 
 export const SKY_TOP = 0x5b8fd0, HORIZON = 0xdde8f0, GROUND = 0xa3b18f;
 
-export function addEnvironment(scene: THREE.Scene, world: THREE.Group): void {
+/** What the view calls before each render (the grids' lines cut at the camera). */
+export interface Environment { beforeRender(camera: THREE.Camera, world: THREE.Object3D): void; }
+
+export function addEnvironment(scene: THREE.Scene, world: THREE.Group): Environment {
   // The ground is the clear colour: below the sky dome's rim everything is ground, at no
   // per-pixel cost (a full-screen ground mesh halves the frame rate with software WebGL).
   scene.background = new THREE.Color(GROUND);
   world.add(skyDome());
-  world.add(fadingGrid(1, 30, 0x7d8e6d, "grid-1m", 0.002), fadingGrid(10, 400, 0x5f7051, "grid-10m", 0.004));
+  const grids = [new FadingGrid(1, 30, 0x7d8e6d, "grid-1m", 0.002), new FadingGrid(10, 400, 0x5f7051, "grid-10m", 0.004)];
+  world.add(...grids.map((g) => g.lines));
   world.add(new THREE.AxesHelper(2)); // x red, y green, z blue (W)
   for (const [x, y] of [[10, 10], [10, -10], [-10, 10], [-10, -10]]) world.add(pole(x, y));
+  const frustum = new THREE.Frustum(), clip = new THREE.Matrix4();
+  return {
+    beforeRender(camera, w) {
+      // the view frustum's planes in W (the grids sit untransformed in `world`): clip = P V M p_W
+      clip.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse).multiply(w.matrixWorld);
+      frustum.setFromProjectionMatrix(clip);
+      for (const g of grids) g.clipTo(frustum.planes);
+    },
+  };
 }
 
-/** Grid lines every `cell` m out to `radius` m, in 1-cell segments whose colour goes from
- * `colour` at the origin to the ground colour at `radius` (the far lines vanish smoothly). */
-function fadingGrid(cell: number, radius: number, colour: number, name: string, z: number): THREE.LineSegments {
-  const n = Math.round(radius / cell);
-  const pos: number[] = [], col: number[] = [];
-  const near = new THREE.Color(colour), far = new THREE.Color(GROUND);
-  const c = (x: number, y: number) => near.clone().lerp(far, Math.min(1, Math.pow(Math.hypot(x, y) / radius, 1.5)));
-  for (let i = -n; i <= n; i++) {
-    for (let j = -n; j < n; j++) {
-      for (const [x0, y0, x1, y1] of [[i * cell, j * cell, i * cell, (j + 1) * cell], [j * cell, i * cell, (j + 1) * cell, i * cell]]) {
-        if (Math.hypot(x0, y0) > radius && Math.hypot(x1, y1) > radius) continue;
-        pos.push(x0, y0, z, x1, y1, z);
-        const a = c(x0, y0), b = c(x1, y1);
-        col.push(a.r, a.g, a.b, b.r, b.g, b.b);
-      }
+/** Grid lines every `cell` m out to `radius` m, each one line primitive from rim to rim, whose
+ * colour goes from `colour` at the origin to the ground colour at `radius` (the far lines vanish
+ * smoothly): the fade is computed per line pixel from its distance to the origin. */
+class FadingGrid {
+  readonly lines: THREE.LineSegments;
+  /** The whole lines (W, m): two points a line. */
+  private full: Float32Array;
+  private drawn: Float32Array;
+
+  constructor(cell: number, radius: number, colour: number, name: string, z: number) {
+    const n = Math.round(radius / cell);
+    const pos: number[] = [];
+    for (let i = -n; i <= n; i++) {
+      const half = Math.sqrt(n * n - i * i) * cell; // where line i meets the rim
+      if (half < cell) continue;
+      pos.push(i * cell, -half, z, i * cell, half, z, -half, i * cell, z, half, i * cell, z);
     }
+    this.full = new Float32Array(pos);
+    this.drawn = this.full.slice();
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(this.drawn, 3));
+    this.lines = new THREE.LineSegments(g, new THREE.ShaderMaterial({
+      uniforms: { near: { value: new THREE.Color(colour) }, far: { value: new THREE.Color(GROUND) }, radius: { value: radius } },
+      // position is in W: the fade of the distance to the origin
+      vertexShader: "varying vec2 vW;\nvoid main() { vW = position.xy; gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0); }",
+      fragmentShader: `uniform vec3 near; uniform vec3 far; uniform float radius; varying vec2 vW;
+void main() {
+  gl_FragColor = vec4(mix(near, far, min(1.0, pow(length(vW) / radius, 1.5))), 1.0);
+  #include <colorspace_fragment>
+}`,
+    }));
+    this.lines.frustumCulled = false;
+    this.lines.name = name;
   }
-  const g = new THREE.BufferGeometry();
-  g.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
-  g.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
-  const lines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true }));
-  lines.name = name;
-  return lines;
+
+  /** Draw only the part of each line inside the view frustum (`planes` in W, normals inward):
+   * software WebGL (SwiftShader) drops a line that reaches behind the camera instead of clipping
+   * it (the lines along the view direction vanished). */
+  clipTo(planes: THREE.Plane[]): void {
+    const f = this.full, d = this.drawn;
+    let m = 0;
+    for (let k = 0; k < f.length; k += 6) {
+      // the part t0 … t1 of a → b inside every plane (Liang–Barsky)
+      let t0 = 0, t1 = 1;
+      for (const pl of planes) {
+        const n = pl.normal;
+        const da = n.x * f[k] + n.y * f[k + 1] + n.z * f[k + 2] + pl.constant;
+        const db = n.x * f[k + 3] + n.y * f[k + 4] + n.z * f[k + 5] + pl.constant;
+        if (da < 0 && db < 0) { t0 = 1; t1 = 0; break; }
+        if (da < 0) t0 = Math.max(t0, da / (da - db));
+        else if (db < 0) t1 = Math.min(t1, da / (da - db));
+      }
+      if (t1 <= t0) continue;
+      for (let a = 0; a < 3; a++) {
+        const p = f[k + a], q = f[k + 3 + a];
+        d[m + a] = p + (q - p) * t0;
+        d[m + 3 + a] = p + (q - p) * t1;
+      }
+      m += 6;
+    }
+    const g = this.lines.geometry;
+    g.setDrawRange(0, m / 3);
+    (g.attributes.position as THREE.BufferAttribute).needsUpdate = true;
+  }
 }
 
 /** A hemisphere coloured from the horizon (its rim) to the zenith, drawn behind everything. */
@@ -59,17 +115,22 @@ function skyDome(): THREE.Mesh {
   return sky;
 }
 
-/** A 10 m pole in 1 m bands (red/white), standing on the ground at (x, y). */
-function pole(x: number, y: number): THREE.Group {
-  const g = new THREE.Group();
-  g.name = "pole";
-  const geo = new THREE.CylinderGeometry(0.05, 0.05, 1, 6);
-  const mats = [new THREE.MeshBasicMaterial({ color: 0xc0392b }), new THREE.MeshBasicMaterial({ color: 0xf4f4f4 })];
-  for (let k = 0; k < 10; k++) {
-    const band = new THREE.Mesh(geo, mats[k % 2]);
-    band.rotation.x = Math.PI / 2; // cylinder axis y → W z
-    band.position.set(x, y, k + 0.5);
-    g.add(band);
+/** A 10 m pole in 1 m bands (red/white), standing on the ground at (x, y): one mesh, each
+ * triangle coloured by the band its centre is in. */
+function pole(x: number, y: number): THREE.Mesh {
+  const bands = [0xc0392b, 0xf4f4f4].map((c) => new THREE.Color(c));
+  const geo = new THREE.CylinderGeometry(0.05, 0.05, 10, 6, 10).toNonIndexed();
+  geo.rotateX(Math.PI / 2); // cylinder axis y → W z
+  geo.translate(x, y, 5);
+  const pos = geo.attributes.position as THREE.BufferAttribute;
+  const colours = new Float32Array(pos.count * 3);
+  for (let t = 0; t < pos.count; t += 3) {
+    const zc = (pos.getZ(t) + pos.getZ(t + 1) + pos.getZ(t + 2)) / 3;
+    const c = bands[Math.min(9, Math.max(0, Math.floor(zc))) % 2];
+    for (let v = t; v < t + 3; v++) colours.set([c.r, c.g, c.b], 3 * v);
   }
-  return g;
+  geo.setAttribute("color", new THREE.BufferAttribute(colours, 3));
+  const mesh = new THREE.Mesh(geo, new THREE.MeshBasicMaterial({ vertexColors: true }));
+  mesh.name = "pole";
+  return mesh;
 }

@@ -2,7 +2,7 @@
 // simulation's z-up world frame W into three.js's y-up frame; inside it, coordinates are W.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { addEnvironment } from "./environment";
+import { addEnvironment, type Environment } from "./environment";
 import type { ModelInfo, State } from "./protocol";
 import { VehicleDrawing } from "./vehicle3d";
 import { WindField } from "./windfield";
@@ -22,6 +22,7 @@ export class View {
   /** The drawn vehicles: one, or one per design in compare mode (the first is the camera's). */
   drawings: VehicleDrawing[] = [];
   ghosts = false;
+  private environment: Environment;
   private windArrow: THREE.ArrowHelper;
   private setpoint: THREE.Group;
   private setpointBall: THREE.Mesh;
@@ -48,7 +49,7 @@ export class View {
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(10, 30, 10);
     this.scene.add(sun);
-    addEnvironment(this.scene, this.world);
+    this.environment = addEnvironment(this.scene, this.world);
 
     this.windArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 1, 0x1f4e9b, 0.3, 0.15);
     this.windArrow.name = "wind-arrow";
@@ -157,6 +158,8 @@ export class View {
         this.camera.lookAt(this.camera.position.clone().add(fwd));
       }
     }
+    this.camera.updateMatrixWorld();
+    this.environment.beforeRender(this.camera, this.world);
     this.renderer.render(this.scene, this.camera);
   }
 
