@@ -23,6 +23,13 @@ export const PAD_BUTTONS: [number, PadAction, string][] = [
 export type PadAction = "keep_altitude" | "keep_position" | "keep_attitude" | "camera" | "reset" | "pause";
 
 const held = new Set<string>();
+/** The keys that fly (their going down or up changes a stick or the set-point's motion). */
+const FLIGHT_KEYS = new Set(["w", "a", "s", "d", "r", "f", "q", "e"]);
+const keyListeners: ((t_ms: number) => void)[] = [];
+/** Call `f(event time, ms)` when a flight key goes down or up: the pilot sends the new sticks at
+ * once instead of at the next drawn frame (a frame takes 30–50 ms with software WebGL). */
+export function onFlightKey(f: (t_ms: number) => void): void { keyListeners.push(f); }
+const flightKey = (k: string, t: number) => { if (FLIGHT_KEYS.has(k)) for (const f of keyListeners) f(t); };
 // Time each key was down, by the events' own clock: the set-point moves by how long a key was
 // held, not by how many frames saw it (frames are slow with software WebGL).
 const downSince = new Map<string, number>();
@@ -31,8 +38,10 @@ window.addEventListener("keydown", (e) => {
   const tag = (e.target as HTMLElement)?.tagName;
   if (tag === "INPUT" || tag === "SELECT") return;
   const k = e.key.toLowerCase();
+  if (held.has(k)) return; // auto-repeat: nothing changed
   held.add(k);
   if (!downSince.has(k)) downSince.set(k, e.timeStamp);
+  flightKey(k, e.timeStamp);
 });
 const release = (k: string, t: number) => {
   const t0 = downSince.get(k);
@@ -40,8 +49,17 @@ const release = (k: string, t: number) => {
   downSince.delete(k);
   held.delete(k);
 };
-window.addEventListener("keyup", (e) => release(e.key.toLowerCase(), e.timeStamp));
-window.addEventListener("blur", () => { for (const k of [...held]) release(k, performance.now()); });
+window.addEventListener("keyup", (e) => {
+  const k = e.key.toLowerCase();
+  if (!held.has(k)) return;
+  release(k, e.timeStamp);
+  flightKey(k, e.timeStamp);
+});
+window.addEventListener("blur", () => {
+  const keys = [...held], t = performance.now();
+  for (const k of keys) release(k, t);
+  for (const k of keys) flightKey(k, t);
+});
 
 /** Seconds `pos` was held minus seconds `neg` was held since the last call for that key. */
 export function takeHeldSeconds(pos: string, neg: string): number {

@@ -4,7 +4,7 @@ import "./style.css";
 import { comparePanel } from "./compare";
 import { Connection } from "./connection";
 import { Hud } from "./hud";
-import { firstPad, padPresses } from "./input";
+import { firstPad, onFlightKey, padPresses } from "./input";
 import { controlPanel, pidPanel, settingsPanel, statsPanel } from "./panels";
 import { fixed, norm, within } from "./format";
 import { Pilot } from "./pilot";
@@ -200,6 +200,9 @@ function streakAir(s: State): [number, number, number] {
   const k = app.hello?.wind_force_to_air_mps_per_n ?? 0;
   return [0, 1, 2].map((i) => s.wind_v_W[i] + k * s.wind_force_W_n[i]) as [number, number, number];
 }
+
+// A flight key's new sticks leave on its event, not at the next drawn frame.
+onFlightKey((t) => { if (app.control && conn.open && !app.replay?.active) pilot.key(app.control, t); });
 
 let last = performance.now(), frames = 0, fpsT = last, hudT = 0;
 function frame(now: number): void {

@@ -9,17 +9,25 @@ import type { ControlState } from "./protocol";
 
 export const SETPOINT_SPEED_MPS = 3; // W/A/S/D with keep position
 export const CLIMB_SPEED_MPS = 2; // R/F with keep altitude
+/** A key event sends at once unless the last key event's send left less than this ago (then the
+ * next frame sends the newest sticks): a burst of key events does not flood the socket. The server
+ * applies sticks at its 60 Hz tick, so a closer pair would only overwrite one another there. */
+export const MIN_KEY_SEND_GAP_MS = 15;
 
 export class Pilot {
   setpoint: [number, number, number] = [0, 0, 15];
   private pending: [number, number, number] | null = null;
   private dirty = false;
   private lastSent = 0;
+  private lastKeySent = -Infinity;
   private lastSticks = "";
   private lastSetpointSent = 0;
   private seq = 0;
   private lastTick = NaN;
-  /** seq → send time (ms) of the stick messages not yet seen in a State. */
+  /** Event time (ms) of the earliest key change not yet sent: the latency of a stick starts at its key. */
+  private inputAt: number | null = null;
+  /** seq → time (ms) of the stick messages not yet seen in a State: the key event's time for a key's
+   * change, else the send time. */
   readonly pendingSticks = new Map<number, number>();
 
   constructor(private conn: Connection) {}
@@ -41,8 +49,18 @@ export class Pilot {
     return Math.max(0, Math.min(1, up >= 0 ? h + (1 - h) * 0.6 * up : h * (1 + 0.6 * up)));
   }
 
-  /** Called every frame while live. The set-point moves by the wall time since the last call
-   * (not the frame time, which the renderer caps): slow frames do not slow the keys. */
+  /** A flight key went down or up at `t_ms` (its event's time): send now, not at the next frame. */
+  key(c: ControlState, t_ms: number): void {
+    this.inputAt = Math.min(this.inputAt ?? t_ms, t_ms);
+    const now = performance.now();
+    if (now - this.lastKeySent < MIN_KEY_SEND_GAP_MS) return; // the next frame sends it
+    this.lastKeySent = now;
+    this.tick(c, now);
+  }
+
+  /** Called every frame while live and on a flight key. The set-point moves by the wall time
+   * since the last call (not the frame time, which the renderer caps): slow frames do not slow
+   * the keys. A stick message leaves when the sticks changed, else every 250 ms. */
   tick(c: ControlState, now: number): void {
     const dt = Number.isFinite(this.lastTick) ? Math.min(0.5, (now - this.lastTick) / 1000) : 0;
     this.lastTick = now;
@@ -69,10 +87,12 @@ export class Pilot {
       yaw_rate: a.yaw,
     };
     const key = JSON.stringify(sticks);
-    if (key === this.lastSticks && now - this.lastSent < 250) return;
+    const changedAt = key === this.lastSticks ? null : Math.min(now, this.inputAt ?? now);
+    this.inputAt = null;
+    if (changedAt === null && now - this.lastSent < 250) return;
     this.lastSticks = key; this.lastSent = now;
     this.seq++;
-    this.pendingSticks.set(this.seq, now);
+    this.pendingSticks.set(this.seq, changedAt ?? now);
     if (this.pendingSticks.size > 50) this.pendingSticks.delete(this.pendingSticks.keys().next().value as number);
     this.conn.send({ type: "manual", ...sticks, seq: this.seq });
   }
@@ -85,5 +105,5 @@ export class Pilot {
   }
 
   /** Forget stick history (a new session). */
-  restart(): void { this.lastSticks = ""; this.pendingSticks.clear(); this.pending = null; this.dirty = false; }
+  restart(): void { this.lastSticks = ""; this.pendingSticks.clear(); this.pending = null; this.dirty = false; this.inputAt = null; }
 }
