@@ -51,6 +51,12 @@ def test_four_designs_fly_in_one_wind_side_by_side_with_a_live_table(browser, ba
         expect(rows.nth(1)).to_contain_text("hexa")
         page.wait_for_function("""[...document.querySelectorAll('#compare-table tbody tr')]
             .every(r => parseFloat(r.cells[3].textContent) > 0 && r.cells[5].textContent === 'ok')""", timeout=20_000)
+        # the table is text: it changes a few times a second, not at every one of the 60 states a second
+        changes = page.evaluate("""() => new Promise((res) => { let n = 0;
+            const o = new MutationObserver(() => n++);
+            o.observe(document.querySelector('#compare-table tbody'), { subtree: true, childList: true, characterData: true });
+            setTimeout(() => { o.disconnect(); res(n); }, 2000); })""")
+        assert 2 <= changes <= 12, changes
         page.locator("#compare-stop").click()
         page.wait_for_function("gustlab.compare === null && gustlab.view.drawings.length === 1", timeout=20_000)
 

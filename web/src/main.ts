@@ -60,7 +60,7 @@ app.plots = plots;
 const compare = comparePanel(conn, (f, m) => showError(f, m));
 const showStudy = studySection(document.querySelector("#panel-stats .body") as HTMLElement, conn);
 
-let errorTimer = 0;
+let errorTimer = 0, tableT = -Infinity;
 function showError(field: string, message: string): void {
   app.errors.push(`${field}: ${message}`);
   errorBox.textContent = `Rejected — ${field}: ${message}`;
@@ -106,7 +106,8 @@ conn.on((m) => {
     case "compare_state":
       app.compareStates = m.states;
       plots.push(m.states.map(sample));
-      compare.table(m);
+      // The table is text, like the HUD: 4 Hz keeps DOM layout and paint out of most frames.
+      if (performance.now() - tableT > 250) { tableT = performance.now(); compare.table(m); }
       break;
     case "compare_status": showCompare(m); break;
     case "control": setControl(m.control); break;
