@@ -10,6 +10,12 @@ import { WindField } from "./windfield";
 export type CameraMode = "orbit" | "pursuit" | "onboard";
 /** Compare mode: designs drawn side by side (this far apart in y) or as ghosts on one set-point. */
 export const SIDE_BY_SIDE_M = 2.0;
+/** Software WebGL (SwiftShader, llvmpipe) pays per pixel, and so do the read-back and compositing
+ * of each frame: the view is drawn at the first of these fractions of the screen's resolution,
+ * the next one while frames run below ADAPT_LOW_FPS, the previous one again above ADAPT_HIGH_FPS
+ * (judged every ADAPT_S). */
+export const SOFTWARE_PIXEL_RATIOS = [0.75, 0.625, 0.5];
+const ADAPT_LOW_FPS = 28, ADAPT_HIGH_FPS = 45, ADAPT_S = 2;
 
 export class View {
   readonly renderer: THREE.WebGLRenderer;
@@ -33,6 +39,11 @@ export class View {
   drawnState: State | null = null;
   /** True when WebGL runs in software (the view is drawn at reduced resolution). */
   readonly software: boolean;
+  /** The fraction of the screen's resolution the view is drawn at. */
+  pixelRatio: number;
+  private ratioStep = 0;
+  private adaptT = NaN;
+  private adaptFrames = 0;
   /** The air velocity the streaks moved with in the last frame, W m/s. */
   streakAir_W_mps: [number, number, number] = [0, 0, 0];
 
@@ -40,8 +51,8 @@ export class View {
     // No MSAA: with software WebGL (headless, VMs) it costs more than the whole scene.
     this.renderer = new THREE.WebGLRenderer({ antialias: false, powerPreference: "high-performance" });
     this.software = isSoftwareGl(this.renderer);
-    // Software WebGL (SwiftShader, llvmpipe) pays per pixel: draw at 75 % resolution there.
-    this.renderer.setPixelRatio(this.software ? 0.75 : 1);
+    this.pixelRatio = this.software ? SOFTWARE_PIXEL_RATIOS[0] : 1;
+    this.renderer.setPixelRatio(this.pixelRatio);
     host.appendChild(this.renderer.domElement);
     this.world.rotation.x = -Math.PI / 2; // W z-up → three y-up
     this.scene.add(this.world);
@@ -161,6 +172,24 @@ export class View {
     this.camera.updateMatrixWorld();
     this.environment.beforeRender(this.camera, this.world);
     this.renderer.render(this.scene, this.camera);
+    this.adaptResolution(performance.now());
+  }
+
+  /** Software WebGL: a step down the resolutions while the frame rate is low, up while it is high. */
+  private adaptResolution(now: number): void {
+    if (!this.software) return;
+    if (!Number.isFinite(this.adaptT)) { this.adaptT = now; this.adaptFrames = 0; return; }
+    this.adaptFrames++;
+    if (now - this.adaptT < 1000 * ADAPT_S) return;
+    const fps = (1000 * this.adaptFrames) / (now - this.adaptT);
+    this.adaptT = now; this.adaptFrames = 0;
+    const want = this.ratioStep + (fps < ADAPT_LOW_FPS ? 1 : fps > ADAPT_HIGH_FPS ? -1 : 0);
+    const step = Math.max(0, Math.min(SOFTWARE_PIXEL_RATIOS.length - 1, want));
+    if (step === this.ratioStep) return;
+    this.ratioStep = step;
+    this.pixelRatio = SOFTWARE_PIXEL_RATIOS[step];
+    this.renderer.setPixelRatio(this.pixelRatio);
+    this.resize();
   }
 
   /** Fraction of a 9 × 9 grid of camera rays that hit a drawn vehicle within 2 m (a blocked view). */
