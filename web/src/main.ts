@@ -4,7 +4,7 @@ import "./style.css";
 import { comparePanel } from "./compare";
 import { Connection } from "./connection";
 import { Hud } from "./hud";
-import { firstPad, padPresses } from "./input";
+import { firstPad, onFlightKey, padPresses } from "./input";
 import { controlPanel, pidPanel, settingsPanel, statsPanel } from "./panels";
 import { fixed, norm, within } from "./format";
 import { Pilot } from "./pilot";
@@ -60,7 +60,7 @@ app.plots = plots;
 const compare = comparePanel(conn, (f, m) => showError(f, m));
 const showStudy = studySection(document.querySelector("#panel-stats .body") as HTMLElement, conn);
 
-let errorTimer = 0;
+let errorTimer = 0, tableT = -Infinity;
 function showError(field: string, message: string): void {
   app.errors.push(`${field}: ${message}`);
   errorBox.textContent = `Rejected — ${field}: ${message}`;
@@ -106,7 +106,8 @@ conn.on((m) => {
     case "compare_state":
       app.compareStates = m.states;
       plots.push(m.states.map(sample));
-      compare.table(m);
+      // The table is text, like the HUD: 4 Hz keeps DOM layout and paint out of most frames.
+      if (performance.now() - tableT > 250) { tableT = performance.now(); compare.table(m); }
       break;
     case "compare_status": showCompare(m); break;
     case "control": setControl(m.control); break;
@@ -200,6 +201,9 @@ function streakAir(s: State): [number, number, number] {
   const k = app.hello?.wind_force_to_air_mps_per_n ?? 0;
   return [0, 1, 2].map((i) => s.wind_v_W[i] + k * s.wind_force_W_n[i]) as [number, number, number];
 }
+
+// A flight key's new sticks leave on its event, not at the next drawn frame.
+onFlightKey((t) => { if (app.control && conn.open && !app.replay?.active) pilot.key(app.control, t); });
 
 let last = performance.now(), frames = 0, fpsT = last, hudT = 0;
 function frame(now: number): void {
