@@ -34,10 +34,8 @@ SHAPES = {
 def errors(controller: str, shape: str, wind: bool) -> tuple[float, float, float]:
     base = gustlab.load_preset("f450")
     ref = {"type": shape, "start_s": 8.0, **SHAPES[shape]}
-    sc = base.with_updates({"control": {"controller": controller}, "reference": ref})
-    if not wind:
-        sc = sc.model_copy(update={"wind": ()})
-    r = gustlab.Simulator(sc, n=SEEDS, seed=1).run(30.0)
+    sc = base.with_updates({"control": {"controller": controller}, "reference": ref, **({} if wind else {"wind": []})})
+    r = gustlab.Simulator(sc, n=SEEDS, seed=1).run(30.0, record="full")
     t = r.channel("t_s")[0]
     keep = t >= 12.0
     d = r.channel("track_pos_m")[:, keep]

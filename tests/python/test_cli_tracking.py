@@ -9,6 +9,8 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
+import gustlab as gl
+
 
 def gustlab(*args):
     return subprocess.run([sys.executable, "-m", "gustlab", *args], capture_output=True, text=True, timeout=300)
@@ -30,21 +32,23 @@ def test_fly_tracks_the_figure_eight_and_records_the_reference(tmp_path, control
     # The vehicle follows it: δ_pos is the L1 error against the reference, track_pos_m its distance.
     assert np.allclose(t.delta_pos_m, (t.x_m - t.ref_x_m).abs() + (t.y_m - t.ref_y_m).abs(), atol=1e-9)
     rms = float(np.sqrt((flying.track_pos_m ** 2).mean()))
-    assert rms < (0.15 if controller == "se3" else 0.6), rms
+    assert rms < 0.15, rms
     assert json.loads(out.stdout)["crashed"] == 0
 
 
-def test_se3_tracks_better_than_pid_on_the_figure_eight(tmp_path):
+def test_se3_tracks_better_than_pid_in_still_air():
     rms = {}
     for c in ["se3", "pid"]:
-        out = gustlab("fly", "--preset", "f450", "--set", f"control.controller={c}", "--set",
-                      "reference.type=lemniscate", "--set", "reference.start_s=8", "--seconds", "30",
-                      "--out", str(tmp_path / c))
-        assert out.returncode == 0, out.stderr
-        t = pq.read_table(tmp_path / c / "telemetry.parquet").to_pandas()
-        rms[c] = float(np.sqrt((t[t.t_s >= 12.0].track_pos_m ** 2).mean()))
-    # se3 feeds the reference's velocity and acceleration forward; pid sees only its position.
+        sc = gl.load_preset("f450").with_updates(
+            {"control": {"controller": c}, "reference": {"type": "lemniscate", "start_s": 8.0}, "wind": []})
+        assert sc.wind == ()
+        r = gl.Simulator(sc, n=1, seed=1).run(30.0)
+        keep = r.channel("t_s")[0] >= 12.0
+        rms[c] = float(np.sqrt((r.channel("track_pos_m")[0][keep] ** 2).mean()))
+    # Both feed the reference forward; se3 also its jerk (the desired body rates) and tracks the
+    # attitude on SO(3): 1.8 cm against 5.2 cm when measured.
     assert rms["se3"] < 0.5 * rms["pid"], rms
+    assert rms["se3"] < 0.03, rms
 
 
 @pytest.mark.parametrize(
