@@ -410,3 +410,27 @@ def test_keep_altitude_off_keeps_the_thrust_the_hold_gave_and_a_stale_stick_does
     assert max(abs(z - z0) for z in zs) < 1.0, zs
     [back] = s.handle(P.SetModes(type="modes", keep_altitude=True))
     assert back.control.hover_thrust_stick == hover_thrust_stick(s.sim)
+
+
+def test_switching_to_se3_live_keeps_the_vehicle_flying_and_its_gains_are_served():
+    """The page's controller switch offers every controller with gains (the schema's list, se3
+    included): switching the f450 from pid to se3 in flight keeps it at its set-point, the
+    control state carries se3's PID tables, and a gains message for se3 is applied."""
+    from gustlab.config import load_preset
+    from gustlab.server import protocol as P
+    from gustlab.server.session import Session
+
+    s = Session(load_preset("f450").with_updates({"wind": []}))
+    wall = 0.0
+    for _ in range(int(10.0 * 30)):  # climb to the 15 m set-point
+        wall += 1 / 30
+        s.tick(wall)
+    [reply] = s.handle(P.SetController(type="controller", controller="se3"))
+    assert reply.control.controller == "se3" and set(reply.control.se3) == {"position", "altitude"}
+    [reply] = s.handle(P.SetGains(type="gains", controller="se3", loop="position", kp=2.5))
+    assert reply.control.se3["position"].kp == 2.5 and s.sim.scenario.control.se3.position.kp == 2.5
+    for _ in range(int(5.0 * 30)):
+        wall += 1 / 30
+        state = s.tick(wall)
+    assert state.status == "ok"
+    assert abs(state.p_W[2] - 15.0) < 0.1 and abs(state.p_W[0]) < 0.05 and abs(state.p_W[1]) < 0.05, state.p_W

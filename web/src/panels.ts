@@ -136,7 +136,7 @@ export function settingsPanel(conn: Connection, onError: (field: string, message
 export function pidPanel(conn: Connection, controllers: () => ControllerInfo[]): (c: ControlState) => void {
   const b = body("panel-pid");
   const pick = el("select", { id: "pid-controller" });
-  pick.addEventListener("change", () => conn.send({ type: "controller", controller: pick.value as "pid" }));
+  pick.addEventListener("change", () => conn.send({ type: "controller", controller: pick.value as "pid" | "se3" }));
   const gains = el("div", { id: "pid-gains" });
   b.append(row("controller", pick), gains);
   let offered = "";
@@ -151,7 +151,7 @@ export function pidPanel(conn: Connection, controllers: () => ControllerInfo[]):
     }
     pick.value = c.controller;
     const own = list.find((x) => x.name === c.controller)?.gains;
-    const ctl = (own ?? flyable[0]?.gains ?? "thesis_pid") as "pid" | "thesis_pid";
+    const ctl = (own ?? flyable[0]?.gains ?? "thesis_pid") as "pid" | "thesis_pid" | "se3";
     const loops = c[ctl];
     const key = ctl + Object.keys(loops).join();
     if (key !== builtFor) {

@@ -99,6 +99,8 @@ export interface ControlState {
   setpoint_yaw_deg: number;
   pid: Record<string, Gains>;
   thesis_pid: Record<string, Gains>;
+  /** The se3 controller's PID tables (position, altitude); its attitude gains are scalars, set through Settings or the config */
+  se3: Record<string, Gains>;
   /** Thrust stick 0..1 that hovers with this controller (the page centres its thrust there when keep altitude is off) */
   hover_thrust_stick: number;
 }
@@ -111,7 +113,7 @@ export interface Design {
   tilt_deg?: number | null;
   arm_length_m?: number | null;
   payload_kg?: number | null;
-  controller?: "thesis-pid" | "pid" | null;
+  controller?: "thesis-pid" | "pid" | "se3" | null;
 }
 
 /**  */
@@ -189,17 +191,17 @@ export interface SetModes {
  * ``thesis_pid`` has position, altitude, attitude and yaw. */
 export interface SetGains {
   type: "gains";
-  controller: "pid" | "thesis_pid";
+  controller: "pid" | "thesis_pid" | "se3";
   loop: "position" | "altitude" | "attitude" | "yaw" | "rate" | "yaw_rate";
   kp?: number | null;
   ki?: number | null;
   kd?: number | null;
 }
 
-/** Switch the controller (its gains are in ControlState.pid / .thesis_pid); memory is kept. */
+/** Switch the controller (its gains are in ControlState.pid / .thesis_pid / .se3); memory is kept. */
 export interface SetController {
   type: "controller";
-  controller: "pid" | "thesis-pid";
+  controller: "pid" | "thesis-pid" | "se3";
 }
 
 /** Run control: pause, resume, reset to the initial state, or one control period while paused. */

@@ -81,7 +81,7 @@ class SetGains(_Msg):
     ``thesis_pid`` has position, altitude, attitude and yaw."""
 
     type: Literal["gains"]
-    controller: Literal["pid", "thesis_pid"]
+    controller: Literal["pid", "thesis_pid", "se3"]
     loop: LoopName
     kp: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
     ki: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
@@ -89,10 +89,10 @@ class SetGains(_Msg):
 
 
 class SetController(_Msg):
-    """Switch the controller (its gains are in ControlState.pid / .thesis_pid); memory is kept."""
+    """Switch the controller (its gains are in ControlState.pid / .thesis_pid / .se3); memory is kept."""
 
     type: Literal["controller"]
-    controller: Literal["pid", "thesis-pid"]
+    controller: Literal["pid", "thesis-pid", "se3"]
 
 
 class SimCommand(_Msg):
@@ -233,7 +233,7 @@ class Design(_Msg):
     tilt_deg: Finite | None = None
     arm_length_m: Finite | None = None
     payload_kg: Finite | None = None
-    controller: Literal["thesis-pid", "pid"] | None = None
+    controller: Literal["thesis-pid", "pid", "se3"] | None = None
 
 
 class CompareStart(_Msg):
@@ -304,6 +304,8 @@ class ControlState(_Msg):
     setpoint_yaw_deg: float
     pid: dict[str, Gains]
     thesis_pid: dict[str, Gains]
+    se3: dict[str, Gains] = Field(description="The se3 controller's PID tables (position, altitude); its attitude "
+                                  "gains are scalars, set through Settings or the config")
     hover_thrust_stick: float = Field(description="Thrust stick 0..1 that hovers with this controller (the page centres "
                                       "its thrust there when keep altitude is off)")
 

@@ -42,7 +42,7 @@ def control_state(sim: Simulator, thrust_trim: float | None = None) -> P.Control
                           keep_altitude=c["keep_altitude"], keep_position=c["keep_position"],
                           setpoint_position_m=tuple(c["setpoint_position_m"]),
                           setpoint_yaw_deg=c["setpoint_yaw_deg"], pid=loops(c["pid"]),
-                          thesis_pid=loops(c["thesis_pid"]),
+                          thesis_pid=loops(c["thesis_pid"]), se3=loops(c["se3"]),
                           hover_thrust_stick=hover_thrust_stick(sim) if thrust_trim is None else thrust_trim)
 
 
