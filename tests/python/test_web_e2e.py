@@ -123,9 +123,9 @@ def test_settings_inputs_come_from_the_schema_and_refuse_what_it_refuses(page):
     expect(page.locator("#error")).to_contain_text("airframe.payload_kg: empty")
     time.sleep(0.5)
     assert js(page, "gustlab.hello.model.rotors") == rotors_before  # nothing was applied
-    assert [c["name"] for c in js(page, "gustlab.hello.controllers")] == ["thesis-pid", "pid", "open-loop"]
+    assert [c["name"] for c in js(page, "gustlab.hello.controllers")] == ["thesis-pid", "pid", "se3", "open-loop"]
     options = page.locator("#pid-controller option").evaluate_all("os => os.map(o => o.value)")
-    assert options == ["thesis-pid", "pid"]  # the controllers with gains
+    assert options == ["thesis-pid", "pid", "se3"]  # the controllers with gains
 
 
 def test_pid_slider_changes_the_gains_the_server_uses(page):
@@ -250,6 +250,16 @@ def test_controller_switch_in_the_pid_panel_changes_the_servers_controller(page)
     page.locator("#pidn-rate-kp").fill("30")
     page.locator("#pidn-rate-kp").press("Enter")
     page.wait_for_function("() => gustlab.control.pid.rate.kp === 30", timeout=5_000)
+    page.locator("#pid-controller").select_option("se3")  # its PID tables: position and altitude
+    page.wait_for_function("() => gustlab.control.controller === 'se3'", timeout=5_000)
+    expect(page.locator("#pid-shown")).to_contain_text("se3 gains")
+    expect(page.locator("#pid-position-kp")).to_have_count(1)
+    expect(page.locator("#pid-rate-kp")).to_have_count(0)
+    page.locator("#pidn-altitude-kp").fill("2.5")
+    page.locator("#pidn-altitude-kp").press("Enter")
+    page.wait_for_function("() => gustlab.control.se3.altitude.kp === 2.5", timeout=5_000)
+    time.sleep(1.0)
+    assert js(page, "gustlab.state.status") == "ok"
     page.locator("#pid-controller").select_option("thesis-pid")
     page.wait_for_function("() => gustlab.control.controller === 'thesis-pid'", timeout=5_000)
     expect(page.locator("#pid-rate-kp")).to_have_count(0)
