@@ -55,7 +55,7 @@ def main() -> None:
     text = "\n".join([
         "# Tracking figures (`python benchmarks/tracking.py`)",
         "",
-        f"- date: {dt.datetime.now(dt.timezone.utc).isoformat(timespec='seconds')}; gustlab {gustlab.__version__}; "
+        f"- date: {dt.datetime.now(dt.UTC).isoformat(timespec='seconds')}; gustlab {gustlab.__version__}; "
         f"load average {load}",
         f"- f450 preset, {SEEDS} seeds per row, 30 s runs; the reference leaves the set-point at 8 s; errors over "
         "12–30 s. Figure-8 and circle: radius 2 m, 10 s a lap (figure-8: peak 1.8 m/s, 1.6 m/s²); waypoints "
