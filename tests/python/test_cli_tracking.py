@@ -72,3 +72,14 @@ def test_a_reference_or_controller_that_cannot_be_is_refused_by_name(sets, needl
     for n in needles:
         assert n in out.stderr, (n, out.stderr)
     assert "Traceback" not in out.stderr
+
+
+def test_help_names_the_controllers_and_references_the_schema_has():
+    from gustlab.config import engine_schema
+
+    out = gustlab("--help")
+    assert out.returncode == 0
+    for c in engine_schema.controllers():
+        assert c["name"] in out.stdout, c["name"]
+    for r in engine_schema.spec("ReferenceConfig", "type")["values"]:
+        assert r in out.stdout, r
