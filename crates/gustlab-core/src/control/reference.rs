@@ -134,7 +134,7 @@ impl Reference {
     #[inline]
     pub fn sample(&self, t_s: f64, sp: &Setpoint) -> ReferenceSample {
         let tau = t_s - self.start_s;
-        if self.kind == ReferenceKind::Hover || !(tau > 0.0) {
+        if self.kind == ReferenceKind::Hover || tau.is_nan() || tau <= 0.0 {
             return ReferenceSample::hold(sp);
         }
         let (f, v, a, j) = match self.kind {
