@@ -168,3 +168,12 @@ def test_python_and_engine_validation_agree(case):
 
 def test_the_unchanged_base_is_valid_on_both_sides():
     assert _python_fields(BASE) is None and _engine_field(BASE) is None
+
+
+def test_the_controller_name_lists_are_the_schemas():
+    from gustlab.server import protocol as P
+
+    listed = engine_schema.controllers()
+    assert typing.get_args(control.ControllerKind) == tuple(c["name"] for c in listed)
+    assert typing.get_args(P.FlyableController) == tuple(c["name"] for c in listed if c["gains"])
+    assert typing.get_args(P.GainsKey) == tuple(c["gains"] for c in listed if c["gains"])

@@ -191,7 +191,7 @@ export interface SetModes {
  * ``thesis_pid`` has position, altitude, attitude and yaw. */
 export interface SetGains {
   type: "gains";
-  controller: "pid" | "thesis_pid" | "se3";
+  controller: "thesis_pid" | "pid" | "se3";
   loop: "position" | "altitude" | "attitude" | "yaw" | "rate" | "yaw_rate";
   kp?: number | null;
   ki?: number | null;
@@ -201,7 +201,7 @@ export interface SetGains {
 /** Switch the controller (its gains are in ControlState.pid / .thesis_pid / .se3); memory is kept. */
 export interface SetController {
   type: "controller";
-  controller: "pid" | "thesis-pid" | "se3";
+  controller: "thesis-pid" | "pid" | "se3";
 }
 
 /** Run control: pause, resume, reset to the initial state, or one control period while paused. */

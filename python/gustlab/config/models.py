@@ -84,6 +84,9 @@ class SimSections(Section):
         if self.ground.enabled and z0 < 0.0:
             problems.append(("initial.position_m[2]", z0, "z ≥ 0 (above the ground) while ground.enabled",
                              "below the ground"))
+        if self.reference.type == "waypoints" and not self.reference.waypoints:
+            problems.append(("reference.waypoints", [], 'at least one [[reference.waypoints]] table with offset_m '
+                             'when reference.type = "waypoints"', "an empty list"))
         n = self.airframe.rotors
         for i, f in enumerate(self.failures):
             if f.rotor > n:

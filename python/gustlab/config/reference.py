@@ -1,8 +1,9 @@
 """What the position loops track (mirrors ``ReferenceConfig`` and ``WaypointConfig`` of
 ``crates/gustlab-core/src/config/reference.rs``): the set-point (hover), waypoints, a circle or a
 figure-8, placed at ``control.setpoint_position_m`` and starting there at rest. Defaults, ranges,
-units and docs come from the engine's schema; the engine checks that a waypoints reference has
-waypoints and that no shape asks for more acceleration than the tilt limit gives.
+units and docs come from the engine's schema. A waypoints reference needs waypoints (checked in
+``models.py`` as in validate.rs); that no shape asks for more acceleration than the tilt limit
+gives is checked when the engine builds the model.
 """
 
 from __future__ import annotations

@@ -17,6 +17,7 @@ from typing import Annotated, Literal, Union, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, TypeAdapter
 
+from ..config.control import ControllerKind
 from ..config.engine_schema import spec
 
 PROTOCOL_VERSION = 1
@@ -74,6 +75,11 @@ class SetModes(_Msg):
 
 
 LoopName = Literal["position", "altitude", "attitude", "yaw", "rate", "yaw_rate"]
+FlyableController = Literal["thesis-pid", "pid", "se3"]
+"""The controllers with gains (the schema's controllers whose ``gains`` key is set), in its order."""
+GainsKey = Literal["thesis_pid", "pid", "se3"]
+"""The ``control`` keys of their gains. ``tests/python/test_schema.py`` checks both against the
+engine's schema, as it checks ``ControllerKind``."""
 
 
 class SetGains(_Msg):
@@ -81,7 +87,7 @@ class SetGains(_Msg):
     ``thesis_pid`` has position, altitude, attitude and yaw."""
 
     type: Literal["gains"]
-    controller: Literal["pid", "thesis_pid", "se3"]
+    controller: GainsKey
     loop: LoopName
     kp: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
     ki: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
@@ -92,7 +98,7 @@ class SetController(_Msg):
     """Switch the controller (its gains are in ControlState.pid / .thesis_pid / .se3); memory is kept."""
 
     type: Literal["controller"]
-    controller: Literal["pid", "thesis-pid", "se3"]
+    controller: FlyableController
 
 
 class SimCommand(_Msg):
@@ -233,7 +239,7 @@ class Design(_Msg):
     tilt_deg: Finite | None = None
     arm_length_m: Finite | None = None
     payload_kg: Finite | None = None
-    controller: Literal["thesis-pid", "pid", "se3"] | None = None
+    controller: FlyableController | None = None
 
 
 class CompareStart(_Msg):
@@ -296,7 +302,7 @@ class Gains(_Msg):
 class ControlState(_Msg):
     """The control section the server is flying with right now."""
 
-    controller: Literal["thesis-pid", "pid", "se3", "open-loop"]
+    controller: ControllerKind
     keep_attitude: bool
     keep_altitude: bool
     keep_position: bool
