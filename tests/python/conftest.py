@@ -4,6 +4,7 @@ the package is imported from ``python/`` (src layout), hypothesis runs without d
 import sys
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, settings
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -45,3 +46,26 @@ def _csp_safe_wait_for_function() -> None:
 
 
 _csp_safe_wait_for_function()
+
+
+# Shared by the browser and server test modules (a module may define its own, e.g. a server with a
+# settings file): one Chromium and one server per module.
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    from web_util import CHROMIUM_ARGS
+
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path="/usr/bin/chromium", args=CHROMIUM_ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture(scope="module")
+def base():
+    """A real server on loopback (``server_util.running_server``) with no settings file."""
+    from server_util import running_server
+
+    with running_server() as url:
+        yield url

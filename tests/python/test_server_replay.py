@@ -17,14 +17,8 @@ import pyarrow.parquet as pq
 import pytest
 from websockets.asyncio.client import connect
 
-from server_util import fly_telemetry, post, running_server
+from server_util import fly_telemetry, post
 from test_server import next_of, state_after, ws_url
-
-
-@pytest.fixture(scope="module")
-def base():
-    with running_server() as url:
-        yield url
 
 
 @pytest.fixture(scope="module")

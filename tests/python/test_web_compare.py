@@ -7,27 +7,12 @@ import json
 import time
 
 import pytest
-from playwright.sync_api import expect, sync_playwright
+from playwright.sync_api import expect
 
-from server_util import running_server
-from web_util import CHROMIUM_ARGS, open_page
+from web_util import open_page
 
 DESIGNS = [{"name": "quad", "rotors": 4}, {"name": "hexa", "rotors": 6}, {"name": "octo", "rotors": 8},
            {"name": "quad pid", "rotors": 4, "controller": "pid"}]
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path="/usr/bin/chromium", args=CHROMIUM_ARGS)
-        yield b
-        b.close()
-
-
-@pytest.fixture(scope="module")
-def base():
-    with running_server() as url:
-        yield url
 
 
 def test_four_designs_fly_in_one_wind_side_by_side_with_a_live_table(browser, base):

@@ -7,24 +7,10 @@ import socket
 import time
 
 import pytest
-from playwright.sync_api import expect, sync_playwright
+from playwright.sync_api import expect
 
 from server_util import running_server
-from web_util import CHROMIUM_ARGS, euler_deg, focus_view, open_page, pixels, sample_states, wait_hover
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path="/usr/bin/chromium", args=CHROMIUM_ARGS)
-        yield b
-        b.close()
-
-
-@pytest.fixture(scope="module")
-def base():
-    with running_server() as url:
-        yield url
+from web_util import euler_deg, focus_view, open_page, pixels, sample_states, wait_hover
 
 
 @pytest.fixture

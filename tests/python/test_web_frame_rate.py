@@ -4,30 +4,12 @@ canvas still fills the window."""
 
 from __future__ import annotations
 
-import pytest
-from playwright.sync_api import sync_playwright
-
-from server_util import running_server
-from web_util import CHROMIUM_ARGS, open_page
+from web_util import open_page
 
 # Frames made slow on purpose: 45 ms of work in every animation frame (at most 22 fps).
 SLOW_FRAMES = """() => { window.__burn = true;
   const burn = () => { const t = performance.now(); while (performance.now() - t < 45); if (window.__burn) requestAnimationFrame(burn); };
   requestAnimationFrame(burn); }"""
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path="/usr/bin/chromium", args=CHROMIUM_ARGS)
-        yield b
-        b.close()
-
-
-@pytest.fixture(scope="module")
-def base():
-    with running_server() as url:
-        yield url
 
 
 def test_slow_software_frames_lower_the_resolution_not_the_view(browser, base):

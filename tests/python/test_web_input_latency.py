@@ -8,10 +8,8 @@ from __future__ import annotations
 import time
 
 import pytest
-from playwright.sync_api import sync_playwright
 
-from server_util import running_server
-from web_util import CHROMIUM_ARGS, focus_view, open_page
+from web_util import focus_view, open_page
 
 # Every message the page sends, with its time (performance.now(), ms), parsed.
 SEND_LOG = """window.__sent = [];
@@ -34,20 +32,6 @@ WATCH_KEYS = """() => {
     });
   }
 }"""
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path="/usr/bin/chromium", args=CHROMIUM_ARGS)
-        yield b
-        b.close()
-
-
-@pytest.fixture(scope="module")
-def base():
-    with running_server() as url:
-        yield url
 
 
 @pytest.fixture

@@ -9,11 +9,14 @@ use crate::physics::state::VehicleState;
 /// trajectory at the vehicle's time otherwise (so δ_alt and δ_pos are the tracking errors).
 #[inline]
 pub fn measures(m: &VehicleModel, st: &VehicleState) -> [f64; 3] {
+    let r = m.reference.sample(st.step_index as f64 * m.dt_s(), &st.inputs.setpoint);
+    measures_against(st, &r.p_W)
+}
+
+/// [`measures`] against a reference position already evaluated, world, m.
+#[inline]
+pub fn measures_against(st: &VehicleState, sp: &crate::math::Vec3) -> [f64; 3] {
     let b = &st.body;
-    let sp = &m
-        .reference
-        .sample(st.step_index as f64 * m.dt_s(), &st.inputs.setpoint)
-        .p_W;
     [
         b.w_B.x.abs() + b.w_B.y.abs(),
         (b.p_W.z - sp.z).abs(),

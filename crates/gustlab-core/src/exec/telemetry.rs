@@ -2,7 +2,7 @@
 
 use crate::exec::vehicle::rotor_thrusts_n;
 use crate::math::euler_rpy;
-use crate::measures::measures;
+use crate::measures::measures_against;
 use crate::model::VehicleModel;
 use crate::physics::state::VehicleState;
 
@@ -86,7 +86,10 @@ pub fn write_sample(m: &VehicleModel, st: &VehicleState, layout: Layout, out: &m
         out[i] = v;
         i += 1;
     };
-    put(st.step_index as f64 * m.dt_s());
+    let t_s = st.step_index as f64 * m.dt_s();
+    // The reference at this sample, once: the Full layout's columns and the δ measures read it.
+    let reference = m.reference.sample(t_s, &st.inputs.setpoint);
+    put(t_s);
     if layout == Layout::Full {
         let b = &st.body;
         for v in b.p_W.iter().chain(b.v_W.iter()) {
@@ -118,14 +121,13 @@ pub fn write_sample(m: &VehicleModel, st: &VehicleState, layout: Layout, out: &m
         for v in st.wind_v_W.iter() {
             put(*v);
         }
-        let r = m.reference.sample(st.step_index as f64 * m.dt_s(), &st.inputs.setpoint);
-        for v in r.p_W.iter() {
+        for v in reference.p_W.iter() {
             put(*v);
         }
-        put((b.p_W - r.p_W).norm());
-        put(r.flat_attitude(m.cfg.simulation.gravity_mps2).angle_to(&q));
+        put((b.p_W - reference.p_W).norm());
+        put(reference.flat_attitude(m.cfg.simulation.gravity_mps2).angle_to(&q));
     }
-    for d in measures(m, st) {
+    for d in measures_against(st, &reference.p_W) {
         put(d);
     }
     put(st.status as u8 as f64);
