@@ -120,6 +120,14 @@ fn digest_configs() -> Vec<(&'static str, SimConfig)> {
     hexa.aero.drag_linear = [0.01, 0.02, 0.03];
     hexa.initial.attitude_deg = [10.0, -5.0, 20.0];
     hexa.control.setpoint_position_m = [2.0, 1.0, 12.0];
+    let mut se3 = scenario::config_with(Integrator::Rk4, Wind::Both, ControllerKind::Se3);
+    se3.airframe.rotors = 6;
+    se3.reference.kind = gustlab_core::config::ReferenceKind::Lemniscate;
+    se3.reference.period_s = 8.0;
+    se3.reference.radius_m = 1.0;
+    se3.reference.ramp_s = 1.0;
+    let mut indi = se3.clone();
+    indi.control.controller = ControllerKind::Indi;
     let mut thesis = scenario::config_with(Integrator::Rk4, Wind::Both, ControllerKind::ThesisPid);
     thesis.fidelity = gustlab_core::config::Fidelity::Thesis;
     vec![
@@ -130,6 +138,8 @@ fn digest_configs() -> Vec<(&'static str, SimConfig)> {
         ),
         ("tri servo drag ground-effect failure", tri),
         ("hexa tilted start", hexa),
+        ("se3 hexa figure-8 in wind", se3),
+        ("indi hexa figure-8 in wind", indi),
         ("thesis fidelity", thesis),
     ]
 }

@@ -273,3 +273,51 @@ proptest! {
         check_request(&m.mixer, &m, req)?;
     }
 }
+
+#[test]
+fn the_torque_limits_are_exactly_where_a_single_axis_request_saturates() {
+    // `Mixer::torque_limits_at` (what `indi` clamps to): just inside, the request is delivered
+    // whole (no scaling, every rotor in bounds, the wrench exact); just outside, it is cut.
+    for (n, tilt) in [(4usize, 0.0), (6, 0.0), (8, 0.0), (6, 20.0), (3, 0.0)] {
+        let m = model(n, tilt);
+        let weight = m.airframe.mass_kg * m.cfg.simulation.gravity_mps2;
+        let lim = m.mixer.torque_limits_at(weight);
+        assert_eq!(
+            m.plant.max_torque_B_nm, lim,
+            "n = {n}: the plant carries the mixer's limits"
+        );
+        for axis in 0..3 {
+            let l = lim[axis];
+            assert!(l.is_finite() && l > 0.0, "n = {n}, axis {axis}: limit {l}");
+            for sign in [1.0, -1.0] {
+                let mut tau = Vec3::zeros();
+                tau[axis] = sign * 0.999 * l;
+                let a = m.mixer.allocate(weight, &tau);
+                assert_in_bounds(&m, &a);
+                assert_eq!(a.attitude_scale, 1.0, "n = {n}, axis {axis}: {tau:?}");
+                let w = delivered(&m, &a);
+                assert!(
+                    (w[1 + axis] - tau[axis]).abs() < 1e-6 * l.max(1.0),
+                    "n = {n}, axis {axis}: {w:?}"
+                );
+                // The tricopter's servo cancels the yaw its roll and pitch make only within its
+                // deflection limit (the yaw stage then scales, by the documented priority).
+                if n != 3 {
+                    assert_eq!(a.yaw_scale, 1.0, "n = {n}, axis {axis}: {tau:?}");
+                }
+            }
+            let cut = [1.0, -1.0].iter().any(|sign| {
+                let mut tau = Vec3::zeros();
+                tau[axis] = sign * 1.01 * l;
+                let a = m.mixer.allocate(weight, &tau);
+                assert_in_bounds(&m, &a);
+                let w = delivered(&m, &a);
+                (w[0] - weight).abs() > 1e-6 || (0..3).any(|i| (w[1 + i] - tau[i]).abs() > 1e-6)
+            });
+            assert!(
+                cut,
+                "n = {n}, axis {axis}: 1.01 × the limit {l} was delivered unchanged"
+            );
+        }
+    }
+}

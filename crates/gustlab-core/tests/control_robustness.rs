@@ -33,6 +33,8 @@ fn plant() -> ControlPlant {
         gravity_mps2: 9.81,
         max_thrust_n: 32.4,
         dt_s: 0.002,
+        motor_time_constant_s: 0.03,
+        max_torque_B_nm: Vec3::repeat(f64::INFINITY),
         n_rotors: 4,
         cos_tilt: 1.0,
         thesis_thrust_max_n: 10.0,

@@ -91,6 +91,8 @@ fn attitude_run(cfg: &gustlab_core::config::ControlConfig, q0: Quat, t_end: f64)
         gravity_mps2: 9.81,
         max_thrust_n: 45.0,
         dt_s: 0.002,
+        motor_time_constant_s: 0.03,
+        max_torque_B_nm: Vec3::repeat(f64::INFINITY),
         n_rotors: 4,
         cos_tilt: 1.0,
         thesis_thrust_max_n: 10.0,

@@ -157,6 +157,58 @@ impl Default for Se3Config {
     }
 }
 
+/// Gains of the `indi` controller: incremental nonlinear dynamic inversion of the attitude
+/// (Smeur, Chu & de Croon 2016) under an incremental loop on linear acceleration (Tal & Karaman
+/// 2021); normalised by mass and inertia (`control/indi.rs` has the equations).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct IndiConfig {
+    /// Horizontal position PID on the reference → acceleration reference: kp 1/s², ki 1/s³, kd 1/s
+    /// on the velocity error (ki 0: the acceleration feedback rejects steady forces).
+    pub position: PidGains,
+    /// Vertical, as `position`.
+    pub altitude: PidGains,
+    /// Attitude error e_R → angular-acceleration reference, 1/s² (roll, pitch).
+    pub attitude_kr: f64,
+    /// Body-rate error → angular-acceleration reference, 1/s (roll, pitch).
+    pub rate_kw: f64,
+    /// Yaw component of `attitude_kr`, 1/s².
+    pub yaw_kr: f64,
+    /// Yaw component of `rate_kw`, 1/s.
+    pub yaw_kw: f64,
+    /// Cut-off of the second-order Butterworth filter on the rates, the velocity and the actuator
+    /// model (one filter, so their delays match), Hz; below half the control rate.
+    pub filter_cutoff_hz: f64,
+    /// Clamp of each integral term, m/s².
+    pub integral_limit_mps2: f64,
+    /// Approach-speed leash (as `pid`): the horizontal error is limited to kd·v/kp, m/s.
+    pub max_horizontal_speed_mps: f64,
+    /// Approach-speed leash of the vertical error, m/s.
+    pub max_vertical_speed_mps: f64,
+    /// Body-rate command at full stick in rate mode (keep_attitude off), rad/s.
+    pub max_rate_rad_s: f64,
+}
+
+impl Default for IndiConfig {
+    fn default() -> Self {
+        // Position and altitude: the pid's kp and kd (the same bandwidth; no integral: the
+        // acceleration loop cancels what the air adds). Attitude: se3's (the pid's cascade).
+        Self {
+            position: PidGains::new(3.0, 0.0, 3.0),
+            altitude: PidGains::new(4.0, 0.0, 3.0),
+            attitude_kr: 200.0,
+            rate_kw: 25.0,
+            yaw_kr: 30.0,
+            yaw_kw: 10.0,
+            filter_cutoff_hz: 30.0,
+            integral_limit_mps2: 3.0,
+            max_horizontal_speed_mps: 5.0,
+            max_vertical_speed_mps: 3.0,
+            max_rate_rad_s: 6.0,
+        }
+    }
+}
+
 /// Which controller drives the vehicle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -167,6 +219,8 @@ pub enum ControllerKind {
     Pid,
     /// Geometric tracking controller on SE(3) (Lee, Leok & McClamroch 2010).
     Se3,
+    /// Incremental nonlinear dynamic inversion (Smeur et al. 2016) with an acceleration loop.
+    Indi,
     /// No controller: the user sets rotor speeds or a thrust-and-torque request each control step.
     OpenLoop,
     /// Test-only (feature `test-controllers`): holds altitude, level (`control/hover_hold.rs`).
@@ -198,6 +252,7 @@ pub struct ControlConfig {
     pub pid: CascadedPidConfig,
     pub thesis_pid: ThesisPidConfig,
     pub se3: Se3Config,
+    pub indi: IndiConfig,
 }
 
 impl Default for ControlConfig {
@@ -215,6 +270,7 @@ impl Default for ControlConfig {
             pid: CascadedPidConfig::default(),
             thesis_pid: ThesisPidConfig::default(),
             se3: Se3Config::default(),
+            indi: IndiConfig::default(),
         }
     }
 }

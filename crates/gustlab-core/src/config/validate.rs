@@ -216,6 +216,34 @@ impl SimConfig {
             s::SE3.check("control.se3", name, v)?;
         }
 
+        let ind = &c.indi;
+        gains("control.indi.position", &ind.position)?;
+        gains("control.indi.altitude", &ind.altitude)?;
+        for (name, v) in [
+            ("attitude_kr", ind.attitude_kr),
+            ("rate_kw", ind.rate_kw),
+            ("yaw_kr", ind.yaw_kr),
+            ("yaw_kw", ind.yaw_kw),
+            ("filter_cutoff_hz", ind.filter_cutoff_hz),
+            ("integral_limit_mps2", ind.integral_limit_mps2),
+            ("max_horizontal_speed_mps", ind.max_horizontal_speed_mps),
+            ("max_vertical_speed_mps", ind.max_vertical_speed_mps),
+            ("max_rate_rad_s", ind.max_rate_rad_s),
+        ] {
+            s::INDI.check("control.indi", name, v)?;
+        }
+        // A filter at or above the Nyquist rate of its samples does not filter (and its exact
+        // discretisation aliases). Checked when indi flies (a live switch validates again).
+        if c.controller == ControllerKind::Indi && ind.filter_cutoff_hz >= 0.5 * c.rate_hz {
+            return Err(ConfigError::new(
+                "control.indi.filter_cutoff_hz",
+                format!(
+                    "got {}; must be below half the control rate control.rate_hz = {} (the filter runs once per control period)",
+                    ind.filter_cutoff_hz, c.rate_hz
+                ),
+            ));
+        }
+
         let ini = &self.initial;
         let is = &s::INITIAL;
         is.check_vec("initial", "position_m", &ini.position_m)?;

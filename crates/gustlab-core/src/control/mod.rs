@@ -24,10 +24,13 @@ pub mod cascaded_pid;
 pub mod controller;
 #[cfg(feature = "test-controllers")]
 pub mod hover_hold;
+pub mod indi;
+pub mod lowpass2;
 pub mod pid_element;
 pub mod reference;
 pub mod se3;
 pub mod thesis_pid;
+pub mod tracking;
 
 use serde::{Deserialize, Serialize};
 
@@ -83,6 +86,11 @@ pub struct ControlPlant {
     pub max_thrust_n: f64,
     /// Controller period, s.
     pub dt_s: f64,
+    /// First-order time constant of the rotor speeds, s (`rotor.motor_time_constant_s`).
+    pub motor_time_constant_s: f64,
+    /// Body torque the rotors can add at the hover collective without saturating, per axis,
+    /// N·m (`Mixer::torque_limits_at`).
+    pub max_torque_B_nm: Vec3,
     pub n_rotors: usize,
     /// cos of the rotor tilt ψ.
     pub cos_tilt: f64,
@@ -180,6 +188,7 @@ controllers! {
     ThesisPid => thesis_pid::ThesisPidController, thesis;
     Pid => cascaded_pid::CascadedPid, pid, lanes;
     Se3 => se3::Se3, se3, lanes;
+    Indi => indi::Indi, indi, lanes;
     #[cfg(feature = "test-controllers")]
     HoverHold => hover_hold::HoverHold, hover_hold, lanes;
 }

@@ -366,6 +366,43 @@ impl Mixer {
         out
     }
 
+    /// The body torque (N·m, per axis, either sign) that [`Mixer::allocate`] delivers whole on top
+    /// of a collective of `thrust_n` along body z, each axis alone: the largest t for which a
+    /// request of ±t about that axis comes out of the rotors unchanged (every wrench component
+    /// within 1e-9 relative), found by bisection on the allocation itself (so it holds for every
+    /// layout, tilt and servo). Controllers that integrate a torque estimate (`indi`) clamp to it.
+    pub fn torque_limits_at(&self, thrust_n: f64) -> Vec3 {
+        let whole = |axis: usize, t: f64| {
+            let mut tau = Vec3::zeros();
+            tau[axis] = t;
+            let w = self.wrench_of(&self.actuators_of(&self.allocate(thrust_n, &tau)));
+            let want = [thrust_n, tau.x, tau.y, tau.z];
+            (0..4).all(|r| (w[r] - want[r]).abs() <= 1e-9 * (1.0 + want[r].abs()))
+        };
+        let limit = |axis: usize, sign: f64| {
+            if !whole(axis, 0.0) {
+                return 0.0;
+            }
+            let (mut lo, mut hi) = (0.0, 1.0);
+            while whole(axis, sign * hi) {
+                (lo, hi) = (hi, 2.0 * hi);
+                if hi > 1e9 {
+                    return f64::INFINITY;
+                }
+            }
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if whole(axis, sign * mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo
+        };
+        Vec3::from_fn(|axis, _| limit(axis, 1.0).min(limit(axis, -1.0)))
+    }
+
     /// The wrench (F_z, τ_x, τ_y, τ_z) that actuator values u produce: B·u (for tests and checks).
     pub fn wrench_of(&self, u: &[f64]) -> [f64; 4] {
         let mut w = [0.0; 4];

@@ -68,7 +68,8 @@ fn reference_within_tilt(cfg: &SimConfig) -> Result<Reference, ConfigError> {
         return Err(ConfigError::new(
             field,
             format!(
-                "got {value}; the {} reference then needs up to {peak:.3} m/s² but the tilt limit                  control.max_tilt_deg = {} allows {limit:.3} m/s² (g·tan max_tilt); choose {what}",
+                "got {value}; the {} reference then needs up to {peak:.3} m/s² but the tilt limit \
+                 control.max_tilt_deg = {} allows {limit:.3} m/s² (g·tan max_tilt); choose {what}",
                 crate::config::schema::REFERENCE_TYPES[c.kind as usize],
                 cfg.control.max_tilt_deg
             ),
@@ -151,6 +152,8 @@ impl VehicleModel {
             gravity_mps2: g,
             max_thrust_n: max_collective_n,
             dt_s: dt * steps_per_control as f64,
+            motor_time_constant_s: r.motor_time_constant_s,
+            max_torque_B_nm: mixer.torque_limits_at(weight_n),
             n_rotors: n,
             cos_tilt: airframe.tilt_rad.cos(),
             thesis_thrust_max_n: cfg.thesis_model.thrust_max_n,

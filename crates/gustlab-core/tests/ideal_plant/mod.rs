@@ -23,6 +23,8 @@ pub fn thesis_like_plant(n: usize) -> ControlPlant {
         gravity_mps2: G,
         max_thrust_n: nf * 8.1,
         dt_s: CTRL_DT,
+        motor_time_constant_s: 0.03,
+        max_torque_B_nm: Vec3::repeat(f64::INFINITY),
         n_rotors: n,
         cos_tilt: 1.0,
         thesis_thrust_max_n: 10.0,

@@ -185,6 +185,68 @@ pub const SE3: StructSpec = StructSpec {
     ],
 };
 
+pub const INDI: StructSpec = StructSpec {
+    name: "IndiConfig",
+    tag: None,
+    doc: "Incremental nonlinear dynamic inversion (Smeur, Chu & de Croon 2016) with an incremental acceleration loop (Tal & Karaman 2021), gains normalised by mass and inertia",
+    fields: &[
+        loop_(
+            "position",
+            "1/s², 1/s³, 1/s",
+            "Horizontal position PID on the reference → acceleration reference, world frame: kp (m → m/s²), ki, kd on the velocity error",
+        ),
+        loop_(
+            "altitude",
+            "1/s², 1/s³, 1/s",
+            "Vertical position PID on the reference, as position",
+        ),
+        F::new(
+            "attitude_kr",
+            nonneg(MAX_GAIN),
+            "1/s²",
+            "Attitude error e_R → angular-acceleration reference, roll and pitch",
+        ),
+        F::new(
+            "rate_kw",
+            nonneg(MAX_GAIN),
+            "1/s",
+            "Body-rate error → angular-acceleration reference, roll and pitch",
+        ),
+        F::new("yaw_kr", nonneg(MAX_GAIN), "1/s²", "Yaw component of attitude_kr"),
+        F::new("yaw_kw", nonneg(MAX_GAIN), "1/s", "Yaw component of rate_kw"),
+        F::new(
+            "filter_cutoff_hz",
+            pos(50_000.0),
+            "Hz",
+            "Cut-off of the second-order Butterworth filter on rates, velocity and actuator model; below half of control.rate_hz",
+        ),
+        F::new(
+            "integral_limit_mps2",
+            nonneg(1000.0),
+            "m/s²",
+            "Clamp of each integral term",
+        ),
+        F::new(
+            "max_horizontal_speed_mps",
+            pos(1000.0),
+            "m/s",
+            "Approach-speed leash: the horizontal error is limited to kd·v/kp and the integrator holds meanwhile",
+        ),
+        F::new(
+            "max_vertical_speed_mps",
+            pos(1000.0),
+            "m/s",
+            "Approach-speed leash of the vertical error",
+        ),
+        F::new(
+            "max_rate_rad_s",
+            pos(1000.0),
+            "rad/s",
+            "Body-rate command at full stick in rate mode (keep_attitude off)",
+        ),
+    ],
+};
+
 /// The controllers: (config value, the `control` key holding its gains, description). A
 /// controller without gains has `None`.
 pub const CONTROLLERS: &[(&str, Option<&str>, &str)] = &[
@@ -198,6 +260,11 @@ pub const CONTROLLERS: &[(&str, Option<&str>, &str)] = &[
         "se3",
         Some("se3"),
         "Geometric tracking on SE(3) (Lee, Leok & McClamroch 2010): position, velocity and acceleration references",
+    ),
+    (
+        "indi",
+        Some("indi"),
+        "Incremental nonlinear dynamic inversion (Smeur et al. 2016) with an acceleration loop: rejects wind without a wind model",
     ),
     (
         "open-loop",
@@ -232,7 +299,7 @@ pub const CONTROL: StructSpec = StructSpec {
             "controller",
             Kind::Enum(&CONTROLLER_NAMES),
             "–",
-            "Controller: \"thesis-pid\" (Algorithm 2, frame-based), \"pid\" (cascaded, dt-aware), \"se3\" (geometric tracking) or \"open-loop\" (user sets rotor commands)",
+            "Controller: \"thesis-pid\" (Algorithm 2, frame-based), \"pid\" (cascaded, dt-aware), \"se3\" (geometric tracking), \"indi\" (incremental dynamic inversion) or \"open-loop\" (user sets rotor commands)",
         ),
         F::new(
             "rate_hz",
@@ -275,5 +342,6 @@ pub const CONTROL: StructSpec = StructSpec {
         F::new("pid", Table(&CASCADED_PID), "table", "Gains of the cascaded pid controller"),
         F::new("thesis_pid", Table(&THESIS_PID), "table", "Gains of the thesis-pid controller"),
         F::new("se3", Table(&SE3), "table", "Gains of the se3 controller"),
+        F::new("indi", Table(&INDI), "table", "Gains of the indi controller"),
     ],
 };

@@ -142,6 +142,7 @@ fn default_of(name: &str) -> Value {
         "CascadedPidConfig" => serde_json::to_value(CascadedPidConfig::default()),
         "ThesisPidConfig" => serde_json::to_value(ThesisPidConfig::default()),
         "Se3Config" => serde_json::to_value(Se3Config::default()),
+        "IndiConfig" => serde_json::to_value(IndiConfig::default()),
         "ControlConfig" => serde_json::to_value(ControlConfig::default()),
         "ReferenceConfig" => serde_json::to_value(ReferenceConfig::default()),
         "InitialConfig" => serde_json::to_value(InitialConfig::default()),
