@@ -215,7 +215,7 @@ def test_gains_are_applied_live(base):
             return await next_of(ws, "control")
 
     ctl = run(go())["control"]
-    assert ctl["thesis_pid"]["altitude"] == {"kp": 3.5, "ki": 0.001, "kd": 50.0}
+    assert ctl["gains"]["thesis_pid"]["altitude"] == {"kp": 3.5, "ki": 0.001, "kd": 50.0}
 
 
 def test_pause_step_resume_reset(base):
@@ -321,9 +321,10 @@ def test_controller_switch_changes_the_controller_the_server_flies_with(base):
 
     hello, ctl, gains, climb, err, back = run(go())
     assert hello["control"]["controller"] == "thesis-pid"
-    assert ctl["control"]["controller"] == "pid" and set(ctl["control"]["pid"]) == {
+    tables = {k for k, v in ctl["control"]["gains"]["pid"].items() if isinstance(v, dict)}
+    assert ctl["control"]["controller"] == "pid" and tables == {
         "position", "altitude", "attitude", "yaw", "rate", "yaw_rate"}
-    assert gains["control"]["pid"]["rate"]["kp"] == 30.0
+    assert gains["control"]["gains"]["pid"]["rate"]["kp"] == 30.0
     flying = [s for s in climb if not s["paused"]]
     assert flying[-1]["t_s"] > 3.0 and flying[-1]["status"] == "ok"
     assert flying[-1]["p_W"][2] > 4.0  # climbing …
@@ -415,7 +416,7 @@ def test_keep_altitude_off_keeps_the_thrust_the_hold_gave_and_a_stale_stick_does
 def test_switching_to_se3_live_keeps_the_vehicle_flying_and_its_gains_are_served():
     """The page's controller switch offers every controller with gains (the schema's list, se3
     included): switching the f450 from pid to se3 in flight keeps it at its set-point, the
-    control state carries se3's PID tables, and a gains message for se3 is applied."""
+    control state carries se3's PID tables and numbers, and a gains message for se3 is applied."""
     from gustlab.config import load_preset
     from gustlab.server import protocol as P
     from gustlab.server.session import Session
@@ -426,9 +427,13 @@ def test_switching_to_se3_live_keeps_the_vehicle_flying_and_its_gains_are_served
         wall += 1 / 30
         s.tick(wall)
     [reply] = s.handle(P.SetController(type="controller", controller="se3"))
-    assert reply.control.controller == "se3" and set(reply.control.se3) == {"position", "altitude"}
+    se3 = reply.control.gains["se3"]
+    assert reply.control.controller == "se3" and {k for k, v in se3.items() if isinstance(v, P.Gains)} == {
+        "position", "altitude"}
+    assert se3["rate_kw"] == s.sim.scenario.control.se3.rate_kw
     [reply] = s.handle(P.SetGains(type="gains", controller="se3", loop="position", kp=2.5))
-    assert reply.control.se3["position"].kp == 2.5 and s.sim.scenario.control.se3.position.kp == 2.5
+    position = reply.control.gains["se3"]["position"]
+    assert isinstance(position, P.Gains) and position.kp == 2.5 and s.sim.scenario.control.se3.position.kp == 2.5
     for _ in range(int(5.0 * 30)):
         wall += 1 / 30
         state = s.tick(wall)

@@ -46,6 +46,15 @@ def bounds(entry: dict[str, Any]) -> dict[str, float]:
     return out
 
 
+def limits(entry: dict[str, Any]) -> dict[str, Any]:
+    """A number field's range as ``{min, min_inclusive, max, max_inclusive}`` (null: no bound), the
+    form the web page's inputs take (``server/settings.py``, ``server/gains.py``)."""
+    rng = entry.get("range") or {}
+    lo, hi = rng.get("min"), rng.get("max")
+    return {"min": None if lo is None else float(lo["value"]), "min_inclusive": bool(lo and lo["inclusive"]),
+            "max": None if hi is None else float(hi["value"]), "max_inclusive": bool(hi and hi["inclusive"])}
+
+
 def in_range(entry: dict[str, Any], value: float) -> bool:
     """Whether ``value`` lies in the field's range (the engine's ``Range::contains``)."""
     b = bounds(entry)

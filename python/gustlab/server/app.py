@@ -52,7 +52,7 @@ def is_heavy(msg: Any) -> bool:
     return isinstance(msg, (P.ApplySettings, P.ReplayRecording))
 
 
-CONTROL = (P.SetSetpoint, P.SetGains, P.SetModes, P.SetController)
+CONTROL = (P.SetSetpoint, P.SetGains, P.SetGain, P.SetModes, P.SetController)
 """Messages that rebuild the vehicle model on the loop (fast; rate ``control_per_s``)."""
 
 
@@ -122,7 +122,7 @@ class RateLimits:
         elif is_heavy(msg):
             ok, what = self.heavy.take(), f"more than {lim.heavy_per_s:g} apply/reset/step/replay_recording messages/s"
         elif isinstance(msg, CONTROL):
-            ok, what = self.control.take(), (f"more than {lim.control_per_s:g} setpoint/gains/modes/controller "
+            ok, what = self.control.take(), (f"more than {lim.control_per_s:g} setpoint/gains/gain/modes/controller "
                                               "messages/s")
         else:
             return None

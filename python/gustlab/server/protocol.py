@@ -74,7 +74,6 @@ class SetModes(_Msg):
     keep_position: bool | None = None
 
 
-LoopName = Literal["position", "altitude", "attitude", "yaw", "rate", "yaw_rate"]
 FlyableController = Literal["thesis-pid", "pid", "se3"]
 """The controllers with gains (the schema's controllers whose ``gains`` key is set), in its order."""
 GainsKey = Literal["thesis_pid", "pid", "se3"]
@@ -83,22 +82,34 @@ engine's schema, as it checks ``ControllerKind``."""
 
 
 class SetGains(_Msg):
-    """Gains of one loop, applied live (omitted gains unchanged). ``pid`` has every loop,
-    ``thesis_pid`` has position, altitude, attitude and yaw."""
+    """Gains of one PID table of a controller, applied live (omitted gains unchanged). The tables are
+    the ``pid`` fields of Hello.gain_fields[controller]; the server checks the loop and each gain
+    against the engine's schema (an Error names the field, the value and what is allowed)."""
 
     type: Literal["gains"]
     controller: GainsKey
-    loop: LoopName
-    kp: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
-    ki: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
-    kd: float | None = Field(None, ge=0.0, le=1e6, allow_inf_nan=False)
+    loop: str = Field(description="A PID table of the controller's gains, e.g. position")
+    kp: float | None = None
+    ki: float | None = None
+    kd: float | None = None
+
+
+class SetGain(_Msg):
+    """One number of a controller's gains table (a ``float`` field of Hello.gain_fields[controller]),
+    applied live; the server checks it against the engine's schema as SetGains."""
+
+    type: Literal["gain"]
+    controller: GainsKey
+    field: str = Field(description="A number of the controller's gains, e.g. rate_kw")
+    value: float
 
 
 class SetController(_Msg):
-    """Switch the controller (its gains are in ControlState.pid / .thesis_pid / .se3); memory is kept."""
+    """Switch the controller to one with gains (ControllerInfo.gains set; its gains are
+    ControlState.gains[that key]); memory is kept."""
 
     type: Literal["controller"]
-    controller: FlyableController
+    controller: ControllerKind
 
 
 class SimCommand(_Msg):
@@ -164,9 +175,25 @@ class SettingsField(_Msg):
 class ControllerInfo(_Msg):
     """A controller of the engine (its schema's list) and the control key of its gains (null: none)."""
 
-    name: str
-    gains: str | None
+    name: ControllerKind
+    gains: GainsKey | None
     doc: str
+
+
+class GainField(_Msg):
+    """One field of a controller's gains table, from the engine's config schema: a PID table (its
+    terms kp, ki, kd) or a number. The gains panel draws a section or a row for each."""
+
+    name: str = Field(description="Key in the controller's table, e.g. position or rate_kw")
+    path: str = Field(description="The config field it sets, e.g. control.se3.rate_kw (errors name it)")
+    kind: Literal["pid", "float"]
+    unit: str
+    doc: str
+    min: float | None = Field(description="Lowest allowed value of a number (null: none, or a PID table)")
+    min_inclusive: bool
+    max: float | None = Field(description="Highest allowed value of a number (null: none, or a PID table)")
+    max_inclusive: bool
+    terms: list[GainField] = Field(description="A PID table's terms kp, ki, kd (numbers with their ranges); [] for a number")
 
 
 class Settings(_Msg):
@@ -273,7 +300,7 @@ class Ping(_Msg):
 
 
 ClientMessage = Annotated[
-    SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | StudyRun | Ping,
+    SetSetpoint | SetManual | SetModes | SetGains | SetGain | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | StudyRun | Ping,
     Field(discriminator="type"),
 ]
 CLIENT_ADAPTER: TypeAdapter[ClientMessage] = TypeAdapter(ClientMessage)
@@ -294,9 +321,15 @@ class ModelInfo(_Msg):
 
 
 class Gains(_Msg):
+    """The gains of one PID table."""
+
     kp: float
     ki: float
     kd: float
+
+
+GainValue = Union[Gains, float]  # noqa: UP007
+"""A field of a controller's gains table: a PID table or a number."""
 
 
 class ControlState(_Msg):
@@ -308,10 +341,9 @@ class ControlState(_Msg):
     keep_position: bool
     setpoint_position_m: tuple[float, float, float]
     setpoint_yaw_deg: float
-    pid: dict[str, Gains]
-    thesis_pid: dict[str, Gains]
-    se3: dict[str, Gains] = Field(description="The se3 controller's PID tables (position, altitude); its attitude "
-                                  "gains are scalars, set through Settings or the config")
+    gains: dict[str, dict[str, GainValue]] = Field(
+        description="Every controller's gains by its control key (ControllerInfo.gains): each field of "
+                    "Hello.gain_fields[key], a PID table as Gains, a number as itself")
     hover_thrust_stick: float = Field(description="Thrust stick 0..1 that hovers with this controller (the page centres "
                                       "its thrust there when keep altitude is off)")
 
@@ -349,6 +381,9 @@ class Hello(_Msg):
     wind_types: list[WindType]
     settings_fields: list[SettingsField] = Field(description="The Settings inputs, from the config schema")
     controllers: list[ControllerInfo] = Field(description="The engine's controllers, from the config schema")
+    gain_fields: dict[str, list[GainField]] = Field(
+        description="Per control key of a controller with gains, the fields of its table the gains panel "
+                    "sets live, from the config schema")
     wind_force_to_air_mps_per_n: float = Field(
         description="Air speed whose drag equals 1 N of wind force, m/s per N (thesis fidelity: 1/(m·c)); "
                     "the page moves its wind streaks with it")
@@ -472,13 +507,13 @@ ServerMessage = Annotated[
     Field(discriminator="type")
 ]
 
-CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SetController, SimCommand,
+CLIENT_MODELS: tuple[type[BaseModel], ...] = (SetSetpoint, SetManual, SetModes, SetGains, SetGain, SetController, SimCommand,
                                               SetTimeScale, ApplySettings, RecordCommand, ReplayControl,
                                               ReplayRecording, ReplaySeek, ReplaySpeed, CompareStart, CompareStop, StudyRun,
                                               Ping)
 SERVER_MODELS: tuple[type[BaseModel], ...] = (Hello, State, ControlUpdate, Error, RecordingStatus, ReplayStatus,
                                               CompareStatus, CompareState, Pong)
-SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, SettingsField, ControllerInfo, Settings, ModelInfo,
+SHARED_MODELS: tuple[type[BaseModel], ...] = (WindField, WindType, SettingsField, ControllerInfo, GainField, Settings, ModelInfo,
                                               Gains, ControlState, Design, CompareDesignInfo, DeltaStats, StudyCell,
                                               StudyInfo)
 

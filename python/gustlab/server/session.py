@@ -16,11 +16,12 @@ from typing import Any
 import numpy as np
 
 from ..config import Scenario
-from ..errors import ConfigError, GustlabError
+from ..errors import GustlabError
 from ..sim import Simulator
 from . import protocol as P
 from .compare import Compare
 from .flight import hover_thrust_stick, interactive, thrust_stick_for
+from .gains import check_flyable, gain_fields, gains_of, loop_update, number_update
 from .playback import Playback, inactive_status, prepare_playback
 from .recorder import Recorder
 from .samples import SampleView
@@ -36,13 +37,10 @@ MAX_CATCH_UP_S = 0.1
 def control_state(sim: Simulator, thrust_trim: float | None = None) -> P.ControlState:
     """``thrust_trim``: the thrust stick the vehicle held when keep altitude went off (the page
     centres its thrust stick there); None: the nominal hover stick."""
-    c = sim.scenario.control.to_dict()
-    loops = lambda d: {k: P.Gains(**v) for k, v in d.items() if isinstance(v, dict)}  # noqa: E731
-    return P.ControlState(controller=c["controller"], keep_attitude=c["keep_attitude"],
-                          keep_altitude=c["keep_altitude"], keep_position=c["keep_position"],
-                          setpoint_position_m=tuple(c["setpoint_position_m"]),
-                          setpoint_yaw_deg=c["setpoint_yaw_deg"], pid=loops(c["pid"]),
-                          thesis_pid=loops(c["thesis_pid"]), se3=loops(c["se3"]),
+    c = sim.scenario.control
+    return P.ControlState(controller=c.controller, keep_attitude=c.keep_attitude, keep_altitude=c.keep_altitude,
+                          keep_position=c.keep_position, setpoint_position_m=P.as_vec3(c.setpoint_position_m),
+                          setpoint_yaw_deg=c.setpoint_yaw_deg, gains=gains_of(c),
                           hover_thrust_stick=hover_thrust_stick(sim) if thrust_trim is None else thrust_trim)
 
 
@@ -115,7 +113,7 @@ class Session:
                        control=control_state(self.sim, self.thrust_trim), channels=self.channels, wind_types=wind_types(),
                        wind_force_to_air_mps_per_n=per_n, recording_hz=self.recorder.hz,
                        study=self.study.info() if self.study is not None else None,
-                       settings_fields=settings_fields(), controllers=controllers())
+                       settings_fields=settings_fields(), controllers=controllers(), gain_fields=gain_fields())
 
     def persist(self) -> None:
         """Write the current scenario (settings, gains, modes) as TOML in the CLI schema."""
@@ -222,17 +220,14 @@ class Session:
                 reply = P.ControlUpdate(control=control_state(self.sim, self.thrust_trim))
             self.persist()
             return [reply]
-        if isinstance(msg, P.SetGains):
-            loops = getattr(sc.control, msg.controller)
-            if msg.loop not in type(loops).model_fields:
-                raise ConfigError("loop", msg.loop, f"one of the {msg.controller} loops: "
-                                  + ", ".join(k for k, f in type(loops).model_fields.items()
-                                              if f.annotation is type(loops.position)))
-            gains = {k: getattr(msg, k) for k in ("kp", "ki", "kd") if getattr(msg, k) is not None}
-            reply = self._control_all({msg.controller: {msg.loop: gains}})
+        if isinstance(msg, (P.SetGains, P.SetGain)):
+            # checked against the schema first: a refused gain leaves every vehicle's gains as they were
+            upd = loop_update(msg) if isinstance(msg, P.SetGains) else number_update(msg)
+            reply = self._control_all(upd)
             self.persist()
             return [reply]
         if isinstance(msg, P.SetController):
+            check_flyable(msg.controller)
             reply = self._control_all({"controller": msg.controller})
             self.persist()
             return [reply]

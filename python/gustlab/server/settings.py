@@ -75,18 +75,13 @@ def settings_fields() -> list[P.SettingsField]:
     out = []
     for name, (struct, path) in SETTINGS_PATHS.items():
         entry = engine_schema.spec(struct, path.rsplit(".", 1)[-1])
-        rng = entry.get("range") or {}
-        lo, hi = rng.get("min"), rng.get("max")
-        out.append(P.SettingsField(
-            name=name, path=path, kind=entry["kind"], unit=entry["unit"], doc=entry["doc"],
-            min=None if lo is None else float(lo["value"]), min_inclusive=bool(lo and lo["inclusive"]),
-            max=None if hi is None else float(hi["value"]), max_inclusive=bool(hi and hi["inclusive"]),
-            values=list(entry.get("values", []))))
+        out.append(P.SettingsField(name=name, path=path, kind=entry["kind"], unit=entry["unit"], doc=entry["doc"],
+                                   values=list(entry.get("values", [])), **engine_schema.limits(entry)))
     return out
 
 
 def controllers() -> list[P.ControllerInfo]:
-    """The engine's controllers (the PID panel offers those with gains)."""
+    """The engine's controllers (the gains panel offers those with gains)."""
     return [P.ControllerInfo(name=c["name"], gains=c["gains"], doc=c["doc"]) for c in engine_schema.controllers()]
 
 
