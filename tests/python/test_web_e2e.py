@@ -123,10 +123,10 @@ def test_settings_inputs_come_from_the_schema_and_refuse_what_it_refuses(page):
 def test_pid_slider_changes_the_gains_the_server_uses(page):
     page.locator("#panel-pid summary").click()
     page.locator("#pid-altitude-kp").fill("1")  # log scale: one decade above the starting gain 2
-    page.wait_for_function("gustlab.control.thesis_pid.altitude.kp === 20", timeout=5_000)
+    page.wait_for_function("gustlab.control.gains.thesis_pid.altitude.kp === 20", timeout=5_000)
     page.locator("#pidn-position-kd").fill("40")
     page.locator("#pidn-position-kd").press("Enter")
-    page.wait_for_function("() => gustlab.control.thesis_pid.position.kd === 40", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.gains.thesis_pid.position.kd === 40", timeout=5_000)
 
 
 def test_recording_downloads_a_csv_with_rows(page, tmp_path):
@@ -241,7 +241,7 @@ def test_controller_switch_in_the_pid_panel_changes_the_servers_controller(page)
             expect(page.locator(f"#pidn-{loop}-{k}")).to_have_count(1)
     page.locator("#pidn-rate-kp").fill("30")
     page.locator("#pidn-rate-kp").press("Enter")
-    page.wait_for_function("() => gustlab.control.pid.rate.kp === 30", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.gains.pid.rate.kp === 30", timeout=5_000)
     page.locator("#pid-controller").select_option("se3")  # its PID tables: position and altitude
     page.wait_for_function("() => gustlab.control.controller === 'se3'", timeout=5_000)
     expect(page.locator("#pid-shown")).to_contain_text("se3 gains")
@@ -249,12 +249,49 @@ def test_controller_switch_in_the_pid_panel_changes_the_servers_controller(page)
     expect(page.locator("#pid-rate-kp")).to_have_count(0)
     page.locator("#pidn-altitude-kp").fill("2.5")
     page.locator("#pidn-altitude-kp").press("Enter")
-    page.wait_for_function("() => gustlab.control.se3.altitude.kp === 2.5", timeout=5_000)
+    page.wait_for_function("() => gustlab.control.gains.se3.altitude.kp === 2.5", timeout=5_000)
     time.sleep(1.0)
     assert js(page, "gustlab.state.status") == "ok"
     page.locator("#pid-controller").select_option("thesis-pid")
     page.wait_for_function("() => gustlab.control.controller === 'thesis-pid'", timeout=5_000)
     expect(page.locator("#pid-rate-kp")).to_have_count(0)
+
+
+def test_the_gains_panel_sets_a_number_of_se3_live_from_the_schemas_fields(page):
+    """After a switch to se3 the panel shows its table as Hello.gain_fields describes it: every
+    number has a slider and a box (doc and unit as title); the box and the slider set rate_kw on
+    the server, a value outside the schema's range is refused by name and changes nothing."""
+    page.locator("#panel-pid summary").click()
+    page.locator("#pid-controller").select_option("se3")
+    page.wait_for_function("() => gustlab.control.controller === 'se3'", timeout=5_000)
+    fields = js(page, "gustlab.hello.gain_fields.se3")
+    numbers = [f for f in fields if f["kind"] == "float"]
+    assert {f["name"] for f in numbers} >= {"attitude_kr", "rate_kw", "yaw_kr", "yaw_kw", "integral_limit_mps2"}
+    for f in numbers:
+        expect(page.locator(f"#pid-{f['name']}")).to_have_count(1)
+        expect(page.locator(f"#pidn-{f['name']}")).to_have_count(1)
+    rate = next(f for f in numbers if f["name"] == "rate_kw")
+    box = page.locator("#pidn-rate_kw")
+    assert rate["doc"] in box.get_attribute("title") and rate["unit"] in box.get_attribute("title")
+    kw0 = js(page, "gustlab.control.gains.se3.rate_kw")
+    box.fill("12.5")
+    box.press("Enter")
+    page.wait_for_function("() => gustlab.control.gains.se3.rate_kw === 12.5", timeout=5_000)
+    page.locator("#pid-rate_kw").fill("-1")  # log scale: a decade below the value the panel was built with
+    want = float(f"{kw0 / 10:.4g}")
+    page.wait_for_function(f"() => Math.abs(gustlab.control.gains.se3.rate_kw - {want}) < 1e-9", timeout=5_000)
+    box.fill("-3")
+    box.press("Enter")
+    expect(page.locator("#error")).to_contain_text("control.se3.rate_kw = -3: allowed 0 ≤ rate_kw ≤ 1000000")
+    time.sleep(0.5)
+    assert js(page, "gustlab.control.gains.se3.rate_kw") == pytest.approx(want)  # unchanged
+    assert js(page, "gustlab.state.status") == "ok"
+    box.fill(str(kw0))
+    box.press("Enter")
+    page.wait_for_function(f"() => gustlab.control.gains.se3.rate_kw === {kw0}", timeout=5_000)
+    page.locator("#pid-controller").select_option("thesis-pid")
+    page.wait_for_function("() => gustlab.control.controller === 'thesis-pid'", timeout=5_000)
+    expect(page.locator("#pid-rate_kw")).to_have_count(0)  # rebuilt for the thesis-pid's table
 
 
 def test_adding_a_second_wind_component_changes_the_servers_config(page, persist):

@@ -216,19 +216,19 @@ def test_gains_use_a_log_slider_and_survive_a_reload(browser, base, persist):
         page.locator("#panel-pid summary").click()
         slider = page.locator("#pid-attitude-kd")
         assert (slider.get_attribute("min"), slider.get_attribute("max")) == ("-2", "2")  # 0.01× … 100×
-        kd0 = page.evaluate("gustlab.control.thesis_pid.attitude.kd")
+        kd0 = page.evaluate("gustlab.control.gains.thesis_pid.attitude.kd")
         slider.fill("-0.5")
         want = float(f"{kd0 * 10 ** -0.5:.4g}")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {want}", timeout=15_000)
+        page.wait_for_function(f"gustlab.control.gains.thesis_pid.attitude.kd === {want}", timeout=15_000)
         slider.fill("-2")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {kd0 / 100:.4g}", timeout=15_000)
+        page.wait_for_function(f"gustlab.control.gains.thesis_pid.attitude.kd === {kd0 / 100:.4g}", timeout=15_000)
         page.locator("#pidn-attitude-kd").fill(str(want))
         page.locator("#pidn-attitude-kd").press("Enter")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {want}", timeout=15_000)
+        page.wait_for_function(f"gustlab.control.gains.thesis_pid.attitude.kd === {want}", timeout=15_000)
     with open_page(browser, base) as page:  # a reload: a new session
-        assert page.evaluate("gustlab.control.thesis_pid.attitude.kd") == want
+        assert page.evaluate("gustlab.control.gains.thesis_pid.attitude.kd") == want
         assert load_scenario(persist).control.thesis_pid.attitude.kd == want  # and a server restart
         page.locator("#panel-pid summary").click()
         page.locator("#pidn-attitude-kd").fill(str(kd0))
         page.locator("#pidn-attitude-kd").press("Enter")
-        page.wait_for_function(f"gustlab.control.thesis_pid.attitude.kd === {kd0}", timeout=15_000)
+        page.wait_for_function(f"gustlab.control.gains.thesis_pid.attitude.kd === {kd0}", timeout=15_000)

@@ -5,8 +5,9 @@ import { comparePanel } from "./compare";
 import { Connection } from "./connection";
 import { Hud } from "./hud";
 import { firstPad, onFlightKey, padPresses } from "./input";
-import { controlPanel, pidPanel, settingsPanel, statsPanel } from "./panels";
 import { fixed, norm, within } from "./format";
+import { gainsPanel } from "./gains";
+import { controlPanel, settingsPanel, statsPanel } from "./panels";
 import { Pilot } from "./pilot";
 import { Plots, VEHICLE_COLOURS, type Sample } from "./plots";
 import type { CompareStatus, ControlState, Hello, ReplayStatus, State } from "./protocol";
@@ -46,7 +47,7 @@ const setCamera = (m: CameraMode) => { view.cameraMode = m; (document.getElement
 const nextCamera = () => setCamera(CAMERAS[(CAMERAS.indexOf(view.cameraMode) + 1) % CAMERAS.length]);
 const showControl = controlPanel(conn, setCamera);
 const showSettings = settingsPanel(conn, (f, m) => showError(f, m));
-const showPid = pidPanel(conn, () => app.hello?.controllers ?? []);
+const showGains = gainsPanel(conn, () => app.hello, (f, m) => showError(f, m));
 const stats = statsPanel(conn, () => app.hello?.session ?? null, (f, m) => showError(f, m));
 // The plots share one row under the view: five across the width the side panel leaves.
 const plotSize = (): [number, number] => {
@@ -149,7 +150,7 @@ function setControl(c: ControlState): void {
   app.control = c;
   pilot.adopt(c);
   showControl(c);
-  showPid(c);
+  showGains(c);
 }
 
 const togglePause = () => {

@@ -1,10 +1,10 @@
-// The four panels: Control, Settings, PID tuning, Statistics. They only send messages.
+// The Control, Settings and Statistics panels (the gains panel: gains.ts). They only send messages.
 import type { Connection } from "./connection";
 import { el, num, row } from "./dom";
 import { fixed } from "./format";
 import { KEYS, PAD_BUTTONS, invert, saveInvert } from "./input";
-import { logSlider } from "./logslider";
-import type { ControllerInfo, ControlState, Gains, RecordingStatus, Settings, SettingsField, WindType } from "./protocol";
+import { readNumberInput } from "./numberinput";
+import type { ControlState, RecordingStatus, Settings, SettingsField, WindType } from "./protocol";
 import { ReplayPanel } from "./replay";
 import type { CameraMode } from "./scene";
 import { WindEditor } from "./wind";
@@ -65,23 +65,6 @@ const SETTINGS_IDS: Record<string, string> = {
   arm_mass_kg: "set-ma", payload_kg: "set-payload", fidelity: "set-fidelity",
 };
 
-/** The value typed in a Settings input, or why it cannot be sent (named by its config path). */
-export function readSettingsInput(f: SettingsField, text: string): { value: number | null } | { error: string } {
-  const t = text.trim();
-  if (t === "") return { error: `${f.path}: empty; enter ${f.kind === "int" ? "an integer" : "a number"}` };
-  const v = Number(t);
-  if (!Number.isFinite(v)) return { error: `${f.path} = ${t}: not a finite number` };
-  if (f.kind === "int" && !Number.isInteger(v)) return { error: `${f.path} = ${t}: not an integer` };
-  const low = f.min !== null && (f.min_inclusive ? v < f.min : v <= f.min);
-  const high = f.max !== null && (f.max_inclusive ? v > f.max : v >= f.max);
-  if (low || high) {
-    const lo = f.min === null ? "" : `${f.min} ${f.min_inclusive ? "≤" : "<"} `;
-    const hi = f.max === null ? "" : ` ${f.max_inclusive ? "≤" : "<"} ${f.max}`;
-    return { error: `${f.path} = ${t}: allowed ${lo}${f.name}${hi}` };
-  }
-  return { value: v };
-}
-
 // Inputs, ranges and units come from Hello.settings_fields (the engine's config schema); the page
 // refuses what the schema refuses (empty, non-integer, out of range) and the server checks again.
 export function settingsPanel(conn: Connection, onError: (field: string, message: string) => void):
@@ -100,7 +83,7 @@ export function settingsPanel(conn: Connection, onError: (field: string, message
       const input = inputs.get(f.name);
       if (!input) continue;
       if (f.kind === "enum") { out[f.name] = input.value; continue; }
-      const r = readSettingsInput(f, input.value);
+      const r = readNumberInput(f, input.value);
       if ("error" in r) { onError(f.path, r.error); input.focus(); return; }
       out[f.name] = r.value;
     }
@@ -128,60 +111,6 @@ export function settingsPanel(conn: Connection, onError: (field: string, message
       if (input) input.value = v === null || v === undefined ? "" : String(v);
     }
     wind.set(s.wind, windTypes);
-  };
-}
-
-// The controller list comes from Hello.controllers (the engine's schema): every controller with
-// gains is offered; its gains are ControlState[gains key].
-export function pidPanel(conn: Connection, controllers: () => ControllerInfo[]): (c: ControlState) => void {
-  const b = body("panel-pid");
-  const pick = el("select", { id: "pid-controller" });
-  pick.addEventListener("change", () => conn.send({ type: "controller", controller: pick.value as "pid" | "se3" }));
-  const gains = el("div", { id: "pid-gains" });
-  b.append(row("controller", pick), gains);
-  let offered = "";
-  let builtFor = "";
-  const inputs = new Map<string, [ReturnType<typeof logSlider>, HTMLInputElement]>();
-  return (c) => {
-    const list = controllers();
-    const flyable = list.filter((x) => x.gains !== null);
-    if (flyable.map((x) => x.name).join() !== offered) {
-      offered = flyable.map((x) => x.name).join();
-      pick.replaceChildren(...flyable.map((x) => el("option", { value: x.name, title: x.doc }, x.name)));
-    }
-    pick.value = c.controller;
-    const own = list.find((x) => x.name === c.controller)?.gains;
-    const ctl = (own ?? flyable[0]?.gains ?? "thesis_pid") as "pid" | "thesis_pid" | "se3";
-    const loops = c[ctl];
-    const key = ctl + Object.keys(loops).join();
-    if (key !== builtFor) {
-      builtFor = key;
-      gains.replaceChildren(el("p", { class: "note", id: "pid-shown" },
-        own ? `${c.controller} gains (applied live)` : `${c.controller}: no controller flies; ${ctl} gains shown`));
-      inputs.clear();
-      for (const [loop, g] of Object.entries(loops)) {
-        gains.append(el("h4", {}, loop));
-        for (const k of ["kp", "ki", "kd"] as const) {
-          const v = g[k];
-          const box = num(`pidn-${loop}-${k}`, v, "any", 0);
-          const send = (x: number) => conn.send({ type: "gains", controller: ctl, loop: loop as "position", [k]: x });
-          // A log scale over 0.01×–100× of the gain the session started with (a zero gain: of 1).
-          const slider = logSlider(`pid-${loop}-${k}`, v > 0 ? v : 1, v, (x) => { box.value = String(x); send(x); });
-          box.addEventListener("change", () => { slider.set(+box.value); send(+box.value); });
-          gains.append(row(k, slider.input, box));
-          inputs.set(`${loop}.${k}`, [slider, box]);
-        }
-      }
-    }
-    for (const [loop, g] of Object.entries(loops) as [string, Gains][]) {
-      for (const k of ["kp", "ki", "kd"] as const) {
-        const pair = inputs.get(`${loop}.${k}`);
-        if (pair && document.activeElement !== pair[0].input && document.activeElement !== pair[1]) {
-          pair[1].value = String(g[k]);
-          pair[0].set(g[k]);
-        }
-      }
-    }
   };
 }
 

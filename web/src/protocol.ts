@@ -47,9 +47,29 @@ export interface SettingsField {
 
 /** A controller of the engine (its schema's list) and the control key of its gains (null: none). */
 export interface ControllerInfo {
-  name: string;
-  gains: string | null;
+  name: "thesis-pid" | "pid" | "se3" | "open-loop";
+  gains: "thesis_pid" | "pid" | "se3" | null;
   doc: string;
+}
+
+/** One field of a controller's gains table, from the engine's config schema: a PID table (its
+ * terms kp, ki, kd) or a number. The gains panel draws a section or a row for each. */
+export interface GainField {
+  /** Key in the controller's table, e.g. position or rate_kw */
+  name: string;
+  /** The config field it sets, e.g. control.se3.rate_kw (errors name it) */
+  path: string;
+  kind: "pid" | "float";
+  unit: string;
+  doc: string;
+  /** Lowest allowed value of a number (null: none, or a PID table) */
+  min: number | null;
+  min_inclusive: boolean;
+  /** Highest allowed value of a number (null: none, or a PID table) */
+  max: number | null;
+  max_inclusive: boolean;
+  /** A PID table's terms kp, ki, kd (numbers with their ranges); [] for a number */
+  terms: GainField[];
 }
 
 /** The Settings panel: what Apply rebuilds the vehicle from. Values are sent as typed (null =
@@ -82,7 +102,7 @@ export interface ModelInfo {
   body_size_m: [number, number, number];
 }
 
-/**  */
+/** The gains of one PID table. */
 export interface Gains {
   kp: number;
   ki: number;
@@ -97,10 +117,8 @@ export interface ControlState {
   keep_position: boolean;
   setpoint_position_m: [number, number, number];
   setpoint_yaw_deg: number;
-  pid: Record<string, Gains>;
-  thesis_pid: Record<string, Gains>;
-  /** The se3 controller's PID tables (position, altitude); its attitude gains are scalars, set through Settings or the config */
-  se3: Record<string, Gains>;
+  /** Every controller's gains by its control key (ControllerInfo.gains): each field of Hello.gain_fields[key], a PID table as Gains, a number as itself */
+  gains: Record<string, Record<string, Gains | number>>;
   /** Thrust stick 0..1 that hovers with this controller (the page centres its thrust there when keep altitude is off) */
   hover_thrust_stick: number;
 }
@@ -187,21 +205,34 @@ export interface SetModes {
   keep_position?: boolean | null;
 }
 
-/** Gains of one loop, applied live (omitted gains unchanged). ``pid`` has every loop,
- * ``thesis_pid`` has position, altitude, attitude and yaw. */
+/** Gains of one PID table of a controller, applied live (omitted gains unchanged). The tables are
+ * the ``pid`` fields of Hello.gain_fields[controller]; the server checks the loop and each gain
+ * against the engine's schema (an Error names the field, the value and what is allowed). */
 export interface SetGains {
   type: "gains";
   controller: "thesis_pid" | "pid" | "se3";
-  loop: "position" | "altitude" | "attitude" | "yaw" | "rate" | "yaw_rate";
+  /** A PID table of the controller's gains, e.g. position */
+  loop: string;
   kp?: number | null;
   ki?: number | null;
   kd?: number | null;
 }
 
-/** Switch the controller (its gains are in ControlState.pid / .thesis_pid / .se3); memory is kept. */
+/** One number of a controller's gains table (a ``float`` field of Hello.gain_fields[controller]),
+ * applied live; the server checks it against the engine's schema as SetGains. */
+export interface SetGain {
+  type: "gain";
+  controller: "thesis_pid" | "pid" | "se3";
+  /** A number of the controller's gains, e.g. rate_kw */
+  field: string;
+  value: number;
+}
+
+/** Switch the controller to one with gains (ControllerInfo.gains set; its gains are
+ * ControlState.gains[that key]); memory is kept. */
 export interface SetController {
   type: "controller";
-  controller: "thesis-pid" | "pid" | "se3";
+  controller: "thesis-pid" | "pid" | "se3" | "open-loop";
 }
 
 /** Run control: pause, resume, reset to the initial state, or one control period while paused. */
@@ -297,6 +328,8 @@ export interface Hello {
   settings_fields: SettingsField[];
   /** The engine's controllers, from the config schema */
   controllers: ControllerInfo[];
+  /** Per control key of a controller with gains, the fields of its table the gains panel sets live, from the config schema */
+  gain_fields: Record<string, GainField[]>;
   /** Air speed whose drag equals 1 N of wind force, m/s per N (thesis fidelity: 1/(m·c)); the page moves its wind streaks with it */
   wind_force_to_air_mps_per_n: number;
   /** Recordings are sampled at this fixed rate (run.telemetry_hz) */
@@ -407,5 +440,5 @@ export interface Pong {
   t_s: number;
 }
 
-export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | StudyRun | Ping;
+export type ClientMessage = SetSetpoint | SetManual | SetModes | SetGains | SetGain | SetController | SimCommand | SetTimeScale | ApplySettings | RecordCommand | ReplayControl | ReplayRecording | ReplaySeek | ReplaySpeed | CompareStart | CompareStop | StudyRun | Ping;
 export type ServerMessage = Hello | State | ControlUpdate | Error | RecordingStatus | ReplayStatus | CompareStatus | CompareState | Pong;
