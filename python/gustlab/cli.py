@@ -4,8 +4,10 @@
     gustlab fly --preset thesis-quad --seconds 30 --seed 1 --out runs/q1
     gustlab fly --config my.toml --set airframe.rotors=6 --set airframe.tilt_deg=20 --csv
     gustlab fly --preset f450 --set control.controller=se3 --set reference.type=lemniscate --seconds 30
-                                          track a figure-8 (controllers: thesis-pid, pid, se3, open-loop;
-                                          references: hover, waypoints, circle, lemniscate)
+                                          track a figure-8 (controllers: thesis-pid, pid, se3, indi,
+                                          open-loop; references: hover, waypoints, circle, lemniscate)
+    gustlab fly --preset f450 --set control.controller=indi --seconds 60
+                                          the wind-rejecting incremental (INDI) controller
     gustlab fly --policy runs/ppo-hover/policy.npz --episodes 16     a trained Gymnasium policy
     gustlab validate my.toml              check a scenario file without running it
     gustlab bench                         engine throughput (release build), written to benchmarks/results/

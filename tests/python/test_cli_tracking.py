@@ -16,7 +16,7 @@ def gustlab(*args):
     return subprocess.run([sys.executable, "-m", "gustlab", *args], capture_output=True, text=True, timeout=300)
 
 
-@pytest.mark.parametrize("controller", ["se3", "pid"])
+@pytest.mark.parametrize("controller", ["se3", "indi", "pid"])
 def test_fly_tracks_the_figure_eight_and_records_the_reference(tmp_path, controller):
     out = gustlab("fly", "--preset", "f450", "--set", f"control.controller={controller}", "--set",
                   "reference.type=lemniscate", "--set", "reference.start_s=8", "--seconds", "30",
@@ -34,6 +34,22 @@ def test_fly_tracks_the_figure_eight_and_records_the_reference(tmp_path, control
     rms = float(np.sqrt((flying.track_pos_m ** 2).mean()))
     assert rms < 0.15, rms
     assert json.loads(out.stdout)["crashed"] == 0
+
+
+def test_indi_holds_the_f450_in_a_wind_step_where_pid_is_pushed_off():
+    # The 60 s flight of the README: the F450 in a 6 m/s wind that rises over 0.5 s at t = 10 s and
+    # stays (a held 1 − cos gust). The pid learns the drag in its integrator; indi cancels it from
+    # the measured acceleration (engine test: 4.9 cm against 36.5 cm peak).
+    peak = {}
+    for c in ["indi", "pid"]:
+        sc = gl.load_preset("f450").with_updates({"control": {"controller": c}, "wind": [
+            {"type": "gust", "amplitude_mps": 6.0, "direction_deg": 0.0, "start_s": 10.0, "rise_time_s": 0.5,
+             "hold": True}]})
+        r = gl.Simulator(sc, n=1, seed=1).run(60.0)
+        keep = r.channel("t_s")[0] >= 10.0
+        assert not r.crashed.any(), c
+        peak[c] = float(r.channel("delta_pos_m")[0][keep].max())
+    assert peak["indi"] < 0.25 * peak["pid"], peak
 
 
 def test_se3_tracks_better_than_pid_in_still_air():
@@ -61,6 +77,9 @@ def test_se3_tracks_better_than_pid_in_still_air():
         (["reference.radius_m=-1"], ["reference.radius_m", "-1"]),
         (["reference.type=waypoints"], ["reference.waypoints", "at least one"]),
         (["control.se3.attitude_kr=-5"], ["control.se3.attitude_kr", "-5"]),
+        (["control.controller=indi", "control.indi.filter_cutoff_hz=300"],
+         ["control.indi.filter_cutoff_hz", "300", "control.rate_hz = 500"]),
+        (["control.indi.filter_cutoff_hz=-1"], ["control.indi.filter_cutoff_hz", "-1"]),
     ],
 )
 def test_a_reference_or_controller_that_cannot_be_is_refused_by_name(sets, needles):

@@ -115,9 +115,10 @@ def test_settings_inputs_come_from_the_schema_and_refuse_what_it_refuses(page):
     expect(page.locator("#error")).to_contain_text("airframe.payload_kg: empty")
     time.sleep(0.5)
     assert js(page, "gustlab.hello.model.rotors") == rotors_before  # nothing was applied
-    assert [c["name"] for c in js(page, "gustlab.hello.controllers")] == ["thesis-pid", "pid", "se3", "open-loop"]
+    assert [c["name"] for c in js(page, "gustlab.hello.controllers")] == [
+        "thesis-pid", "pid", "se3", "indi", "open-loop"]
     options = page.locator("#pid-controller option").evaluate_all("os => os.map(o => o.value)")
-    assert options == ["thesis-pid", "pid", "se3"]  # the controllers with gains
+    assert options == ["thesis-pid", "pid", "se3", "indi"]  # the controllers with gains
 
 
 def test_pid_slider_changes_the_gains_the_server_uses(page):
@@ -292,6 +293,35 @@ def test_the_gains_panel_sets_a_number_of_se3_live_from_the_schemas_fields(page)
     page.locator("#pid-controller").select_option("thesis-pid")
     page.wait_for_function("() => gustlab.control.controller === 'thesis-pid'", timeout=5_000)
     expect(page.locator("#pid-rate_kw")).to_have_count(0)  # rebuilt for the thesis-pid's table
+
+
+def test_switching_to_indi_keeps_the_vehicle_flying_and_refuses_a_filter_above_nyquist(page):
+    """The thesis quadrotor (50 Hz control) switched to indi live: it flies to its set-point;
+    its filter cut-off is one of the panel's numbers, and 30 Hz (above half the control rate) is
+    refused naming both fields, the vehicle still flying on the 10 Hz filter."""
+    page.locator("#panel-pid summary").click()
+    page.wait_for_function("() => gustlab.state && gustlab.state.t_s > 3", timeout=20_000)
+    page.locator("#pid-controller").select_option("indi")
+    page.wait_for_function("() => gustlab.control.controller === 'indi'", timeout=5_000)
+    expect(page.locator("#pidn-filter_cutoff_hz")).to_have_count(1)
+    assert js(page, "gustlab.control.gains.indi.filter_cutoff_hz") == 10.0
+    box = page.locator("#pidn-filter_cutoff_hz")
+    box.fill("30")
+    box.press("Enter")
+    expect(page.locator("#error")).to_contain_text("control.indi.filter_cutoff_hz")
+    expect(page.locator("#error")).to_contain_text("control.rate_hz = 50")
+    # Whatever the earlier tests of this module left (gains, set-point, holds), with every hold on
+    # indi brings the vehicle to its set-point and keeps it there.
+    for mode in ("keep_attitude", "keep_altitude", "keep_position"):
+        if not js(page, f"gustlab.control.{mode}"):
+            page.locator(f"#{mode}").click()
+            page.wait_for_function(f"() => gustlab.control.{mode} === true", timeout=5_000)
+    page.wait_for_function("""() => {
+        const p = gustlab.state.p_W, sp = gustlab.control.setpoint_position_m;
+        return Math.hypot(p[0] - sp[0], p[1] - sp[1], p[2] - sp[2]) < 0.2;
+    }""", timeout=30_000)
+    assert js(page, "gustlab.control.gains.indi.filter_cutoff_hz") == 10.0
+    assert js(page, "gustlab.state.status") == "ok"
 
 
 def test_adding_a_second_wind_component_changes_the_servers_config(page, persist):

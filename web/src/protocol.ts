@@ -47,8 +47,8 @@ export interface SettingsField {
 
 /** A controller of the engine (its schema's list) and the control key of its gains (null: none). */
 export interface ControllerInfo {
-  name: "thesis-pid" | "pid" | "se3" | "open-loop";
-  gains: "thesis_pid" | "pid" | "se3" | null;
+  name: "thesis-pid" | "pid" | "se3" | "indi" | "open-loop";
+  gains: "thesis_pid" | "pid" | "se3" | "indi" | null;
   doc: string;
 }
 
@@ -111,7 +111,7 @@ export interface Gains {
 
 /** The control section the server is flying with right now. */
 export interface ControlState {
-  controller: "thesis-pid" | "pid" | "se3" | "open-loop";
+  controller: "thesis-pid" | "pid" | "se3" | "indi" | "open-loop";
   keep_attitude: boolean;
   keep_altitude: boolean;
   keep_position: boolean;
@@ -131,7 +131,7 @@ export interface Design {
   tilt_deg?: number | null;
   arm_length_m?: number | null;
   payload_kg?: number | null;
-  controller?: "thesis-pid" | "pid" | "se3" | null;
+  controller?: "thesis-pid" | "pid" | "se3" | "indi" | null;
 }
 
 /**  */
@@ -210,7 +210,7 @@ export interface SetModes {
  * against the engine's schema (an Error names the field, the value and what is allowed). */
 export interface SetGains {
   type: "gains";
-  controller: "thesis_pid" | "pid" | "se3";
+  controller: "thesis_pid" | "pid" | "se3" | "indi";
   /** A PID table of the controller's gains, e.g. position */
   loop: string;
   kp?: number | null;
@@ -222,7 +222,7 @@ export interface SetGains {
  * applied live; the server checks it against the engine's schema as SetGains. */
 export interface SetGain {
   type: "gain";
-  controller: "thesis_pid" | "pid" | "se3";
+  controller: "thesis_pid" | "pid" | "se3" | "indi";
   /** A number of the controller's gains, e.g. rate_kw */
   field: string;
   value: number;
@@ -232,7 +232,7 @@ export interface SetGain {
  * ControlState.gains[that key]); memory is kept. */
 export interface SetController {
   type: "controller";
-  controller: "thesis-pid" | "pid" | "se3" | "open-loop";
+  controller: "thesis-pid" | "pid" | "se3" | "indi" | "open-loop";
 }
 
 /** Run control: pause, resume, reset to the initial state, or one control period while paused. */

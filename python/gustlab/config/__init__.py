@@ -13,7 +13,7 @@ Every failure is a :class:`gustlab.errors.ConfigError` naming field, value and w
 
 from ..errors import ConfigError
 from .airframe import AirframeConfig, SpinExplicit, YawServoConfig
-from .control import CascadedPidConfig, ControlConfig, PidGains, Se3Config, ThesisPidConfig
+from .control import CascadedPidConfig, ControlConfig, IndiConfig, PidGains, Se3Config, ThesisPidConfig
 from .loading import load_scenario, loads_scenario
 from .models import SimConfig
 from .overrides import apply_overrides, parse_override
@@ -37,6 +37,6 @@ __all__ = [
     "apply_overrides", "parse_override",
     "AirframeConfig", "YawServoConfig", "SpinExplicit", "RotorConfig", "AeroConfig", "ThesisModelConfig",
     "ThesisWind", "ConstantWind", "GustWind", "DrydenWind", "PidGains", "CascadedPidConfig",
-    "ThesisPidConfig", "Se3Config", "ControlConfig", "ReferenceConfig", "WaypointConfig", "InitialConfig", "GroundConfig", "MotorFailureConfig",
+    "ThesisPidConfig", "Se3Config", "IndiConfig", "ControlConfig", "ReferenceConfig", "WaypointConfig", "InitialConfig", "GroundConfig", "MotorFailureConfig",
     "SimulationConfig",
 ]

@@ -1,5 +1,5 @@
 """Control modes, set-points and gains (mirrors ``ControlConfig``, ``CascadedPidConfig``,
-``ThesisPidConfig``, ``Se3Config``, ``PidGains`` and ``ControllerKind``; defaults, ranges, units and docs from the
+``ThesisPidConfig``, ``Se3Config``, ``IndiConfig``, ``PidGains`` and ``ControllerKind``; defaults, ranges, units and docs from the
 engine's schema)."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from typing import Literal
 from ._base import Bool, Float, Section, Vec3
 from .engine_schema import schema_field
 
-ControllerKind = Literal["thesis-pid", "pid", "se3", "open-loop"]
+ControllerKind = Literal["thesis-pid", "pid", "se3", "indi", "open-loop"]
 
 
 class PidGains(Section):
@@ -70,6 +70,24 @@ class Se3Config(Section):
     max_rate_rad_s: Float = schema_field("Se3Config", "max_rate_rad_s")
 
 
+class IndiConfig(Section):
+    """Gains of the ``indi`` controller: incremental nonlinear dynamic inversion (Smeur, Chu & de Croon
+    2016) with an incremental acceleration loop (Tal & Karaman 2021)."""
+
+    schema_struct = "IndiConfig"
+    position: PidGains = _loop("IndiConfig", "position")
+    altitude: PidGains = _loop("IndiConfig", "altitude")
+    attitude_kr: Float = schema_field("IndiConfig", "attitude_kr")
+    rate_kw: Float = schema_field("IndiConfig", "rate_kw")
+    yaw_kr: Float = schema_field("IndiConfig", "yaw_kr")
+    yaw_kw: Float = schema_field("IndiConfig", "yaw_kw")
+    filter_cutoff_hz: Float = schema_field("IndiConfig", "filter_cutoff_hz")
+    integral_limit_mps2: Float = schema_field("IndiConfig", "integral_limit_mps2")
+    max_horizontal_speed_mps: Float = schema_field("IndiConfig", "max_horizontal_speed_mps")
+    max_vertical_speed_mps: Float = schema_field("IndiConfig", "max_vertical_speed_mps")
+    max_rate_rad_s: Float = schema_field("IndiConfig", "max_rate_rad_s")
+
+
 class ControlConfig(Section):
     """Control modes, set-points and controller gains."""
 
@@ -86,3 +104,4 @@ class ControlConfig(Section):
     pid: CascadedPidConfig = schema_field("ControlConfig", "pid", model=CascadedPidConfig)
     thesis_pid: ThesisPidConfig = schema_field("ControlConfig", "thesis_pid", model=ThesisPidConfig)
     se3: Se3Config = schema_field("ControlConfig", "se3", model=Se3Config)
+    indi: IndiConfig = schema_field("ControlConfig", "indi", model=IndiConfig)

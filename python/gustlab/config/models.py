@@ -15,7 +15,7 @@ from pydantic import model_validator
 
 from ._base import Section, cross_error
 from .airframe import AirframeConfig, MassMode, Spin, SpinExplicit, YawServoConfig
-from .control import CascadedPidConfig, ControlConfig, ControllerKind, PidGains, Se3Config, ThesisPidConfig
+from .control import CascadedPidConfig, ControlConfig, ControllerKind, IndiConfig, PidGains, Se3Config, ThesisPidConfig
 from .engine_schema import schema_field, spec
 from .physics import (
     AeroConfig,
@@ -87,6 +87,11 @@ class SimSections(Section):
         if self.reference.type == "waypoints" and not self.reference.waypoints:
             problems.append(("reference.waypoints", [], 'at least one [[reference.waypoints]] table with offset_m '
                              'when reference.type = "waypoints"', "an empty list"))
+        cut, rate = self.control.indi.filter_cutoff_hz, self.control.rate_hz
+        if self.control.controller == "indi" and cut >= 0.5 * rate:
+            problems.append(("control.indi.filter_cutoff_hz", cut,
+                             f"below half the control rate control.rate_hz = {rate:g} (the filter runs once per "
+                             "control period)", None))
         n = self.airframe.rotors
         for i, f in enumerate(self.failures):
             if f.rotor > n:
@@ -117,7 +122,7 @@ __all__ = [
     "SimConfig", "SimSections", "SIM_SECTIONS", "Fidelity", "AirframeConfig", "YawServoConfig", "Spin",
     "SpinExplicit", "MassMode", "RotorConfig", "AeroConfig", "ThesisModelConfig", "WindComponent",
     "ThesisWind", "ConstantWind", "GustWind", "DrydenWind", "WIND_TYPES", "PidGains", "CascadedPidConfig",
-    "ThesisPidConfig", "Se3Config", "ControlConfig", "ControllerKind", "ReferenceConfig", "ReferenceKind",
+    "ThesisPidConfig", "Se3Config", "IndiConfig", "ControlConfig", "ControllerKind", "ReferenceConfig", "ReferenceKind",
     "WaypointConfig", "InitialConfig", "GroundConfig",
     "MotorFailureConfig", "SimulationConfig", "Integrator",
 ]

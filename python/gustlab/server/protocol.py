@@ -74,9 +74,9 @@ class SetModes(_Msg):
     keep_position: bool | None = None
 
 
-FlyableController = Literal["thesis-pid", "pid", "se3"]
+FlyableController = Literal["thesis-pid", "pid", "se3", "indi"]
 """The controllers with gains (the schema's controllers whose ``gains`` key is set), in its order."""
-GainsKey = Literal["thesis_pid", "pid", "se3"]
+GainsKey = Literal["thesis_pid", "pid", "se3", "indi"]
 """The ``control`` keys of their gains. ``tests/python/test_schema.py`` checks both against the
 engine's schema, as it checks ``ControllerKind``."""
 
