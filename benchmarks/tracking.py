@@ -1,6 +1,8 @@
 """Tracking figures (measured, not asserted): the RMS and largest distance to the reference and the
-RMS attitude tracking error of `se3` and `pid` on the f450 preset, for each reference shape, in
-still air and in the preset's Table-1 thesis wind, 30 seeds each (the wind differs per seed).
+RMS attitude tracking error of `se3`, `indi` and `pid` on the f450 preset, for each reference
+shape, in still air and in the preset's Table-1 thesis wind, 30 seeds each (the wind differs per
+seed); and each controller's response to a wind step (a 1 − cos gust toward +x rising over 0.5 s
+and held), hovering.
 
     python benchmarks/tracking.py          # writes benchmarks/results/tracking.md
 
@@ -43,11 +45,34 @@ def errors(controller: str, shape: str, wind: bool) -> tuple[float, float, float
     return float(np.sqrt((d**2).mean())), float(d.max()), float(np.degrees(np.sqrt((a**2).mean())))
 
 
+CONTROLLERS = ("se3", "indi", "pid")
+
+
+def wind_step(controller: str, amplitude_mps: float) -> tuple[float, float, float]:
+    """(peak horizontal error after the step, m; time from the step to the last error above 2 cm, s;
+    RMS horizontal error over the last 10 s, m) of the f450 hovering in a held gust from t = 10 s."""
+    gust = {"type": "gust", "amplitude_mps": amplitude_mps, "direction_deg": 0.0, "start_s": 10.0,
+            "rise_time_s": 0.5, "hold": True}
+    sc = gustlab.load_preset("f450").with_updates({"control": {"controller": controller}, "wind": [gust]})
+    r = gustlab.Simulator(sc, n=1, seed=1).run(40.0, record="full")
+    t = r.channel("t_s")[0]
+    e = np.hypot(r.channel("x_m")[0], r.channel("y_m")[0])
+    after = t >= 10.0
+    out = t[after & (e > 0.02)]
+    return float(e[after].max()), float(out.max() - 10.0) if out.size else 0.0, float(np.sqrt((e[t >= 30.0] ** 2).mean()))
+
+
 def main() -> None:
+    steps = []
+    for amp in (3.0, 6.0, 9.0):
+        for c in CONTROLLERS:
+            peak, rec, rms = wind_step(c, amp)
+            steps.append(f"| {amp:g} | {c} | {peak:.3f} | {rec:.2f} | {rms:.4f} |")
+            print(steps[-1], flush=True)
     rows = []
     for wind in (False, True):
         for shape in SHAPES:
-            for c in ("se3", "pid"):
+            for c in CONTROLLERS:
                 rms, mx, att = errors(c, shape, wind)
                 rows.append(f"| {'thesis Table 1' if wind else 'still air'} | {shape} | {c} | {rms:.3f} | {mx:.3f} | {att:.2f} |")
                 print(rows[-1], flush=True)
@@ -66,6 +91,15 @@ def main() -> None:
         "| wind | reference | controller | RMS distance, m | max distance, m | RMS attitude error, ° |",
         "|---|---|---|---:|---:|---:|",
         *rows,
+        "",
+        "## Wind step, hovering",
+        "",
+        "f450 preset at its set-point (0, 0, 15) m; at 10 s a gust toward +x rises over 0.5 s (1 − cos) and holds. "
+        "Peak and RMS: horizontal distance to the set-point; recovery: from 10 s to the last time it exceeds 2 cm.",
+        "",
+        "| step, m/s | controller | peak error, m | recovery to 2 cm, s | RMS error over 30–40 s, m |",
+        "|---:|---|---:|---:|---:|",
+        *steps,
         "",
     ])
     out = ROOT / "benchmarks" / "results" / "tracking.md"

@@ -1,7 +1,7 @@
 //! Quick throughput figures of the engine on the benchmark scenario (see
 //! `benches/scenario/mod.rs`): physics steps/s of one vehicle, vehicle-steps/s of batches.
 //!
-//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both] [--rotors N] [--open-loop-2ms]]`
+//! `cargo run --release -p gustlab-core --example throughput [-- --quick | --digest | --batch N [steps] [--wind none|dryden|thesis|both] [--rotors N] [--controller NAME] [--open-loop-2ms]]`
 //!
 //! Each figure is the best of a few repetitions (wall clock) after a warm-up; the batch figures
 //! use every core (rayon, `threads = 0`) unless `GUSTLAB_THREADS` is set.
@@ -172,7 +172,17 @@ fn main() {
             Some("thesis") => Wind::Thesis,
             _ => Wind::Both,
         };
-        let mut cfg = scenario::config_with(Integrator::Rk4, wind, ControllerKind::Pid);
+        // `--controller NAME` (default pid): what each controller costs on the same scenario.
+        let controller = match args
+            .iter()
+            .position(|a| a == "--controller")
+            .and_then(|j| args.get(j + 1))
+        {
+            Some(name) => serde_json::from_value(serde_json::Value::String(name.clone()))
+                .unwrap_or_else(|_| panic!("--controller {name}: not a controller of the schema")),
+            None => ControllerKind::Pid,
+        };
+        let mut cfg = scenario::config_with(Integrator::Rk4, wind, controller);
         if let Some(r) = args
             .iter()
             .position(|a| a == "--rotors")
