@@ -48,9 +48,10 @@ def errors(controller: str, shape: str, wind: bool) -> tuple[float, float, float
 CONTROLLERS = ("se3", "indi", "pid")
 
 
-def wind_step(controller: str, amplitude_mps: float) -> tuple[float, float, float]:
-    """(peak horizontal error after the step, m; time from the step to the last error above 2 cm, s;
-    RMS horizontal error over the last 10 s, m) of the f450 hovering in a held gust from t = 10 s."""
+def wind_step(controller: str, amplitude_mps: float) -> tuple[float, float | None, float]:
+    """(peak horizontal error after the step, m; time from the step to the last error above 2 cm, s
+    (None: never above); RMS horizontal error over the last 10 s, m) of the f450 hovering in a
+    held gust from t = 10 s."""
     gust = {"type": "gust", "amplitude_mps": amplitude_mps, "direction_deg": 0.0, "start_s": 10.0,
             "rise_time_s": 0.5, "hold": True}
     sc = gustlab.load_preset("f450").with_updates({"control": {"controller": controller}, "wind": [gust]})
@@ -59,7 +60,8 @@ def wind_step(controller: str, amplitude_mps: float) -> tuple[float, float, floa
     e = np.hypot(r.channel("x_m")[0], r.channel("y_m")[0])
     after = t >= 10.0
     out = t[after & (e > 0.02)]
-    return float(e[after].max()), float(out.max() - 10.0) if out.size else 0.0, float(np.sqrt((e[t >= 30.0] ** 2).mean()))
+    recovery = float(out.max() - 10.0) if out.size else None
+    return float(e[after].max()), recovery, float(np.sqrt((e[t >= 30.0] ** 2).mean()))
 
 
 def main() -> None:
@@ -67,7 +69,8 @@ def main() -> None:
     for amp in (3.0, 6.0, 9.0):
         for c in CONTROLLERS:
             peak, rec, rms = wind_step(c, amp)
-            steps.append(f"| {amp:g} | {c} | {peak:.3f} | {rec:.2f} | {rms:.4f} |")
+            rec_text = "never beyond 2 cm" if rec is None else f"{rec:.2f}"
+            steps.append(f"| {amp:g} | {c} | {peak:.3f} | {rec_text} | {rms:.4f} |")
             print(steps[-1], flush=True)
     rows = []
     for wind in (False, True):
