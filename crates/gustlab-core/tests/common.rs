@@ -143,3 +143,58 @@ pub fn hold(tr: &Trace, v: usize, sp: [f64; 3], from_s: f64, settle_band_m: f64)
     h.rms_pos_err_m = (sum2 / count.max(1) as f64).sqrt();
     h
 }
+
+/// Fly `c` from a 150° roll / 20° pitch start at 60 m, holding (0, 0, 60), for `seconds`: (time
+/// until the tilt is below 5°, s; z at the end, m). Panics if the vehicle never rights itself or
+/// any sample is not ok.
+pub fn righting_from_150_degrees(c: &SimConfig, seconds: f64) -> (f64, f64) {
+    let mut c = c.clone();
+    c.reference.kind = gustlab_core::config::ReferenceKind::Hover;
+    c.initial.position_m = [0.0, 0.0, 60.0];
+    c.control.setpoint_position_m = [0.0, 0.0, 60.0];
+    c.initial.attitude_deg = [150.0, 20.0, 0.0];
+    let tr = record(&c, 1, 1, 0, 1, seconds, 10);
+    let (qx, qy, z, st) = (tr.col("qx"), tr.col("qy"), tr.col("z_m"), tr.col("status"));
+    let dt_sample = c.simulation.dt_s * 10.0;
+    let upright_at = tr
+        .rows(0)
+        .position(|r| tilt_deg(r[qx], r[qy]) < 5.0)
+        .map(|s| s as f64 * dt_sample)
+        .expect("rights itself");
+    assert!(tr
+        .rows(0)
+        .all(|r| r[st] == gustlab_core::physics::state::Status::Ok as u8 as f64));
+    (upright_at, tr.rows(0).last().unwrap()[z])
+}
+
+/// Assert that every lane kernel records `c` bit for bit as the per-vehicle path, for batches of
+/// 2, 4 and 11 vehicles (3 s, every telemetry channel).
+pub fn assert_lanes_equal_per_vehicle(c: &SimConfig) {
+    use gustlab_core::lanes::{Kernel, LANES};
+    let m = gustlab_core::model::VehicleModel::new(c).unwrap();
+    assert!(Kernel::lanes_supported(&m));
+    let run = |n: usize, kernel: Kernel| -> Vec<u64> {
+        let mut b = Batch::new(c, n, 3, 0, 1).unwrap();
+        b.set_kernel(kernel);
+        assert_eq!(b.kernel(), Kernel::supported(b.model(), kernel));
+        for i in 0..n {
+            b.set_setpoint(
+                i,
+                gustlab_core::control::Setpoint {
+                    p_W: gustlab_core::math::Vec3::new(0.1 * i as f64, 0.0, 15.0),
+                    yaw_rad: 0.05 * i as f64,
+                },
+            );
+        }
+        record_batch(&mut b, 3.0, 10).data.iter().map(|x| x.to_bits()).collect()
+    };
+    for n in [2usize, LANES, 2 * LANES + 3] {
+        let scalar = run(n, Kernel::Scalar);
+        for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
+            assert!(
+                run(n, kernel) == scalar,
+                "n = {n}, {kernel:?}: differs from the per-vehicle path"
+            );
+        }
+    }
+}

@@ -10,10 +10,8 @@
 
 mod common;
 
-use gustlab_core::batch::Batch;
 use gustlab_core::config::{ControllerKind, ReferenceKind, SimConfig};
 use gustlab_core::control::{control, Command, ControlPlant, ControllerState, ManualInput, Observation, Setpoint};
-use gustlab_core::lanes::{Kernel, LANES};
 use gustlab_core::math::{Quat, Vec3};
 use gustlab_core::physics::state::Status;
 
@@ -188,59 +186,17 @@ fn se3_attitude_error_converges_exponentially_from_150_degrees() {
 
 #[test]
 fn se3_rights_the_rotor_level_vehicle_from_150_degrees() {
-    let mut c = tracking_config(4, 0.0);
-    c.reference.kind = ReferenceKind::Hover;
-    c.initial.position_m = [0.0, 0.0, 60.0];
-    c.control.setpoint_position_m = [0.0, 0.0, 60.0];
-    c.initial.attitude_deg = [150.0, 20.0, 0.0];
-    let tr = common::record(&c, 1, 1, 0, 1, 6.0, 10);
-    let (qx, qy, z) = (tr.col("qx"), tr.col("qy"), tr.col("z_m"));
-    let upright_at = tr
-        .rows(0)
-        .position(|r| common::tilt_deg(r[qx], r[qy]) < 5.0)
-        .map(|s| s as f64 * 0.01)
-        .expect("rights itself");
-    let last = tr.rows(0).last().unwrap();
-    eprintln!("upright (< 5°) after {upright_at:.2} s; z at 6 s {:.2} m", last[z]);
+    let (upright_at, z) = common::righting_from_150_degrees(&tracking_config(4, 0.0), 6.0);
+    eprintln!("upright (< 5°) after {upright_at:.2} s; z at 6 s {z:.2} m");
     assert!(upright_at < 1.5, "upright only after {upright_at} s");
-    assert!((last[z] - 60.0).abs() < 1.0, "z at 6 s: {}", last[z]);
-    assert!(tr.rows(0).all(|r| r[tr.col("status")] == Status::Ok as u8 as f64));
+    assert!((z - 60.0).abs() < 1.0, "z at 6 s: {z}");
 }
 
 #[test]
 fn se3_runs_in_lanes_bit_for_bit_as_per_vehicle() {
     let mut c = tracking_config(6, 0.0);
     c.wind = vec![common::table1_wind()];
-    let m = gustlab_core::model::VehicleModel::new(&c).unwrap();
-    assert!(Kernel::lanes_supported(&m));
-    let run = |n: usize, kernel: Kernel| -> Vec<u64> {
-        let mut b = Batch::new(&c, n, 3, 0, 1).unwrap();
-        b.set_kernel(kernel);
-        assert_eq!(b.kernel(), Kernel::supported(b.model(), kernel));
-        for i in 0..n {
-            b.set_setpoint(
-                i,
-                Setpoint {
-                    p_W: Vec3::new(0.1 * i as f64, 0.0, 15.0),
-                    yaw_rad: 0.05 * i as f64,
-                },
-            );
-        }
-        common::record_batch(&mut b, 3.0, 10)
-            .data
-            .iter()
-            .map(|x| x.to_bits())
-            .collect()
-    };
-    for n in [2usize, LANES, 2 * LANES + 3] {
-        let scalar = run(n, Kernel::Scalar);
-        for kernel in [Kernel::LanesPortable, Kernel::LanesAvx2] {
-            assert!(
-                run(n, kernel) == scalar,
-                "n = {n}, {kernel:?}: differs from the per-vehicle path"
-            );
-        }
-    }
+    common::assert_lanes_equal_per_vehicle(&c);
 }
 
 #[test]
