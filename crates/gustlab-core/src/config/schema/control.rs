@@ -129,6 +129,50 @@ pub const THESIS_PID: StructSpec = StructSpec {
     ],
 };
 
+// The fields the tracking controllers (se3, indi) share: each range, unit and doc once.
+
+const TRACKING_LOOP_UNIT: &str = "1/s², 1/s³, 1/s";
+const TRACKING_ALTITUDE: FieldSpec = loop_(
+    "altitude",
+    TRACKING_LOOP_UNIT,
+    "Vertical position PID on the reference, as position",
+);
+
+const fn attitude_kr(doc: &'static str) -> FieldSpec {
+    F::new("attitude_kr", nonneg(MAX_GAIN), "1/s²", doc)
+}
+
+const fn rate_kw(doc: &'static str) -> FieldSpec {
+    F::new("rate_kw", nonneg(MAX_GAIN), "1/s", doc)
+}
+
+const YAW_KR: FieldSpec = F::new("yaw_kr", nonneg(MAX_GAIN), "1/s²", "Yaw component of attitude_kr");
+const YAW_KW: FieldSpec = F::new("yaw_kw", nonneg(MAX_GAIN), "1/s", "Yaw component of rate_kw");
+const INTEGRAL_LIMIT: FieldSpec = F::new(
+    "integral_limit_mps2",
+    nonneg(1000.0),
+    "m/s²",
+    "Clamp of each integral term",
+);
+const HORIZONTAL_LEASH: FieldSpec = F::new(
+    "max_horizontal_speed_mps",
+    pos(1000.0),
+    "m/s",
+    "Approach-speed leash: the horizontal error is limited to kd·v/kp and the integrator holds meanwhile",
+);
+const VERTICAL_LEASH: FieldSpec = F::new(
+    "max_vertical_speed_mps",
+    pos(1000.0),
+    "m/s",
+    "Approach-speed leash of the vertical error",
+);
+const STICK_RATE: FieldSpec = F::new(
+    "max_rate_rad_s",
+    pos(1000.0),
+    "rad/s",
+    "Body-rate command at full stick in rate mode (keep_attitude off)",
+);
+
 pub const SE3: StructSpec = StructSpec {
     name: "Se3Config",
     tag: None,
@@ -136,52 +180,20 @@ pub const SE3: StructSpec = StructSpec {
     fields: &[
         loop_(
             "position",
-            "1/s², 1/s³, 1/s",
+            TRACKING_LOOP_UNIT,
             "Horizontal position PID on the reference, world frame: kp (m → m/s²), ki, kd on the velocity error",
         ),
-        loop_(
-            "altitude",
-            "1/s², 1/s³, 1/s",
-            "Vertical position PID on the reference, as position",
-        ),
-        F::new(
-            "attitude_kr",
-            nonneg(MAX_GAIN),
-            "1/s²",
+        TRACKING_ALTITUDE,
+        attitude_kr(
             "Attitude error e_R → angular acceleration, roll and pitch (torque = J·(−k_R·e_R − k_Ω·ω) + ω × Jω)",
         ),
-        F::new(
-            "rate_kw",
-            nonneg(MAX_GAIN),
-            "1/s",
-            "Body-rate error → angular acceleration, roll and pitch",
-        ),
-        F::new("yaw_kr", nonneg(MAX_GAIN), "1/s²", "Yaw component of attitude_kr"),
-        F::new("yaw_kw", nonneg(MAX_GAIN), "1/s", "Yaw component of rate_kw"),
-        F::new(
-            "integral_limit_mps2",
-            nonneg(1000.0),
-            "m/s²",
-            "Clamp of each integral term",
-        ),
-        F::new(
-            "max_horizontal_speed_mps",
-            pos(1000.0),
-            "m/s",
-            "Approach-speed leash: the horizontal error is limited to kd·v/kp and the integrator holds meanwhile",
-        ),
-        F::new(
-            "max_vertical_speed_mps",
-            pos(1000.0),
-            "m/s",
-            "Approach-speed leash of the vertical error",
-        ),
-        F::new(
-            "max_rate_rad_s",
-            pos(1000.0),
-            "rad/s",
-            "Body-rate command at full stick in rate mode (keep_attitude off)",
-        ),
+        rate_kw("Body-rate error → angular acceleration, roll and pitch"),
+        YAW_KR,
+        YAW_KW,
+        INTEGRAL_LIMIT,
+        HORIZONTAL_LEASH,
+        VERTICAL_LEASH,
+        STICK_RATE,
     ],
 };
 
@@ -192,58 +204,24 @@ pub const INDI: StructSpec = StructSpec {
     fields: &[
         loop_(
             "position",
-            "1/s², 1/s³, 1/s",
+            TRACKING_LOOP_UNIT,
             "Horizontal position PID on the reference → acceleration reference, world frame: kp (m → m/s²), ki, kd on the velocity error",
         ),
-        loop_(
-            "altitude",
-            "1/s², 1/s³, 1/s",
-            "Vertical position PID on the reference, as position",
-        ),
-        F::new(
-            "attitude_kr",
-            nonneg(MAX_GAIN),
-            "1/s²",
-            "Attitude error e_R → angular-acceleration reference, roll and pitch",
-        ),
-        F::new(
-            "rate_kw",
-            nonneg(MAX_GAIN),
-            "1/s",
-            "Body-rate error → angular-acceleration reference, roll and pitch",
-        ),
-        F::new("yaw_kr", nonneg(MAX_GAIN), "1/s²", "Yaw component of attitude_kr"),
-        F::new("yaw_kw", nonneg(MAX_GAIN), "1/s", "Yaw component of rate_kw"),
+        TRACKING_ALTITUDE,
+        attitude_kr("Attitude error e_R → angular-acceleration reference, roll and pitch"),
+        rate_kw("Body-rate error → angular-acceleration reference, roll and pitch"),
+        YAW_KR,
+        YAW_KW,
         F::new(
             "filter_cutoff_hz",
             pos(50_000.0),
             "Hz",
             "Cut-off of the second-order Butterworth filter on rates, velocity and actuator model; below half of control.rate_hz",
         ),
-        F::new(
-            "integral_limit_mps2",
-            nonneg(1000.0),
-            "m/s²",
-            "Clamp of each integral term",
-        ),
-        F::new(
-            "max_horizontal_speed_mps",
-            pos(1000.0),
-            "m/s",
-            "Approach-speed leash: the horizontal error is limited to kd·v/kp and the integrator holds meanwhile",
-        ),
-        F::new(
-            "max_vertical_speed_mps",
-            pos(1000.0),
-            "m/s",
-            "Approach-speed leash of the vertical error",
-        ),
-        F::new(
-            "max_rate_rad_s",
-            pos(1000.0),
-            "rad/s",
-            "Body-rate command at full stick in rate mode (keep_attitude off)",
-        ),
+        INTEGRAL_LIMIT,
+        HORIZONTAL_LEASH,
+        VERTICAL_LEASH,
+        STICK_RATE,
     ],
 };
 
